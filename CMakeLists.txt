@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(shepherd VERSION 0.1.0 LANGUAGES CXX)
+
+# Shepherd: automatic design of robot-swarm control software for shepherding
+# (Garzon Ramos & Birattari, ICRA 2024). Components are libraries, one target each;
+# see docs/architecture.md for who may use whom.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHEPHERD_WERROR "Treat compiler warnings as errors" OFF)
+option(SHEPHERD_BUILD_TESTS "Build the test suite" ON)
+option(SHEPHERD_BUILD_BENCH "Build the benchmarks" ON)
+option(SHEPHERD_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ShepherdTargets)
+
+find_package(Threads REQUIRED)
+find_package(box2d 2.4 REQUIRED CONFIG)
+find_package(Protobuf REQUIRED)
+find_package(absl REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(cppzmq REQUIRED CONFIG)
+find_package(SQLite3 REQUIRED)
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(worker)
+add_subdirectory(master)
+add_subdirectory(cli)
+
+if(SHEPHERD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()
+if(SHEPHERD_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+// The subcommands of `shepherd`. Each is defined in its own NAME_command.cc and adds itself
+// to the application; main.cc calls them in the order `shepherd --help` lists them.
+// A command's callback reports errors as one line on stderr and a non-zero exit code
+// (see ExitWithError in cli_util.h).
+#pragma once
+
+#include "CLI/CLI.hpp"
+
+namespace shepherd::cli {
+
+
+}  // namespace shepherd::cli

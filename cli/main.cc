@@ -1,0 +1,20 @@
+// shepherd: the command-line client of the Shepherd design service.
+#include <cstdlib>
+#include <iostream>
+
+#include "CLI/CLI.hpp"
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Shepherd: automatic design of control software for robot shepherding\n"
+      "(Garzon Ramos & Birattari, ICRA 2024). See README.md and docs/."};
+  app.set_version_flag("--version", "shepherd 0.1.0");
+  app.require_subcommand(1);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return EXIT_SUCCESS;
+}

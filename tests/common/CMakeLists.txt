@@ -1,0 +1,3 @@
+shepherd_test(common_test
+  SOURCES rng_test.cc seeds_test.cc
+  LIBS shepherd_common)

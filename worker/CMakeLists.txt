@@ -1,0 +1,9 @@
+# Worker side: the simulator, the controllers, the evaluator, and the worker process.
+add_subdirectory(sim)
+add_subdirectory(control)
+add_subdirectory(eval)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+  add_executable(shepherd-worker main.cc)
+  target_link_libraries(shepherd-worker PRIVATE shepherd_worker_lib)
+  shepherd_defaults(shepherd-worker)
+endif()

@@ -1,0 +1,30 @@
+// One evaluation: a shepherd controller on a scenario with a seed -> cost and score.
+// Stateless: the worker process and the local evaluator call this from any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::eval {
+
+struct EvaluationRequest {
+  std::string controller;   // FSM string, EvoCMY genome line, "rwalk", "still" or "manual"
+  sim::Scenario scenario;
+  std::uint64_t seed = 0;   // the episode's seed (SPEC 1: placement, noise, controllers)
+  sim::SimulationSettings settings;
+};
+
+struct EvaluationOutcome {
+  double cost = 0.0;
+  double score = 0.0;
+  double wall_seconds = 0.0;  // time spent simulating (not part of the result's identity)
+};
+
+// Errors: a malformed controller (the parser's message) or invalid settings.
+absl::StatusOr<EvaluationOutcome> Evaluate(const EvaluationRequest& request);
+
+}  // namespace shepherd::eval

@@ -1,0 +1,61 @@
+// One episode of a scenario: place the robots, run 120 s of control steps, score it.
+// This is the simulator's "loop function" (ARGoS3's term): it sets up the arena, drives
+// every robot's controller, and computes the mission's score and cost.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "absl/status/statusor.h"
+#include "shepherd/sim/robot_io.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::sim {
+
+// Everything about an episode other than the scenario and the controllers. Defaults are
+// SPEC section 1-2's values.
+struct SimulationSettings {
+  int shepherds = 5;
+  int sheep = 10;
+  int control_steps = 1200;       // T = 120 s at 0.1 s a step
+  double control_period = 0.1;    // s
+  int physics_substeps = 2;       // Box2D world steps per control step
+  int velocity_iterations = 4;
+  int position_iterations = 2;
+  bool noise = true;              // wheel, proximity and ground noise
+  double camera_range = 0.40;     // m, between centres
+};
+
+enum class Role : std::uint8_t { kShepherd = 0, kSheep = 1 };
+
+// The pose and LED of one robot after a control step (for traces and replays).
+struct RobotSnapshot {
+  int id = 0;  // shepherds first (0..shepherds-1), then sheep
+  Role role = Role::kShepherd;
+  double x = 0.0, y = 0.0, heading = 0.0;  // m, m, rad
+  Led led = Led::kOff;
+};
+
+// Receives every robot's state after each control step (step 0 is the initial placement,
+// before any control). Called on the episode's thread.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void OnStep(int step, std::span<const RobotSnapshot> robots) = 0;
+};
+
+struct EpisodeResult {
+  double score = 0.0;  // the paper's objective: F1 (metres) or F2 (sheep out of the discs)
+  double cost = 0.0;   // what every optimizer minimizes: F1, -F1 or F2 (SPEC 2)
+};
+
+// Runs one episode. Same arguments (and the same controllers' behaviour) give the same result
+// bit for bit. Errors: invalid settings, or a placement that cannot be found.
+// Thread-safe: episodes share nothing, so any number may run at once on different threads.
+absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario,
+                                         const SimulationSettings& settings, std::uint64_t seed,
+                                         const ControllerFactory& shepherds,
+                                         const ControllerFactory& sheep,
+                                         EpisodeObserver* observer = nullptr);
+
+}  // namespace shepherd::sim
