@@ -3,6 +3,6 @@
 # Uses the simulator's reading types only (robot_io.h), never its physics.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/behaviours.cc)
   shepherd_library(shepherd_control
-    SOURCES src/behaviours.cc
-    PUBLIC_LIBS shepherd_sim shepherd_common)
+    SOURCES src/behaviours.cc src/sheep.cc src/simple_shepherds.cc
+    PUBLIC_LIBS shepherd_sim shepherd_common absl::status absl::statusor)
 endif()
