@@ -34,12 +34,20 @@ struct Parameter {
   std::string switch_text;  // e.g. "--s0 " (printed immediately before the value)
   ParameterType type = ParameterType::kReal;
   std::vector<std::string> values;  // categorical / ordinal
-  double lower = 0.0, upper = 0.0;  // integer / real (inclusive)
+  double lower = 0.0, upper = 0.0;  // integer / real (inclusive); NaN when dependent
+  // Dependent domains (irace 3.5, e.g. `i (0, NumStates - 2)`): the bound's expression over
+  // earlier numeric parameters; null when the bound is a number. Use ParameterSpace::Lower /
+  // Upper to get a bound for a configuration.
+  std::string lower_text, upper_text;  // the bound as written (numbers too)
+  std::shared_ptr<const Condition> lower_expr, upper_expr;
   bool log_scale = false;
-  int digits = 4;                      // significant digits of real values (irace's default 4)
+  // Decimal places of real values (irace's `digits`, default 4): irace rounds reals to this
+  // many decimal places when it reads the domain and when it samples.
+  int digits = 4;
   std::string condition_text;          // as written after '|', empty if unconditional
   std::shared_ptr<const Condition> condition;  // null if unconditional
   bool fixed = false;  // only one possible value (not counted in N_param)
+  std::vector<int> depends;  // indexes (in the space's order) its condition and domain use
 };
 
 class ParameterSpace {
@@ -47,7 +55,14 @@ class ParameterSpace {
   // Parses an irace parameters file (name, switch, type c/o/i/r with optional ",log", domain,
   // optional "| condition"). Errors name the line and what is wrong. Parameters are reordered
   // so that each comes after every parameter its condition refers to.
-  static absl::StatusOr<ParameterSpace> ParseIrace(std::string_view text);
+  // Supported like irace 3.5: '#' comments, names [._A-Za-z0-9]+, double-quoted switches,
+  // types c, o, i, r, i,log, r,log, domains (lo, hi) with numbers or expressions of numeric
+  // parameters (+ - * / %% min max round floor ceiling trunc), (v1, v2, ...) quoted or not,
+  // conditions: == != < <= > >= %in% c(...) & && | || ! ( ) + - * / numbers strings
+  // TRUE FALSE NA, evaluated with R's three-valued logic (an inactive parameter is NA; a
+  // condition that is NA is false). A c/o parameter with one value is fixed; i/r domains with
+  // equal bounds are errors (as in irace). `digits`: decimal places of real parameters.
+  static absl::StatusOr<ParameterSpace> ParseIrace(std::string_view text, int digits = 4);
   // Writes the irace parameters-file text; ParseIrace(ToIrace()) gives an equal space.
   std::string ToIrace() const;
 
@@ -62,13 +77,27 @@ class ParameterSpace {
   // `config` (conditions only refer to earlier parameters; see ParseIrace).
   bool IsActive(int i, const Configuration& config) const;
 
+  // Bounds of integer/real parameter i given the earlier values of `config` (the numbers
+  // themselves unless the domain is dependent; NaN if a dependent bound cannot be computed,
+  // e.g. it refers to an inactive parameter).
+  double Lower(int i, const Configuration& config) const;
+  double Upper(int i, const Configuration& config) const;
+
+  // Rounds v as irace does for parameter i (reals to `digits` decimal places, integers to
+  // whole numbers); categorical/ordinal indexes are returned unchanged.
+  double Round(int i, double v) const;
+
+  // Positions (in parameters()) in the order the file listed them.
+  const std::vector<int>& file_order() const { return file_order_; }
+
   // Whether `config` is valid: every active parameter has an in-range value (integers whole,
   // indexes in range) and every inactive one is kInactive. Error names the parameter.
   absl::Status Validate(const Configuration& config) const;
 
   // The configuration as a target runner's command line: for each active parameter in file
-  // order, switch_text immediately followed by the value (reals with `digits` significant
-  // digits, categoricals by their value text), separated by single spaces.
+  // order, switch_text immediately followed by the value (numbers as irace 3.5 prints them:
+  // format(value, digits = 15, scientific = FALSE), i.e. the shortest exact decimal text;
+  // categoricals by their value text), separated by single spaces, no leading space.
   std::string ToCommandLine(const Configuration& config) const;
 
   // Reads a command line made by ToCommandLine back into a configuration (used to turn a
