@@ -1,0 +1,71 @@
+// The statistics of Iterated F-race, as irace 3.5 computes them (R's stats package):
+// distribution functions, the Friedman test with the Conover post-hoc, the paired Wilcoxon
+// signed-rank test, and the race's elimination step built on them.
+//
+// Pure functions, thread-safe. Matrices are row-major vectors of rows (one row per instance,
+// one column per configuration); callers pass only complete rows.
+#pragma once
+
+#include <vector>
+
+namespace shepherd::engine {
+
+// Regularized lower incomplete gamma P(a, x) and upper Q(a, x) = 1 - P(a, x); a > 0, x >= 0.
+double RegularizedGammaP(double a, double x);
+double RegularizedGammaQ(double a, double x);
+// Regularized incomplete beta I_x(a, b); a, b > 0, 0 <= x <= 1.
+double RegularizedBeta(double x, double a, double b);
+
+// P(X > x) for X ~ chi-square with `df` degrees of freedom (R: pchisq(x, df, lower = FALSE)).
+double ChiSquareUpperTail(double x, double df);
+// P(T <= t) for Student's t with `df` degrees of freedom (R: pt(t, df)).
+double StudentTCdf(double t, double df);
+// The p-quantile of Student's t (R: qt(p, df)); 0 < p < 1.
+double StudentTQuantile(double p, double df);
+// P(Z <= z) for the standard normal (R: pnorm(z)).
+double NormalCdf(double z);
+// P(V <= v) for the exact signed-rank statistic of n untied observations (R: psignrank).
+double SignRankCdf(double v, int n);
+
+// Ranks within one row, ties getting the average rank (R: rank(x)), 1-based.
+std::vector<double> AverageRanks(const std::vector<double>& row);
+
+struct FriedmanResult {
+  double statistic = 0.0;  // chi-square statistic, corrected for ties (NaN if all rows tie)
+  double p_value = 1.0;    // NaN when the statistic is NaN
+  std::vector<double> rank_sums;  // one per column
+  // Conover's critical difference of rank sums at the given confidence:
+  // qt(1 - alpha/2, (n-1)(k-1)) * sqrt(2 (n A - sum R^2) / ((n-1)(k-1))).
+  double critical_difference = 0.0;
+};
+// Friedman's test over rows x k columns (k >= 2, rows >= 1).
+FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence);
+
+struct WilcoxonResult {
+  double statistic = 0.0;   // V: sum of the ranks of the positive differences
+  double p_value = 1.0;     // two-sided
+  bool exact = false;       // exact distribution (n < 50, no ties, no zeros) or normal approx
+  // Sign of R's (pseudo)median estimate of x - y: exact case the median of the Walsh averages,
+  // normal case the sign of the continuity-corrected z (the root uniroot would find has the
+  // sign of z, the statistic being monotone in the shift).
+  double estimate = 0.0;
+};
+// Paired two-sided Wilcoxon signed-rank test of x - y (R: wilcox.test(x, y, paired = TRUE,
+// conf.int = TRUE)). Requires at least one non-zero difference.
+WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y);
+
+// One elimination test of a race (irace's aux_friedman): `rows` holds the results of the
+// alive configurations only (columns). With two columns: if one is no worse on every row,
+// the other is dropped; otherwise the Wilcoxon test drops the one the estimate ranks second
+// when p < 1 - confidence. With more: Friedman; if p < 1 - confidence, keep the best rank sum
+// and those within the Conover critical difference of it (in rank-sum order, stopping at the
+// first outside). Returns which columns survive and the index of the best column.
+struct RaceTestResult {
+  std::vector<bool> survives;
+  int best = 0;
+  bool dropped_any = false;
+  double p_value = 1.0;
+};
+RaceTestResult RaceTest(const std::vector<std::vector<double>>& rows, double confidence);
+
+}  // namespace shepherd::engine

@@ -1,0 +1,1 @@
+shepherd_test(engine_statistics_test SOURCES statistics_test.cc LIBS shepherd_engine)

@@ -1,0 +1,169 @@
+// Reference values computed with R 4.2 (stats::friedman.test, wilcox.test, pchisq, qt, pt,
+// psignrank) and irace 3.5's own aux2.friedman / aux_friedman on the same data.
+#include "shepherd/engine/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace shepherd::engine {
+namespace {
+
+TEST(DistributionsTest, ChiSquareUpperTailMatchesR) {
+  EXPECT_NEAR(ChiSquareUpperTail(3.5, 3), 0.32076212080563887, 1e-13);
+  EXPECT_NEAR(ChiSquareUpperTail(0.2, 1), 0.65472084601857694, 1e-13);
+  EXPECT_NEAR(ChiSquareUpperTail(50, 10), 2.6690834249044957e-07, 1e-18);
+  EXPECT_NEAR(ChiSquareUpperTail(120, 99), 0.074243855805966805, 1e-13);
+}
+
+TEST(DistributionsTest, StudentTQuantileMatchesR) {
+  EXPECT_NEAR(StudentTQuantile(0.975, 1), 12.706204736174694, 1e-9);
+  EXPECT_NEAR(StudentTQuantile(0.975, 5), 2.5705818356363137, 1e-11);
+  EXPECT_NEAR(StudentTQuantile(0.975, 18), 2.1009220402410382, 1e-11);
+  EXPECT_NEAR(StudentTQuantile(0.975, 1000), 1.9623390808264076, 1e-11);
+  EXPECT_NEAR(StudentTQuantile(0.995, 3), 5.8409093097333544, 1e-10);
+  EXPECT_NEAR(StudentTQuantile(0.6, 7), 0.26316686135202277, 1e-11);
+  EXPECT_NEAR(StudentTQuantile(0.025, 5), -2.5705818356363137, 1e-11);
+}
+
+TEST(DistributionsTest, StudentTCdfMatchesR) {
+  EXPECT_NEAR(StudentTCdf(-2.1, 4), 0.051826643158801089, 1e-13);
+  EXPECT_NEAR(StudentTCdf(0.3, 30), 0.61687694735782361, 1e-13);
+  EXPECT_NEAR(StudentTCdf(10, 2), 0.99507377148833709, 1e-13);
+}
+
+TEST(DistributionsTest, SignRankCdfMatchesR) {
+  EXPECT_DOUBLE_EQ(SignRankCdf(10, 10), 0.0419921875);
+  EXPECT_DOUBLE_EQ(SignRankCdf(3, 5), 0.15625);
+  EXPECT_NEAR(SignRankCdf(100, 20), 0.43474388122558594, 1e-15);
+}
+
+TEST(RanksTest, TiesGetTheAverageRank) {
+  EXPECT_EQ(AverageRanks({5, 3, 3, 1}), (std::vector<double>{4, 2.5, 2.5, 1}));
+  EXPECT_EQ(AverageRanks({1, 1, 1, 1}), (std::vector<double>{2.5, 2.5, 2.5, 2.5}));
+}
+
+TEST(FriedmanTest, WithTiesMatchesR) {
+  const std::vector<std::vector<double>> y = {{1, 2, 3, 4}, {2, 2, 3, 1}, {5, 3, 3, 1}, {1, 1, 1, 1},
+                                              {4, 2, 3, 2}, {3, 1, 2, 2}, {2, 3, 4, 1}};
+  const FriedmanResult f = FriedmanTest(y, 0.95);
+  EXPECT_NEAR(f.statistic, 4.7678571428571432, 1e-12);
+  EXPECT_NEAR(f.p_value, 0.18960666116052324, 1e-12);
+  EXPECT_EQ(f.rank_sums, (std::vector<double>{20, 15, 21.5, 13.5}));
+  EXPECT_NEAR(f.critical_difference, 8.6197565253339885, 1e-10);
+}
+
+// set.seed(3); z <- matrix(round(rnorm(40), 1), ncol = 5); z[, 5] <- z[, 5] + 1.5
+const std::vector<std::vector<double>> kRaceData = {
+    {-1.0, -1.2, -1.0, -0.5, 2.2}, {-0.3, 1.3, -0.6, -0.7, 2.2}, {0.3, -0.7, 1.2, 1.2, 1.1},
+    {-1.2, -1.1, 0.2, 1.0, 2.2},   {0.2, -0.7, -0.6, -0.1, 2.8}, {0.0, 0.3, -0.9, -1.1, 1.5},
+    {0.1, 0.2, -0.2, 0.9, 0.5},    {1.1, -0.3, -1.7, 0.9, 2.3}};
+
+TEST(FriedmanTest, ConoverCriticalDifferenceMatchesR) {
+  const FriedmanResult f = FriedmanTest(kRaceData, 0.95);
+  EXPECT_NEAR(f.statistic, 12.632911392405063, 1e-11);
+  EXPECT_NEAR(f.p_value, 0.013215965403284265, 1e-12);
+  EXPECT_EQ(f.rank_sums, (std::vector<double>{21.5, 18, 18, 25.5, 37}));
+  EXPECT_NEAR(f.critical_difference, 10.70700445168737, 1e-10);
+}
+
+TEST(RaceTestTest, FriedmanEliminationMatchesIrace) {
+  // irace:::aux2.friedman(z, 1:5, rep(TRUE, 5), 0.95): best 2, alive T T T T F.
+  const RaceTestResult r = RaceTest(kRaceData, 0.95);
+  EXPECT_EQ(r.best, 1);
+  EXPECT_TRUE(r.dropped_any);
+  EXPECT_EQ(r.survives, (std::vector<bool>{true, true, true, true, false}));
+}
+
+TEST(RaceTestTest, NoEliminationWhenNotSignificant) {
+  const std::vector<std::vector<double>> y = {{1, 2, 3, 4}, {2, 2, 3, 1}, {5, 3, 3, 1}, {1, 1, 1, 1},
+                                              {4, 2, 3, 2}, {3, 1, 2, 2}, {2, 3, 4, 1}};
+  const RaceTestResult r = RaceTest(y, 0.95);
+  EXPECT_FALSE(r.dropped_any);
+  EXPECT_EQ(r.survives, (std::vector<bool>(4, true)));
+  EXPECT_EQ(r.best, 3);
+}
+
+const std::vector<double> kX4 = {1.1, 2.3, 0.4, 3.9, 2.2, 1.7, 0.9, 4.4, 2.8, 1.5, 3.3, 0.2};
+const std::vector<double> kY4 = {0.9, 2.9, 0.1, 3.0, 2.6, 0.6, 1.25, 3.9, 2.0, 1.6, 2.0, 0.45};
+
+TEST(WilcoxonTest, ExactMatchesR) {
+  const WilcoxonResult w = WilcoxonSignedRank(kX4, kY4);
+  EXPECT_TRUE(w.exact);
+  EXPECT_DOUBLE_EQ(w.statistic, 55);
+  EXPECT_NEAR(w.p_value, 0.23339843750000019, 1e-14);
+  EXPECT_NEAR(w.estimate, 0.27499999999999991, 1e-14);
+}
+
+TEST(WilcoxonTest, NormalApproximationWithTiesAndZerosMatchesR) {
+  const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  const std::vector<double> y = {2, 2, 1, 5, 3, 6, 9, 4, 8, 12};
+  const WilcoxonResult w = WilcoxonSignedRank(x, y);
+  EXPECT_FALSE(w.exact);
+  EXPECT_DOUBLE_EQ(w.statistic, 21);
+  EXPECT_NEAR(w.p_value, 0.72166439556009632, 1e-13);
+  EXPECT_GT(w.estimate, 0);  // R's estimate: 0.306
+}
+
+TEST(WilcoxonTest, LargeSampleMatchesR) {
+  // set.seed(5); x3 <- rnorm(60); y3 <- x3 + rnorm(60, 0.3)
+  const std::vector<double> x = {
+      -0.84085548078629846, 1.3843593434785844,   -1.2554918626276665,  0.070142766427326808,
+      1.7114408727023733,   -0.60290798145466684, -0.47216638516694515, -0.63537131252428281,
+      -0.28577363486615359, 0.13810822480392254,  1.2276303438534604,   -0.80177945465282396,
+      -1.08039260002739,    -0.15753435610688235, -1.0717600398779163,  -0.13898614054984557,
+      -0.59731309471292549, -2.1839667600915851,  0.24081725593669509,  -0.2593554067342505,
+      0.90051194533325152,  0.94186939386774415,  1.4679619034197025,   0.70676108955791195,
+      0.81900893026215182,  -0.2934818487024517,  1.4185890724859473,   1.4987738274064861,
+      -0.65708209448566379, -0.85279544000200025, 0.31591503836146695,  1.1096941676588559,
+      2.2154605716780496,   1.2171036389573404,   1.4792217866382742,   0.95157383241785831,
+      -1.0095326459625655,  -2.0004727386379537,  -1.7621858724520585,  -0.14260812595506012,
+      1.5500603694831296,   -0.80242318171477178, -0.074578919882671318, 1.8956679547224631,
+      -0.45656894092043132, 0.56222336264301953,  -0.88700851151142712, -0.46024457619517839,
+      -0.72432848606747091, -0.069211155834110943, 1.463248562948678,   0.18772609743313551,
+      1.0220228613308391,   -0.59183483295103823, -0.11220065503613667, -0.92495308586568326,
+      0.75330479829551666,  -0.11260907020304896, -0.064090928219796339, 0.23327529354576232};
+  const std::vector<double> y = {
+      -1.6774382839347906,  2.5391897666070404,   -1.5338622815895209,  0.86650430545747925,
+      1.2513829420905851,   -0.64429425185409617, -2.2744955056447465,  -0.6370735938931783,
+      -1.2581570770473571,  0.15844211499469346,  1.3235330230338844,   -0.72739364017017927,
+      -0.43336414800529099, 0.17483348649104094,  -0.358228750206118,   0.0056653828247757443,
+      0.67617229777012189,  -1.7628766173181067,  0.72999094741415016,  -0.52224047656020978,
+      1.6989281103345828,   -0.50043309949534798, 2.7434910006233895,   0.98267821682147483,
+      1.7946934055762358,   -0.70379145375584229, 4.1058217188633392,   1.3253418152100227,
+      -0.43285465115243416, -1.0746354964802833,  1.5419621729238178,   0.34728299604464197,
+      3.0724944379760091,   2.4178342238695119,   2.7691674703264573,   1.6351819199975364,
+      -1.0561164596612835,  -2.2406619886423731,  -1.6447414657188113,  0.098092224051183285,
+      -0.14532659834070838, 0.63288809945620783,  0.90121564587115455,  2.4041512178297362,
+      -0.21441458300548566, 1.7560347767456133,   -0.81587389228699814, -2.1258972258357209,
+      -1.1778389318910392,  1.5109404686060159,   0.81034360320651544,  2.1101054904425127,
+      3.9221648814532779,   -0.15218632782908337, -1.1629203281636213,  0.1739779320822209,
+      -0.50169104214974836, 0.65111098659094546,  0.28833863635339629,  0.33124349282521365};
+  const WilcoxonResult w = WilcoxonSignedRank(x, y);
+  EXPECT_FALSE(w.exact);
+  EXPECT_DOUBLE_EQ(w.statistic, 604);
+  EXPECT_NEAR(w.p_value, 0.02226726505018907, 1e-13);
+  EXPECT_LT(w.estimate, 0);  // R's estimate: -0.279
+}
+
+TEST(RaceTestTest, TwoSurvivorsUseWilcoxonAsIrace) {
+  // irace:::aux_friedman(cbind(x4, y4), ...): best 2, nobody dropped, p = 0.2334.
+  std::vector<std::vector<double>> rows;
+  for (size_t i = 0; i < kX4.size(); ++i) rows.push_back({kX4[i], kY4[i]});
+  const RaceTestResult r = RaceTest(rows, 0.95);
+  EXPECT_EQ(r.best, 1);
+  EXPECT_FALSE(r.dropped_any);
+  EXPECT_NEAR(r.p_value, 0.23339843750000019, 1e-14);
+}
+
+TEST(RaceTestTest, TwoSurvivorsOneDominatingDropsTheOther) {
+  // irace drops the dominated one without a test: alive TRUE FALSE.
+  std::vector<std::vector<double>> rows;
+  for (int i = 1; i <= 6; ++i) rows.push_back({double(i), i + 0.5});
+  const RaceTestResult r = RaceTest(rows, 0.95);
+  EXPECT_EQ(r.best, 0);
+  EXPECT_EQ(r.survives, (std::vector<bool>{true, false}));
+}
+
+}  // namespace
+}  // namespace shepherd::engine
