@@ -1,1 +1,2 @@
 shepherd_test(engine_statistics_test SOURCES statistics_test.cc LIBS shepherd_engine)
+shepherd_test(engine_evolution_test SOURCES evolution_test.cc LIBS shepherd_engine)

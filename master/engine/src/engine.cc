@@ -1,0 +1,40 @@
+// CreateEngine / RestoreEngine: dispatch on the method.
+#include "shepherd/engine/engine.h"
+
+#include "absl/strings/str_cat.h"
+#include "engine_internal.h"
+
+namespace shepherd::engine {
+
+absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& config) {
+  if (config.budget() <= 0) return absl::InvalidArgumentError("budget must be positive");
+  switch (config.method()) {
+    case proto::METHOD_EVOCMY:
+      return CreateEvolutionEngine(config);
+    case proto::METHOD_PISTACCHIO:
+    case proto::METHOD_IRACE:
+      return CreateFRaceEngine(config);
+    default:
+      return absl::InvalidArgumentError(absl::StrCat("method: unknown value ", config.method()));
+  }
+}
+
+absl::StatusOr<std::unique_ptr<Engine>> RestoreEngine(const proto::EngineState& state) {
+  if (state.format_version() != kStateFormatVersion) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("engine state: format_version ", state.format_version(), ", expected ",
+                     kStateFormatVersion));
+  }
+  switch (state.config().method()) {
+    case proto::METHOD_EVOCMY:
+      return RestoreEvolutionEngine(state);
+    case proto::METHOD_PISTACCHIO:
+    case proto::METHOD_IRACE:
+      return RestoreFRaceEngine(state);
+    default:
+      return absl::InvalidArgumentError(
+          absl::StrCat("engine state: unknown method ", state.config().method()));
+  }
+}
+
+}  // namespace shepherd::engine
