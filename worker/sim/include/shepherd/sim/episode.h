@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <span>
 
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "shepherd/sim/arena.h"
 #include "shepherd/sim/robot_io.h"
 #include "shepherd/sim/scenario.h"
 
@@ -24,7 +26,11 @@ struct SimulationSettings {
   int position_iterations = 2;
   bool noise = true;              // wheel, proximity and ground noise
   double camera_range = 0.40;     // m, between centres
+  bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
 };
+
+// OK, or InvalidArgument naming the first field out of range.
+absl::Status ValidateSettings(const SimulationSettings& settings);
 
 enum class Role : std::uint8_t { kShepherd = 0, kSheep = 1 };
 
@@ -53,6 +59,27 @@ struct EpisodeResult {
 // bit for bit. Errors: invalid settings, or a placement that cannot be found.
 // Thread-safe: episodes share nothing, so any number may run at once on different threads.
 absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario,
+                                         const SimulationSettings& settings, std::uint64_t seed,
+                                         const ControllerFactory& shepherds,
+                                         const ControllerFactory& sheep,
+                                         EpisodeObserver* observer = nullptr);
+
+// Where an episode happens: the arena and the radius of the start disc about its centre.
+struct EpisodeLayout {
+  ArenaModel arena;
+  double start_radius = 0.25;  // m
+};
+
+// The paper's layout of a mission (SPEC 2); `scale` multiplies every length, for larger swarms
+// at the same density (scale = sqrt(robots / 15)).
+EpisodeLayout MissionLayout(Mission mission, double scale = 1.0);
+
+// RunEpisode in a given layout (the scenario still picks the score and the sheep's kind is
+// only informative: `sheep` makes their controllers). Robots 0..shepherds-1 are shepherds
+// (LEDs off at the start), the rest sheep (yellow at the start). Seeds (seeds.h): placement
+// DeriveSeed(seed, "placement", 0); robot i's noise DeriveSeed(seed, "noise", i) and its
+// controller's DeriveSeed(seed, "controller", i); factories get the index within the group.
+absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const EpisodeLayout& layout,
                                          const SimulationSettings& settings, std::uint64_t seed,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,

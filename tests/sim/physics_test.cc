@@ -1,0 +1,177 @@
+// Physics over many random episodes: nobody leaves the arena or sinks into another robot,
+// and episodes are reproducible (SPEC 1-2).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "shepherd/control/sheep.h"
+#include "shepherd/control/simple_shepherds.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/missions.h"
+#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/world.h"
+
+namespace shepherd::sim {
+namespace {
+
+// Worst overlap between robots and worst protrusion through a wall over an episode.
+class OverlapObserver : public EpisodeObserver {
+ public:
+  explicit OverlapObserver(const ArenaModel& arena) : walls_(arena.Walls()) {}
+  void OnStep(int, std::span<const RobotSnapshot> robots) override {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const Vec2 p{robots[i].x, robots[i].y};
+      for (const Wall& w : walls_) {
+        worst_wall_ = std::max(worst_wall_, Dot(w.normal, p) + kRobotRadius - w.offset);
+        if (Dot(w.normal, p) > w.offset) ++outside_;
+      }
+      for (std::size_t j = i + 1; j < robots.size(); ++j) {
+        const Vec2 q{robots[j].x, robots[j].y};
+        worst_pair_ = std::max(worst_pair_, 2 * kRobotRadius - (q - p).Length());
+      }
+    }
+  }
+  double worst_pair_ = 0.0, worst_wall_ = 0.0;
+  int outside_ = 0;
+
+ private:
+  std::vector<Wall> walls_;
+};
+
+// Every step of every robot, for bit-for-bit comparisons.
+class TraceObserver : public EpisodeObserver {
+ public:
+  void OnStep(int, std::span<const RobotSnapshot> robots) override {
+    for (const RobotSnapshot& r : robots) {
+      values.push_back(r.x);
+      values.push_back(r.y);
+      values.push_back(r.heading);
+      values.push_back(static_cast<double>(r.led));
+    }
+  }
+  std::vector<double> values;
+};
+
+ControllerFactory Rwalk() { return *control::BuiltinShepherdFactory("rwalk"); }
+
+TEST(PhysicsTest, NoPassThroughAndSmallOverlapsOverManyEpisodes) {
+  const SimulationSettings settings;  // k = 2 sub-steps, noise on
+  double worst_pair = 0.0, worst_wall = 0.0;
+  for (const Scenario& scenario : AllScenarios()) {
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      const ArenaModel arena = MissionArena(scenario.mission);
+      OverlapObserver observer(arena);
+      auto result = RunEpisode(scenario, settings, seed, Rwalk(),
+                               control::SheepFactory(scenario.sheep), &observer);
+      ASSERT_TRUE(result.ok()) << result.status();
+      EXPECT_EQ(observer.outside_, 0) << ScenarioName(scenario) << " seed " << seed;
+      worst_pair = std::max(worst_pair, observer.worst_pair_);
+      worst_wall = std::max(worst_wall, observer.worst_wall_);
+    }
+  }
+  EXPECT_LT(worst_pair, 0.003);
+  EXPECT_LT(worst_wall, 0.003);
+  RecordProperty("worst_pair_overlap_mm", std::to_string(worst_pair * 1000));
+  RecordProperty("worst_wall_overlap_mm", std::to_string(worst_wall * 1000));
+}
+
+TEST(PhysicsTest, CrowdedScaledArenaStaysSound) {
+  const SimulationSettings settings = ScaledSettings(60);
+  const EpisodeLayout layout = ScaledLayout(Mission::kAggregation, 60);
+  OverlapObserver observer(layout.arena);
+  auto result = RunEpisode({Mission::kAggregation, SheepKind::kAttraction}, layout, settings, 3,
+                           Rwalk(), control::SheepFactory(SheepKind::kAttraction), &observer);
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(observer.outside_, 0);
+  EXPECT_LT(observer.worst_pair_, 0.003);
+  EXPECT_LT(observer.worst_wall_, 0.003);
+}
+
+TEST(DeterminismTest, SameSeedSameScoreAndTraceBitForBit) {
+  const Scenario scenario{Mission::kHerding, SheepKind::kAttractionRepulsion};
+  TraceObserver a, b;
+  auto ra = RunEpisode(scenario, SimulationSettings{}, 42, Rwalk(),
+                       control::SheepFactory(scenario.sheep), &a);
+  auto rb = RunEpisode(scenario, SimulationSettings{}, 42, Rwalk(),
+                       control::SheepFactory(scenario.sheep), &b);
+  ASSERT_TRUE(ra.ok() && rb.ok());
+  EXPECT_EQ(ra->score, rb->score);
+  EXPECT_EQ(ra->cost, rb->cost);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  EXPECT_TRUE(a.values == b.values);
+  EXPECT_EQ(a.values.size(), 1201u * 15 * 4);
+}
+
+TEST(DeterminismTest, DifferentSeedsGiveDifferentEpisodes) {
+  const Scenario scenario{Mission::kDispersion, SheepKind::kRepulsion};
+  std::vector<double> scores;
+  std::vector<std::vector<double>> traces;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    TraceObserver t;
+    auto r = RunEpisode(scenario, SimulationSettings{}, seed, Rwalk(),
+                        control::SheepFactory(scenario.sheep), &t);
+    ASSERT_TRUE(r.ok());
+    scores.push_back(r->score);
+    traces.push_back(t.values);
+  }
+  EXPECT_NE(traces[0], traces[1]);
+  EXPECT_NE(traces[1], traces[2]);
+  EXPECT_NE(scores[0], scores[1]);
+  EXPECT_NE(scores[1], scores[2]);
+}
+
+TEST(EpisodeTest, StillShepherdsLeaveSheepWhereTheyStartOnDispersion) {
+  // With no shepherd lit the sheep only react to touch: neighbours placed within proximity
+  // range push apart a little, nothing else moves.
+  const Scenario scenario{Mission::kDispersion, SheepKind::kAttraction};
+  auto still = control::BuiltinShepherdFactory("still");
+  ASSERT_TRUE(still.ok());
+  auto zero = RunEpisode(scenario, [] {
+    SimulationSettings s;
+    s.control_steps = 0;
+    return s;
+  }(), 5, *still, control::SheepFactory(scenario.sheep));
+  auto full = RunEpisode(scenario, SimulationSettings{}, 5, *still,
+                         control::SheepFactory(scenario.sheep));
+  ASSERT_TRUE(zero.ok() && full.ok());
+  EXPECT_GE(full->score, zero->score);
+  EXPECT_LT(full->score, zero->score + 0.1);
+  EXPECT_LT(zero->score, 0.25);
+  EXPECT_EQ(full->cost, -full->score);
+}
+
+TEST(EpisodeTest, RepelledSheepDisperseFromCyanShepherds) {
+  // Cyan random walkers push C2 sheep apart: dispersion's F1 grows well beyond its start.
+  const Scenario scenario{Mission::kDispersion, SheepKind::kRepulsion};
+  ControllerFactory cyan_walk = [](int, std::uint64_t seed) -> std::unique_ptr<Controller> {
+    return std::make_unique<control::RandomWalkController>(100, Led::kCyan, seed);
+  };
+  double total = 0.0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    auto r = RunEpisode(scenario, SimulationSettings{}, seed, cyan_walk,
+                        control::SheepFactory(scenario.sheep));
+    ASSERT_TRUE(r.ok());
+    total += r->score;
+  }
+  EXPECT_GT(total / 4, 0.3);
+}
+
+TEST(EpisodeTest, BadSettingsNameTheField) {
+  SimulationSettings s;
+  s.physics_substeps = 0;
+  auto r = RunEpisode({}, s, 1, Rwalk(), control::SheepFactory(SheepKind::kAttraction));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status().message().find("physics_substeps"), std::string_view::npos);
+  s = SimulationSettings{};
+  s.camera_range = -1;
+  EXPECT_NE(RunEpisode({}, s, 1, Rwalk(), control::SheepFactory(SheepKind::kAttraction))
+                .status()
+                .message()
+                .find("camera_range"),
+            std::string_view::npos);
+}
+
+}  // namespace
+}  // namespace shepherd::sim

@@ -1,0 +1,94 @@
+// The sheep controllers (SPEC 3) driving bodies in the simulated world.
+#include <memory>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "shepherd/control/sheep.h"
+#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/world.h"
+
+namespace shepherd::sim {
+namespace {
+
+using control::Sheep;
+
+// Runs `steps` control steps; robot 0 is a sheep of `kind`, the others hold still with their
+// LEDs, or drive straight at full speed if `pushers`.
+void RunSheep(World& world, Sheep& sheep, int steps, bool pushers = false) {
+  for (int t = 0; t < steps; ++t) {
+    world.Sense();
+    Actuators act;
+    sheep.Step(world.readings(0), act);
+    world.SetActuators(0, act);
+    for (int i = 1; i < world.num_robots(); ++i) {
+      const double v = pushers ? kMaxWheelSpeed : 0.0;
+      world.SetActuators(i, Actuators{v, v, world.led(i)});
+    }
+    world.Advance();
+  }
+}
+
+double DistanceAfter(SheepKind kind, Led shepherd_led, int steps) {
+  const Vec2 shepherd{0.3, 0.1};
+  auto world = MakeScene(ArenaModel{}, std::vector<ScenePlacement>{
+                                           {Role::kSheep, {0.0, 0.0}, 2.0, Led::kYellow},
+                                           {Role::kShepherd, shepherd, 0.0, shepherd_led}});
+  Sheep sheep(kind);
+  RunSheep(*world, sheep, steps);
+  return (world->position(0) - shepherd).Length();
+}
+
+const double kStart = Vec2{0.3, 0.1}.Length();
+
+TEST(SheepWorldTest, C1FollowsMagentaAndIgnoresCyan) {
+  EXPECT_LT(DistanceAfter(SheepKind::kAttraction, Led::kMagenta, 30), kStart - 0.1);
+  EXPECT_NEAR(DistanceAfter(SheepKind::kAttraction, Led::kCyan, 30), kStart, 1e-6);
+}
+
+TEST(SheepWorldTest, C2FleesCyanAndIgnoresMagenta) {
+  // It flees until the shepherd is out of camera range (0.40 m), then stops.
+  EXPECT_GT(DistanceAfter(SheepKind::kRepulsion, Led::kCyan, 30), 0.39);
+  EXPECT_NEAR(DistanceAfter(SheepKind::kRepulsion, Led::kMagenta, 30), kStart, 1e-6);
+}
+
+TEST(SheepWorldTest, C3DoesBoth) {
+  EXPECT_LT(DistanceAfter(SheepKind::kAttractionRepulsion, Led::kMagenta, 30), kStart - 0.1);
+  EXPECT_GT(DistanceAfter(SheepKind::kAttractionRepulsion, Led::kCyan, 30), 0.39);
+}
+
+TEST(SheepWorldTest, SheepReachingWhiteHaltsAndTurnsOffForGood) {
+  // A C1 sheep lured by a magenta shepherd across the edge of a white disc.
+  ArenaModel arena;
+  arena.discs.push_back({{0.3, 0.0}, 0.15, FloorColor::kWhite});
+  auto world = MakeScene(arena, std::vector<ScenePlacement>{
+                                    {Role::kSheep, {0.0, 0.0}, 0.0, Led::kYellow},
+                                    {Role::kShepherd, {0.38, 0.0}, 0.0, Led::kMagenta}});
+  Sheep sheep(SheepKind::kAttraction);
+  RunSheep(*world, sheep, 40);
+  EXPECT_TRUE(sheep.halted());
+  EXPECT_EQ(world->led(0), Led::kOff);
+  const Vec2 stopped = world->position(0);
+  EXPECT_LE((stopped - Vec2{0.3, 0.0}).Length(), 0.15 + kRobotRadius);
+  RunSheep(*world, sheep, 30);
+  EXPECT_NEAR((world->position(0) - stopped).Length(), 0.0, 1e-6);
+  EXPECT_EQ(world->led(0), Led::kOff);
+}
+
+TEST(SheepWorldTest, StandingSheepSleepsAndATouchWakesItAndItMovesAway) {
+  // A shepherd (unlit) drives straight into the back of the sheep from 0.4 m away.
+  auto world = MakeScene(ArenaModel{}, std::vector<ScenePlacement>{
+                                           {Role::kSheep, {0.0, 0.0}, 0.0, Led::kYellow},
+                                           {Role::kShepherd, {-0.4, 0.0}, 0.0, Led::kOff}});
+  Sheep sheep(SheepKind::kRepulsion);
+  RunSheep(*world, sheep, 10);  // shepherd still: nothing moves for 1 s
+  EXPECT_TRUE(world->IsAsleep(0));
+  EXPECT_EQ(world->position(0), (Vec2{0.0, 0.0}));
+  RunSheep(*world, sheep, 60, /*pushers=*/true);
+  // The shepherd would be at x = 0.32 had it passed through; the sheep went ahead of it.
+  EXPECT_GT(world->position(0).x, world->position(1).x + 2 * kRobotRadius - 0.003);
+  EXPECT_GT(world->position(0).x, 0.3);
+  EXPECT_LT(world->MaxOverlap(), 0.003);
+}
+
+}  // namespace
+}  // namespace shepherd::sim

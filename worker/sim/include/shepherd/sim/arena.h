@@ -1,0 +1,52 @@
+// The arena model: a regular polygon of walls (the paper's octagon by default) and its floor
+// (a base colour with coloured discs painted on it). Plain values; no Box2D.
+#pragma once
+
+#include <vector>
+
+#include "shepherd/sim/geometry.h"
+#include "shepherd/sim/robot_io.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::sim {
+
+struct FloorDisc {
+  Vec2 centre{};
+  double radius = 0.0;
+  FloorColor color = FloorColor::kWhite;
+};
+
+// A straight wall; `normal` points out of the arena, and every point p of the arena has
+// Dot(normal, p) <= offset.
+struct Wall {
+  Vec2 normal{};
+  double offset = 0.0;
+  Vec2 a{}, b{};  // end points (the polygon's corners)
+};
+
+struct ArenaModel {
+  int sides = 8;
+  double apothem = 0.905;            // m, centre to the middle of every wall (SPEC 2)
+  double first_wall_angle = 0.0;     // rad, direction of wall 0's normal; wall k at + k 2pi/sides
+  FloorColor base_floor = FloorColor::kGray;
+  std::vector<FloorDisc> discs;      // painted in order: a later disc covers an earlier one
+
+  // Walls in order k = 0..sides-1.
+  std::vector<Wall> Walls() const;
+  // Floor colour under point p (the last disc containing p, else the base colour).
+  FloorColor FloorAt(Vec2 p) const;
+  // Radius of the polygon's corners.
+  double CircumRadius() const;
+  // Area of the polygon (m^2).
+  double Area() const;
+};
+
+// Floor value a ground sensor reads for a colour (before noise): black 0, gray 0.5, white 1.
+double FloorValue(FloorColor c);
+
+// The paper's arena for a mission (SPEC 2), optionally scaled by `scale` in every length
+// (walls, discs) to keep the robot density constant for larger swarms: use
+// scale = sqrt(robots / 15).
+ArenaModel MissionArena(Mission mission, double scale = 1.0);
+
+}  // namespace shepherd::sim

@@ -1,0 +1,28 @@
+// The missions' start discs, scores and costs (SPEC 2).
+#pragma once
+
+#include <span>
+
+#include "shepherd/sim/arena.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/geometry.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::sim {
+
+// Radius (m) of the disc about the centre in which the robots start, for the paper's arena;
+// multiplied by `scale` for a scaled arena (see MissionArena).
+double StartRadius(Mission mission, double scale = 1.0);
+
+// F1: mean distance (m) of the points to their centre of mass; 0 for no points.
+double MeanDistanceToCentroid(std::span<const Vec2> points);
+
+// F2: how many points lie inside no white disc of the arena's floor.
+int CountOutsideWhiteDiscs(std::span<const Vec2> points, const ArenaModel& arena);
+
+// The mission's score (the paper's objective) and cost (what optimizers minimize) for the
+// sheep's final positions: aggregation F1 / F1, dispersion F1 / -F1, herding F2 / F2.
+EpisodeResult ScoreMission(Mission mission, const ArenaModel& arena,
+                           std::span<const Vec2> sheep);
+
+}  // namespace shepherd::sim
