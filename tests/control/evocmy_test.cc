@@ -1,0 +1,170 @@
+#include "shepherd/control/evocmy.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "shepherd/common/rng.h"
+
+namespace shepherd::control {
+namespace {
+
+using ::testing::HasSubstr;
+
+double Sigmoid(double s) { return 1.0 / (1.0 + std::exp(-4.924273 * s)); }
+
+TEST(EvoCmyTest, InputsFollowSpec) {
+  sim::Readings in;
+  for (int i = 0; i < 8; ++i) in.proximity[i] = 0.1 * i;
+  in.ground = sim::FloorColor::kWhite;
+  // Cyan straight ahead-left at 45 degrees with |V| = 0.5; magenta unseen; yellow behind.
+  in.camera[0].seen = true;
+  in.camera[0].vector = 0.5 * sim::Vec2::FromAngle(std::numbers::pi / 4);
+  in.camera[2].seen = true;
+  in.camera[2].vector = {-0.2, 0.0};
+  const EvoCmyInputVector x = EvoCmyInputs(in);
+  for (int i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ(x[i], 0.1 * i);
+  EXPECT_EQ(x[8], 1.0);
+  EXPECT_EQ(x[9], 1.0);
+  EXPECT_EQ(x[10], 1.0);
+  const double cyan_len = 2.0 / (1.0 + std::exp(-0.5)) - 1.0;
+  EXPECT_NEAR(x[11], cyan_len, 1e-12);  // on the 45 degree axis
+  EXPECT_NEAR(x[12], 0.0, 1e-12);       // orthogonal to 135
+  EXPECT_EQ(x[13], 0.0);                // 225: negative projection clipped
+  EXPECT_NEAR(x[14], 0.0, 1e-12);
+  for (int i = 15; i < 19; ++i) EXPECT_EQ(x[i], 0.0);  // magenta
+  const double yellow_len = 2.0 / (1.0 + std::exp(-0.2)) - 1.0;
+  EXPECT_EQ(x[19], 0.0);                                    // 45
+  EXPECT_NEAR(x[20], yellow_len * std::sqrt(0.5), 1e-12);   // 135
+  EXPECT_NEAR(x[21], yellow_len * std::sqrt(0.5), 1e-12);   // 225
+  EXPECT_EQ(x[22], 0.0);                                    // 315
+  EXPECT_EQ(x[23], 1.0);
+  in.ground = sim::FloorColor::kGray;
+  EXPECT_EQ(EvoCmyInputs(in)[9], 0.5);
+  in.ground = sim::FloorColor::kBlack;
+  EXPECT_EQ(EvoCmyInputs(in)[10], 0.0);
+}
+
+TEST(EvoCmyTest, OutputsForKnownWeights) {
+  EvoCmyGenome w(kEvoWeights, 0.0);
+  // o1: bias weight 1 -> sigmoid(1); o2: prox_1 weight -2 with prox_1 = 0.5 -> sigmoid(-1).
+  w[0 * 24 + 23] = 1.0;
+  w[1 * 24 + 0] = -2.0;
+  // o3 = o4 = sigmoid(0) = 0.5: right wheel 0.
+  EvoCmyInputVector x{};
+  x[0] = 0.5;
+  x[23] = 1.0;
+  const EvoCmyOutputVector o = EvoCmyOutputs(w, x);
+  EXPECT_DOUBLE_EQ(o[0], Sigmoid(1.0));
+  EXPECT_DOUBLE_EQ(o[1], Sigmoid(-1.0));
+  EXPECT_DOUBLE_EQ(o[2], 0.5);
+  sim::Actuators a;
+  EvoCmyActuators(o, a);
+  EXPECT_DOUBLE_EQ(a.left_speed, 0.12 * (Sigmoid(1.0) - Sigmoid(-1.0)));
+  EXPECT_DOUBLE_EQ(a.right_speed, 0.0);
+  EXPECT_EQ(a.led, sim::Led::kOff);  // o5..o8 all 0.5: tie -> the first (off)
+}
+
+TEST(EvoCmyTest, LedArgmaxAndTieRule) {
+  struct Case {
+    EvoCmyOutputVector o;
+    sim::Led led;
+  } cases[] = {
+      {{0, 0, 0, 0, 0.9, 0.1, 0.1, 0.1}, sim::Led::kOff},
+      {{0, 0, 0, 0, 0.1, 0.9, 0.1, 0.1}, sim::Led::kCyan},
+      {{0, 0, 0, 0, 0.1, 0.1, 0.9, 0.1}, sim::Led::kMagenta},
+      {{0, 0, 0, 0, 0.1, 0.1, 0.1, 0.9}, sim::Led::kYellow},
+      {{0, 0, 0, 0, 0.1, 0.7, 0.7, 0.7}, sim::Led::kCyan},     // tie: the first
+      {{0, 0, 0, 0, 0.1, 0.2, 0.7, 0.7}, sim::Led::kMagenta},  // tie: the first
+      {{0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5}, sim::Led::kOff},
+  };
+  for (const auto& c : cases) {
+    sim::Actuators a;
+    EvoCmyActuators(c.o, a);
+    EXPECT_EQ(a.led, c.led);
+  }
+  sim::Actuators a;
+  EvoCmyActuators({1, 0, 0, 1, 0, 0, 0, 0}, a);
+  EXPECT_DOUBLE_EQ(a.left_speed, 0.12);
+  EXPECT_DOUBLE_EQ(a.right_speed, -0.12);
+}
+
+TEST(EvoCmyTest, ControllerRunsTheNetwork) {
+  EvoCmyGenome w(kEvoWeights, 0.0);
+  w[0 * 24 + 23] = 5.0;   // o1 ~ 1
+  w[1 * 24 + 23] = -5.0;  // o2 ~ 0
+  w[2 * 24 + 23] = 5.0;
+  w[3 * 24 + 23] = -5.0;
+  w[7 * 24 + 23] = 1.0;  // yellow wins
+  auto factory = EvoCmyControllerFactory(w);
+  auto c = factory(0, 1);
+  sim::Readings in;
+  sim::Actuators out;
+  c->Step(in, out);
+  EXPECT_NEAR(out.left_speed, 0.12, 1e-9);
+  EXPECT_NEAR(out.right_speed, 0.12, 1e-9);
+  EXPECT_EQ(out.led, sim::Led::kYellow);
+}
+
+TEST(EvoCmyTest, GenomeTextRoundTripsBitForBit) {
+  Rng rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    EvoCmyGenome w(kEvoWeights);
+    for (double& x : w) x = rng.Uniform(-5.0, 5.0);
+    w[0] = -5.0;
+    w[1] = 5.0;
+    w[2] = 0.1 + 0.2;
+    const std::string text = PrintGenome(w);
+    EXPECT_EQ(text.rfind("evocmy ", 0), 0u);
+    EXPECT_EQ(text.find('\n'), std::string::npos);
+    auto back = ParseGenome(text);
+    ASSERT_TRUE(back.ok()) << back.status();
+    for (int i = 0; i < kEvoWeights; ++i) ASSERT_EQ((*back)[i], w[i]) << i;
+    EXPECT_TRUE(ParseGenome(text + "\n").ok());
+  }
+}
+
+TEST(EvoCmyTest, WeightBounds) {
+  EvoCmyGenome w(kEvoWeights, 0.0);
+  EXPECT_TRUE(ValidateGenome(w).ok());
+  w[17] = 5.0000001;
+  EXPECT_THAT(ValidateGenome(w).message(), HasSubstr("weight 17"));
+  w[17] = -5.0;
+  EXPECT_TRUE(ValidateGenome(w).ok());
+  w[191] = std::nan("");
+  EXPECT_THAT(ValidateGenome(w).message(), HasSubstr("weight 191"));
+  EXPECT_THAT(ValidateGenome(EvoCmyGenome(191, 0.0)).message(), HasSubstr("191 weights"));
+}
+
+TEST(EvoCmyTest, ParserRejectsMalformedGenomes) {
+  const std::string zeros = [] {
+    std::string s;
+    for (int i = 0; i < kEvoWeights; ++i) s += " 0";
+    return s;
+  }();
+  struct Case {
+    std::string text;
+    const char* error;
+  } cases[] = {
+      {"", "must start with the word 'evocmy'"},
+      {"evo" + zeros, "must start with the word 'evocmy'"},
+      {"evocmy", "0 weights, need 192"},
+      {"evocmy" + zeros + " 0", "193 weights, need 192"},
+      {"evocmy" + zeros.substr(2), "191 weights, need 192"},
+      {"evocmy 0x1" + zeros.substr(2), "weight 0 '0x1' is not a number"},
+      {"evocmy abc" + zeros.substr(2), "weight 0 'abc' is not a number"},
+      {"evocmy" + zeros.substr(2) + " 1e3", "weight 191 = 1000 is out of [-5, 5]"},
+      {"evocmy" + zeros.substr(2) + " inf", "weight 191 'inf' is not a number"},
+      {"evocmy\n" + zeros, "must be one line"},
+  };
+  for (const auto& c : cases) {
+    auto r = ParseGenome(c.text);
+    ASSERT_FALSE(r.ok()) << c.text.substr(0, 30);
+    EXPECT_THAT(r.status().message(), HasSubstr(c.error)) << c.text.substr(0, 30);
+  }
+}
+
+}  // namespace
+}  // namespace shepherd::control

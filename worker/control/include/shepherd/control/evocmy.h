@@ -1,0 +1,69 @@
+// EvoCMY (SPEC 5): a single-layer neural network from the e-puck's readings to its wheels
+// and LEDs, and the one-line text format of its genome.
+//
+// Inputs (24): prox_1..8; three ground inputs (the filtered ground reading: black 0, gray
+// 0.5, white 1, the same value on all three); for cyan, magenta, yellow in that order: V_c
+// rescaled to length 2/(1+e^-|V_c|) - 1 and projected on the unit vectors at 45, 135, 225,
+// 315 degrees, each max(0, projection); bias 1. Outputs (8): o_k = 1/(1+e^(-4.924273 s_k)),
+// s_k = sum_i w[k*24+i] x_i; vL = 0.12 (o1 - o2), vR = 0.12 (o3 - o4); LEDs = argmax of
+// o5..o8 over (off, cyan, magenta, yellow), the first on a tie.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "shepherd/sim/robot_io.h"
+
+namespace shepherd::control {
+
+inline constexpr int kEvoInputs = 24;
+inline constexpr int kEvoOutputs = 8;
+inline constexpr int kEvoWeights = kEvoInputs * kEvoOutputs;  // 192
+inline constexpr double kEvoWeightBound = 5.0;                // each weight in [-5, 5]
+
+// Index of the first input of each group.
+inline constexpr int kEvoProximityInput = 0;
+inline constexpr int kEvoGroundInput = 8;
+inline constexpr int kEvoColorInput = 11;  // + 4 * colour (cyan, magenta, yellow)
+inline constexpr int kEvoBiasInput = 23;
+
+// The weights, w[k * 24 + i] for output k and input i.
+using EvoCmyGenome = std::vector<double>;
+
+using EvoCmyInputVector = std::array<double, kEvoInputs>;
+using EvoCmyOutputVector = std::array<double, kEvoOutputs>;
+
+EvoCmyInputVector EvoCmyInputs(const sim::Readings& in);
+// Requires genome.size() == kEvoWeights.
+EvoCmyOutputVector EvoCmyOutputs(const EvoCmyGenome& genome, const EvoCmyInputVector& x);
+// Wheels and LEDs from the outputs.
+void EvoCmyActuators(const EvoCmyOutputVector& o, sim::Actuators& out);
+
+// 192 finite weights in [-5, 5]; error names the weight's index.
+absl::Status ValidateGenome(const EvoCmyGenome& genome);
+
+// Genome text: one line "evocmy w0 w1 ... w191" (single spaces, %.17g so that it reads back
+// bit for bit). ParseGenome accepts any whitespace between words and a trailing newline, and
+// rejects a missing "evocmy" tag, a wrong count, a non-number, or a weight out of bounds,
+// with InvalidArgument naming it.
+std::string PrintGenome(const EvoCmyGenome& genome);
+absl::StatusOr<EvoCmyGenome> ParseGenome(std::string_view text);
+
+// The network as a controller (deterministic: it draws no random numbers). Thread-compatible.
+class EvoCmyController final : public sim::Controller {
+ public:
+  explicit EvoCmyController(const EvoCmyGenome* genome) : genome_(genome) {}  // not owned
+  void Step(const sim::Readings& in, sim::Actuators& out) override;
+
+ private:
+  const EvoCmyGenome* genome_;
+};
+
+// Requires a valid genome (ValidateGenome). The factory shares one copy between robots.
+sim::ControllerFactory EvoCmyControllerFactory(EvoCmyGenome genome);
+
+}  // namespace shepherd::control

@@ -1,0 +1,17 @@
+// Configuration files compiled into shepherd_control (generated at configure time from
+// configs/pistacchio/parameters.txt and configs/manual/*.fsm, see CMakeLists.txt), so that
+// workers need no files at run time.
+#pragma once
+
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace shepherd::control {
+
+std::string_view EmbeddedPistacchioParameters();
+
+// (scenario name, file text) for every configs/manual/<scenario>.fsm, sorted by name.
+const std::vector<std::pair<std::string_view, std::string_view>>& EmbeddedManualDesigns();
+
+}  // namespace shepherd::control

@@ -1,0 +1,153 @@
+#include "shepherd/control/evocmy.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+
+#include "absl/strings/str_cat.h"
+
+namespace shepherd::control {
+namespace {
+
+constexpr double kSigmoidGain = 4.924273;  // (ref)
+
+double GroundValue(sim::FloorColor c) {
+  switch (c) {
+    case sim::FloorColor::kBlack: return 0.0;
+    case sim::FloorColor::kWhite: return 1.0;
+    default: return 0.5;
+  }
+}
+
+}  // namespace
+
+EvoCmyInputVector EvoCmyInputs(const sim::Readings& in) {
+  EvoCmyInputVector x{};
+  for (int i = 0; i < sim::kNumProximity; ++i) x[kEvoProximityInput + i] = in.proximity[i];
+  const double ground = GroundValue(in.ground);
+  for (int j = 0; j < sim::kNumGround; ++j) x[kEvoGroundInput + j] = ground;
+  for (int c = 0; c < sim::kNumColors; ++c) {
+    const sim::Vec2 v = in.camera[c].vector;
+    const double length = v.Length();
+    sim::Vec2 scaled{};
+    if (length > 0.0) scaled = ((2.0 / (1.0 + std::exp(-length)) - 1.0) / length) * v;
+    for (int q = 0; q < 4; ++q) {
+      const double angle = (45.0 + 90.0 * q) * std::numbers::pi / 180.0;
+      const double projection = sim::Dot(scaled, sim::Vec2::FromAngle(angle));
+      x[kEvoColorInput + 4 * c + q] = projection > 0.0 ? projection : 0.0;
+    }
+  }
+  x[kEvoBiasInput] = 1.0;
+  return x;
+}
+
+EvoCmyOutputVector EvoCmyOutputs(const EvoCmyGenome& genome, const EvoCmyInputVector& x) {
+  EvoCmyOutputVector o{};
+  for (int k = 0; k < kEvoOutputs; ++k) {
+    double sum = 0.0;
+    for (int i = 0; i < kEvoInputs; ++i) sum += genome[k * kEvoInputs + i] * x[i];
+    o[k] = 1.0 / (1.0 + std::exp(-kSigmoidGain * sum));
+  }
+  return o;
+}
+
+void EvoCmyActuators(const EvoCmyOutputVector& o, sim::Actuators& out) {
+  out.left_speed = sim::kMaxWheelSpeed * (o[0] - o[1]);
+  out.right_speed = sim::kMaxWheelSpeed * (o[2] - o[3]);
+  // o5..o8 stand for off, cyan, magenta, yellow; strict '>' keeps the first on a tie.
+  int best = 4;
+  for (int k = 5; k < 8; ++k) {
+    if (o[k] > o[best]) best = k;
+  }
+  static constexpr sim::Led kLeds[] = {sim::Led::kOff, sim::Led::kCyan, sim::Led::kMagenta,
+                                       sim::Led::kYellow};
+  out.led = kLeds[best - 4];
+}
+
+absl::Status ValidateGenome(const EvoCmyGenome& genome) {
+  if (static_cast<int>(genome.size()) != kEvoWeights) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("genome: ", genome.size(), " weights, need ", kEvoWeights));
+  }
+  for (int i = 0; i < kEvoWeights; ++i) {
+    if (!(genome[i] >= -kEvoWeightBound && genome[i] <= kEvoWeightBound)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("genome: weight ", i, " = ", genome[i], " is out of [-5, 5]"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+std::string PrintGenome(const EvoCmyGenome& genome) {
+  std::string out = "evocmy";
+  char buf[40];
+  for (double w : genome) {
+    std::snprintf(buf, sizeof buf, " %.17g", w);
+    out += buf;
+  }
+  return out;
+}
+
+absl::StatusOr<EvoCmyGenome> ParseGenome(std::string_view text) {
+  if (!text.empty() && text.back() == '\n') text.remove_suffix(1);
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  if (text.find('\n') != std::string_view::npos) {
+    return absl::InvalidArgumentError("genome: must be one line");
+  }
+  std::vector<std::string> words;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+    const size_t start = pos;
+    while (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+    if (pos > start) words.emplace_back(text.substr(start, pos - start));
+  }
+  if (words.empty() || words[0] != "evocmy") {
+    return absl::InvalidArgumentError("genome: must start with the word 'evocmy'");
+  }
+  if (static_cast<int>(words.size()) - 1 != kEvoWeights) {
+    return absl::InvalidArgumentError(absl::StrCat("genome: ", words.size() - 1,
+                                                   " weights, need ", kEvoWeights));
+  }
+  EvoCmyGenome genome(kEvoWeights);
+  for (int i = 0; i < kEvoWeights; ++i) {
+    const std::string& w = words[i + 1];
+    bool plain = true;
+    for (char c : w) {
+      plain = plain && (std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
+                        c == '+' || c == 'e' || c == 'E');
+    }
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (!plain || end != w.c_str() + w.size()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("genome: weight ", i, " '", w, "' is not a number"));
+    }
+    genome[i] = v;
+  }
+  if (auto s = ValidateGenome(genome); !s.ok()) return s;
+  return genome;
+}
+
+void EvoCmyController::Step(const sim::Readings& in, sim::Actuators& out) {
+  EvoCmyActuators(EvoCmyOutputs(*genome_, EvoCmyInputs(in)), out);
+}
+
+sim::ControllerFactory EvoCmyControllerFactory(EvoCmyGenome genome) {
+  auto shared = std::make_shared<const EvoCmyGenome>(std::move(genome));
+  return [shared](int, std::uint64_t) -> std::unique_ptr<sim::Controller> {
+    // The controller holds a raw pointer; keep the genome alive with an owning wrapper.
+    struct Owning final : sim::Controller {
+      explicit Owning(std::shared_ptr<const EvoCmyGenome> g) : genome(std::move(g)), net(genome.get()) {}
+      void Step(const sim::Readings& in, sim::Actuators& out) override { net.Step(in, out); }
+      std::shared_ptr<const EvoCmyGenome> genome;
+      EvoCmyController net;
+    };
+    return std::make_unique<Owning>(shared);
+  };
+}
+
+}  // namespace shepherd::control
