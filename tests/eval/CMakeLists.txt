@@ -1,0 +1,3 @@
+shepherd_test(eval_test
+  SOURCES evaluate_test.cc
+  LIBS shepherd_eval)
