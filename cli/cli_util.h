@@ -1,0 +1,32 @@
+// Small helpers shared by the subcommands of `shepherd`.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+#include "CLI/CLI.hpp"
+#include "absl/status/status.h"
+
+namespace shepherd::cli {
+
+// Prints "shepherd: <message>" as one line on stderr and ends the running command with exit
+// code `code` (non-zero). Use inside a subcommand's callback: it throws CLI::RuntimeError,
+// which main()'s app.exit() turns into the exit code without printing anything more.
+[[noreturn]] inline void ExitWithError(std::string_view message, int code = 1) {
+  std::string line(message);
+  for (char& c : line) {
+    if (c == '\n') c = ' ';  // one line, whatever the message
+  }
+  std::fprintf(stderr, "shepherd: %s\n", line.c_str());
+  std::fflush(stderr);
+  throw CLI::RuntimeError(code == 0 ? 1 : code);
+}
+
+// The same for a failed status: its message is the line.
+[[noreturn]] inline void ExitWithError(const absl::Status& status, int code = 1) {
+  // Debian's abseil has its own string_view type.
+  ExitWithError(std::string_view(status.message().data(), status.message().size()), code);
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,173 @@
+// shepherd simulate: runs 120 s episodes of a scenario and prints their score and cost.
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "cli_util.h"
+#include "commands.h"
+#include "shepherd/common/seeds.h"
+#include "shepherd/control/sheep.h"
+#include "shepherd/control/simple_shepherds.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::cli {
+namespace {
+
+// The shepherds' controller named on the command line. The one place that turns --shepherd
+// text into controllers: built-in names for now (still, rwalk).
+absl::StatusOr<sim::ControllerFactory> ResolveShepherd(std::string_view text) {
+  return control::BuiltinShepherdFactory(text);
+}
+
+// A seed: a decimal integer in [0, 2^53) (seeds.h: seeds survive JSON and R exactly).
+absl::StatusOr<std::uint64_t> ParseSeed(std::string_view text, std::string_view flag) {
+  const std::string s(text);
+  auto bad = [&] {
+    return absl::InvalidArgumentError(std::string(flag) + ": '" + s +
+                                      "' is not a seed (an integer from 0 to 2^53 - 1)");
+  };
+  if (s.empty() || s.size() > 16 || s.find_first_not_of("0123456789") != std::string::npos) {
+    return bad();
+  }
+  const std::uint64_t value = std::strtoull(s.c_str(), nullptr, 10);
+  if (value != ClampSeedForExport(value)) return bad();
+  return value;
+}
+
+struct SeedRange {
+  std::uint64_t first = 0, last = 0;
+};
+
+absl::StatusOr<SeedRange> ParseSeedRange(std::string_view text) {
+  const auto dash = text.find('-');
+  if (dash == std::string_view::npos) {
+    return absl::InvalidArgumentError("--seeds: '" + std::string(text) + "' is not A-B, e.g. 1-10");
+  }
+  auto first = ParseSeed(text.substr(0, dash), "--seeds");
+  if (!first.ok()) return first.status();
+  auto last = ParseSeed(text.substr(dash + 1), "--seeds");
+  if (!last.ok()) return last.status();
+  if (*last < *first) {
+    return absl::InvalidArgumentError("--seeds: '" + std::string(text) + "' ends before it starts");
+  }
+  return SeedRange{*first, *last};
+}
+
+const char* RoleName(sim::Role r) { return r == sim::Role::kShepherd ? "shepherd" : "sheep"; }
+
+const char* LedName(sim::Led led) {
+  switch (led) {
+    case sim::Led::kOff: return "off";
+    case sim::Led::kCyan: return "cyan";
+    case sim::Led::kMagenta: return "magenta";
+    case sim::Led::kYellow: return "yellow";
+  }
+  return "?";
+}
+
+// CSV rows seed,step,robot,role,x,y,heading,led; %.17g keeps every double exact.
+class TraceWriter final : public sim::EpisodeObserver {
+ public:
+  explicit TraceWriter(std::FILE* file) : file_(file) {
+    std::fputs("seed,step,robot,role,x,y,heading,led\n", file_);
+  }
+  void set_seed(std::uint64_t seed) { seed_ = seed; }
+  void OnStep(int step, std::span<const sim::RobotSnapshot> robots) override {
+    for (const sim::RobotSnapshot& r : robots) {
+      std::fprintf(file_, "%" PRIu64 ",%d,%d,%s,%.17g,%.17g,%.17g,%s\n", seed_, step, r.id,
+                   RoleName(r.role), r.x, r.y, r.heading, LedName(r.led));
+    }
+  }
+
+ private:
+  std::FILE* file_;
+  std::uint64_t seed_ = 0;
+};
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string seed;
+  std::string seeds;
+  std::string shepherd = "rwalk";
+  std::string trace;
+  bool json = false;
+};
+
+void RunSimulate(const SimulateOptions& opt) {
+  auto scenario = sim::ParseScenario(opt.scenario);
+  if (!scenario.ok()) ExitWithError(scenario.status());
+  if (opt.seed.empty() == opt.seeds.empty()) ExitWithError("give exactly one of --seed N or --seeds A-B");
+  SeedRange range;
+  if (!opt.seed.empty()) {
+    auto seed = ParseSeed(opt.seed, "--seed");
+    if (!seed.ok()) ExitWithError(seed.status());
+    range = {*seed, *seed};
+  } else {
+    auto parsed = ParseSeedRange(opt.seeds);
+    if (!parsed.ok()) ExitWithError(parsed.status());
+    range = *parsed;
+  }
+  auto shepherds = ResolveShepherd(opt.shepherd);
+  if (!shepherds.ok()) ExitWithError(shepherds.status());
+  const sim::ControllerFactory sheep = control::SheepFactory(scenario->sheep);
+
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, &std::fclose);
+  std::unique_ptr<TraceWriter> trace;
+  if (!opt.trace.empty()) {
+    trace_file.reset(std::fopen(opt.trace.c_str(), "w"));
+    if (!trace_file) {
+      ExitWithError("--trace: cannot write '" + opt.trace + "': " + std::strerror(errno));
+    }
+    trace = std::make_unique<TraceWriter>(trace_file.get());
+  }
+
+  const sim::SimulationSettings settings;
+  const std::string name = sim::ScenarioName(*scenario);
+  for (std::uint64_t seed = range.first;; ++seed) {
+    if (trace) trace->set_seed(seed);
+    auto result = sim::RunEpisode(*scenario, settings, seed, *shepherds, sheep, trace.get());
+    if (!result.ok()) ExitWithError(result.status());
+    if (opt.json) {
+      std::printf(
+          "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":\"%s\","
+          "\"seed\":%" PRIu64 ",\"score\":%.17g,\"cost\":%.17g}\n",
+          name.c_str(), std::string(sim::MissionName(scenario->mission)).c_str(),
+          std::string(sim::SheepKindName(scenario->sheep)).c_str(), opt.shepherd.c_str(), seed,
+          result->score, result->cost);
+    } else {
+      std::printf("%s seed %" PRIu64 ": score %.17g cost %.17g\n", name.c_str(), seed,
+                  result->score, result->cost);
+    }
+    if (seed == range.last) break;
+  }
+  if (trace_file && std::fflush(trace_file.get()) != 0) {
+    ExitWithError("--trace: cannot write '" + opt.trace + "'");
+  }
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Run 120 s episodes of a scenario and print their score and cost");
+  cmd->add_option("--scenario", opt->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--seed", opt->seed, "the episode's seed (0 to 2^53 - 1)");
+  cmd->add_option("--seeds", opt->seeds, "a range of seeds A-B, one episode each");
+  cmd->add_option("--shepherd", opt->shepherd, "the shepherds' controller: still or rwalk")
+      ->capture_default_str();
+  cmd->add_option("--trace", opt->trace,
+                  "write every control step to this CSV file "
+                  "(seed,step,robot,role,x,y,heading,led)");
+  cmd->add_flag("--json", opt->json, "print one JSON object per episode");
+  cmd->callback([opt] { RunSimulate(*opt); });
+}
+
+}  // namespace shepherd::cli
