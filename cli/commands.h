@@ -9,7 +9,5 @@
 namespace shepherd::cli {
 
 void AddSimulateCommand(CLI::App& app);
-void AddEvaluateCommand(CLI::App& app);
-void AddReplayCommand(CLI::App& app);
 
 }  // namespace shepherd::cli
