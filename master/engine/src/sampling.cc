@@ -1,0 +1,321 @@
+#include "shepherd/engine/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace shepherd::engine {
+namespace {
+
+bool IsNumeric(const Parameter& p) {
+  return p.type == ParameterType::kInteger || p.type == ParameterType::kReal;
+}
+bool IsDependent(const Parameter& p) { return p.lower_expr != nullptr || p.upper_expr != nullptr; }
+
+double Exponential(Rng& rng, double rate) { return -std::log(1.0 - rng.Uniform()) / rate; }
+
+// Samples a standard normal restricted to [a, b].
+double StandardTruncatedNormal(Rng& rng, double a, double b) {
+  const double sqrt_2pi = std::sqrt(2.0 * std::numbers::pi);
+  const bool normal_rejection = (a < 0 && std::isinf(b)) || (std::isinf(a) && b > 0) ||
+                                (std::isfinite(a) && std::isfinite(b) && a < 0 && b > 0 && b - a > sqrt_2pi);
+  if (normal_rejection) {
+    for (;;) {
+      const double z = rng.Normal();
+      if (z >= a && z <= b) return z;
+    }
+  }
+  // Exponential rejection is efficient when the interval starts in a tail and is long enough.
+  auto exponential_worth = [](double lo, double hi) {
+    const double root = std::sqrt(lo * lo + 4.0);
+    return hi > lo + 2.0 * std::sqrt(std::exp(1.0)) / (lo + root) * std::exp((2.0 * lo - lo * root) / 4.0);
+  };
+  if (a >= 0 && exponential_worth(a, b)) {
+    const double alpha = (a + std::sqrt(a * a + 4.0)) / 2.0;
+    for (;;) {
+      const double z = Exponential(rng, alpha) + a;
+      const double u = rng.Uniform();
+      if (u <= std::exp(-(z - alpha) * (z - alpha) / 2.0) && z <= b) return z;
+    }
+  }
+  if (b <= 0 && exponential_worth(-b, -a)) {
+    const double alpha = (-b + std::sqrt(b * b + 4.0)) / 2.0;
+    for (;;) {
+      const double z = Exponential(rng, alpha) - b;
+      const double u = rng.Uniform();
+      if (u <= std::exp(-(z - alpha) * (z - alpha) / 2.0) && z <= -a) return -z;
+    }
+  }
+  for (;;) {
+    const double z = rng.Uniform(a, b);
+    const double rho = a > 0 ? std::exp((a * a - z * z) / 2.0)
+                             : (b < 0 ? std::exp((b * b - z * z) / 2.0) : std::exp(-z * z / 2.0));
+    if (rng.Uniform() <= rho) return z;
+  }
+}
+
+struct Domain {
+  double lower = 0, upper = 0;
+  bool log = false;
+  double log_lower = 0, log_upper = 0;  // log(lower), log(upper) (+1 on integers)
+};
+
+Domain NumericDomain(const ParameterSpace& space, int i, const Configuration& config) {
+  const Parameter& p = space.parameters()[i];
+  Domain d;
+  d.lower = space.Lower(i, config);
+  d.upper = space.Upper(i, config);
+  d.log = p.log_scale;
+  if (d.log) {
+    d.log_lower = std::log(d.lower);
+    d.log_upper = std::log(p.type == ParameterType::kInteger ? d.upper + 1.0 : d.upper);
+  }
+  return d;
+}
+
+// irace's numeric_value_round: integers floor (the top edge upper + 1 folds back to upper),
+// reals to their digits; kept within the domain.
+double RoundNumeric(const ParameterSpace& space, int i, double v, const Domain& d) {
+  const Parameter& p = space.parameters()[i];
+  if (p.type == ParameterType::kInteger) {
+    v = std::floor(v);
+    if (v >= d.upper + 1.0) v = d.upper;
+  } else {
+    v = space.Round(i, v);
+  }
+  return std::clamp(v, d.lower, d.upper);
+}
+
+double SampleNumericUniform(const ParameterSpace& space, int i, const Domain& d, Rng& rng) {
+  const bool integer = space.parameters()[i].type == ParameterType::kInteger;
+  double v;
+  if (d.log) {
+    v = std::exp(d.log_lower + (d.log_upper - d.log_lower) * rng.Uniform());
+  } else {
+    v = rng.Uniform(d.lower, integer ? d.upper + 1.0 : d.upper);
+  }
+  return RoundNumeric(space, i, v, d);
+}
+
+double SampleNumericNormal(const ParameterSpace& space, int i, double mean, double sd,
+                           const Domain& d, Rng& rng) {
+  const bool integer = space.parameters()[i].type == ParameterType::kInteger;
+  const double upper = integer ? d.upper + 1.0 : d.upper;
+  if (integer) mean += 0.5;
+  double v;
+  if (d.log) {
+    const double t = (std::log(mean) - d.log_lower) / (d.log_upper - d.log_lower);
+    const double s = TruncatedNormal(rng, t, sd, 0.0, 1.0);
+    v = std::exp(d.log_lower + (d.log_upper - d.log_lower) * s);
+  } else {
+    v = TruncatedNormal(rng, mean, sd, d.lower, upper);
+  }
+  return RoundNumeric(space, i, v, d);
+}
+
+int SampleIndex(const std::vector<double>& probabilities, Rng& rng) {
+  double total = 0;
+  for (double p : probabilities) total += p;
+  const double u = rng.Uniform() * total;
+  double cumulative = 0;
+  for (size_t k = 0; k < probabilities.size(); ++k) {
+    cumulative += probabilities[k];
+    if (u < cumulative) return static_cast<int>(k);
+  }
+  // Rounding at the very top: the last value with a positive probability.
+  for (size_t k = probabilities.size(); k-- > 0;) {
+    if (probabilities[k] > 0) return static_cast<int>(k);
+  }
+  return 0;
+}
+
+double InitialDeviation(const Parameter& p) {
+  if (p.type == ParameterType::kOrdinal) return (static_cast<double>(p.values.size()) - 1.0) / 2.0;
+  if (IsDependent(p) || p.log_scale) return 0.5;
+  return (p.upper - p.lower) / 2.0;
+}
+
+}  // namespace
+
+double TruncatedNormal(Rng& rng, double mean, double sd, double lower, double upper) {
+  if (!(sd > 0.0)) return std::clamp(mean, lower, upper);
+  const double z = StandardTruncatedNormal(rng, (lower - mean) / sd, (upper - mean) / sd);
+  return std::clamp(mean + sd * z, lower, upper);
+}
+
+Configuration SampleUniform(const ParameterSpace& space, Rng& rng) {
+  Configuration c(space.size(), kInactive);
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (!space.IsActive(i, c)) continue;
+    if (p.fixed) {
+      c[i] = 0;
+    } else if (IsNumeric(p)) {
+      const Domain d = NumericDomain(space, i, c);
+      if (std::isnan(d.lower) || std::isnan(d.upper)) continue;
+      c[i] = SampleNumericUniform(space, i, d, rng);
+    } else {
+      c[i] = static_cast<double>(rng.UniformInt(0, static_cast<std::int64_t>(p.values.size()) - 1));
+    }
+  }
+  return c;
+}
+
+Configuration SampleAround(const ParameterSpace& space, const Configuration& parent,
+                           const Model& model, Rng& rng) {
+  Configuration c(space.size(), kInactive);
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (!space.IsActive(i, c)) continue;
+    if (p.fixed) {
+      c[i] = 0;
+      continue;
+    }
+    const ParameterModel& m = model[i];
+    if (IsNumeric(p)) {
+      const Domain d = NumericDomain(space, i, c);
+      if (std::isnan(d.lower) || std::isnan(d.upper)) continue;
+      double mean = parent[i];
+      if (IsInactive(mean)) mean = m[1];
+      if (IsInactive(mean) || mean < d.lower || mean > d.upper) {
+        c[i] = SampleNumericUniform(space, i, d, rng);
+      } else {
+        const double sd = IsDependent(p) ? (d.upper - d.lower) * m[0] : m[0];
+        c[i] = SampleNumericNormal(space, i, mean, sd, d, rng);
+      }
+    } else if (p.type == ParameterType::kOrdinal) {
+      const auto n = static_cast<double>(p.values.size());
+      if (IsInactive(parent[i])) {
+        c[i] = static_cast<double>(rng.UniformInt(0, static_cast<std::int64_t>(p.values.size()) - 1));
+      } else {
+        const double mean = parent[i] + 1.0;  // 1-based as in irace
+        double v = std::floor(TruncatedNormal(rng, mean + 0.5, m[0], 1.0, n + 1.0));
+        if (v >= n + 1.0) v = n;
+        c[i] = v - 1.0;
+      }
+    } else {
+      c[i] = SampleIndex(m, rng);
+    }
+  }
+  return c;
+}
+
+Model InitialModel(const ParameterSpace& space, const Configuration& elite) {
+  Model model(space.size());
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed) continue;
+    if (p.type == ParameterType::kCategorical) {
+      model[i].assign(p.values.size(), 1.0 / static_cast<double>(p.values.size()));
+    } else if (p.type == ParameterType::kOrdinal) {
+      model[i] = {InitialDeviation(p)};
+    } else {
+      model[i] = {InitialDeviation(p), elite[i]};
+    }
+  }
+  return model;
+}
+
+Model UpdateModel(const ParameterSpace& space, const Configuration& elite, Model base, bool own,
+                  int iteration, int iterations, int new_configurations) {
+  const double n_param = space.NumFreeParameters();
+  const double step = static_cast<double>(iteration - 1) / iterations;
+  const double shrink = std::pow(1.0 / new_configurations, 1.0 / n_param);
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed) continue;
+    ParameterModel& m = base[i];
+    if (!own && IsNumeric(p) && !IsInactive(elite[i])) m[1] = elite[i];
+    if (p.type == ParameterType::kCategorical) {
+      if (IsInactive(elite[i])) continue;
+      for (double& x : m) x *= 1.0 - step;
+      m[static_cast<size_t>(elite[i])] += step;
+      double total = 0;
+      for (double x : m) total += x;
+      const double cap = std::pow(0.2, 1.0 / n_param);
+      for (double& x : m) x = std::min(x / total, cap);
+      total = 0;
+      for (double x : m) total += x;
+      for (double& x : m) x /= total;
+    } else {
+      m[0] *= shrink;
+    }
+  }
+  return base;
+}
+
+Model RestartModel(const ParameterSpace& space, Model model, int new_configurations) {
+  const double n_param = space.NumFreeParameters();
+  const double n = new_configurations;
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed) continue;
+    ParameterModel& m = model[i];
+    if (p.type == ParameterType::kCategorical) {
+      const double top = *std::max_element(m.begin(), m.end());
+      double total = 0;
+      for (double& x : m) {
+        x = 0.9 * x + 0.1 * top;
+        total += x;
+      }
+      for (double& x : m) x /= total;
+    } else {
+      m[0] = std::min(m[0] * std::pow(n, 2.0 / n_param),
+                      InitialDeviation(p) * std::pow(1.0 / n, 1.0 / n_param));
+    }
+  }
+  return model;
+}
+
+std::vector<int> SimilarConfigurations(const ParameterSpace& space,
+                                       const std::vector<Configuration>& configurations,
+                                       double threshold) {
+  const int n = static_cast<int>(configurations.size());
+  std::vector<bool> similar(n, false);
+  auto same_discrete = [&](const Configuration& x, const Configuration& y) {
+    for (int i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters()[i];
+      if (p.fixed || IsNumeric(p)) continue;
+      const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+      if (xi != yi || (!xi && x[i] != y[i])) return false;
+    }
+    return true;
+  };
+  auto close_numeric = [&](const Configuration& x, const Configuration& y) {
+    for (int i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters()[i];
+      if (p.fixed || !IsNumeric(p)) continue;
+      const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+      if (xi && yi) continue;
+      if (xi != yi) return false;
+      const double xl = space.Lower(i, x), xr = space.Upper(i, x) - xl;
+      double d;
+      if (IsDependent(p)) {
+        const double yl = space.Lower(i, y), yr = space.Upper(i, y) - yl;
+        const double dx = xr == 0 ? 0 : (x[i] - xl) / xr;
+        const double dy = yr == 0 ? 0 : (y[i] - yl) / yr;
+        d = std::fabs(dx - dy);
+      } else {
+        d = std::fabs((x[i] - y[i]) / xr);
+      }
+      if (d > threshold) return false;
+    }
+    return true;
+  };
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (similar[a] && similar[b]) continue;
+      if (same_discrete(configurations[a], configurations[b]) &&
+          close_numeric(configurations[a], configurations[b])) {
+        similar[a] = similar[b] = true;
+      }
+    }
+  }
+  std::vector<int> out;
+  for (int i = 0; i < n; ++i) {
+    if (similar[i]) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace shepherd::engine
