@@ -1,0 +1,86 @@
+// The master's durable state: one SQLite database (WAL mode) in the state directory holding
+// jobs, every finished evaluation, the candidates' controllers and engine checkpoints. It is
+// plain SQL, so it can be queried with the sqlite3 shell while the master runs (docs/service.md
+// lists the schema).
+//
+// Durability: a method returns OK only after its transaction committed; a master killed with
+// SIGKILL loses nothing that was committed (WAL, synchronous=NORMAL: a power loss may lose the
+// last transactions, a process crash does not).
+// Not thread-safe: the master's single thread owns the store.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "shepherd/job.pb.h"
+#include "shepherd/status.pb.h"
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace shepherd::service {
+
+// One finished evaluation, as journaled.
+struct EvaluationRecord {
+  std::uint64_t job_id = 0;
+  std::uint64_t evaluation_id = 0;
+  std::uint64_t candidate = 0;
+  int instance_index = 0;
+  std::string instance;
+  std::uint64_t seed = 0;
+  std::string controller;  // stored once per (job, candidate)
+  double cost = 0.0;
+  double score = 0.0;
+  std::string worker;
+  double wall_seconds = 0.0;
+  std::int64_t finished_unix_ms = 0;
+};
+
+class JobStore {
+ public:
+  // Opens (creating if needed) `path`. Error: the database cannot be opened or migrated.
+  static absl::StatusOr<std::unique_ptr<JobStore>> Open(const std::string& path);
+  ~JobStore();
+  JobStore(const JobStore&) = delete;
+  JobStore& operator=(const JobStore&) = delete;
+
+  // A new job in state JOB_QUEUED; returns its id (1, 2, ...).
+  absl::StatusOr<std::uint64_t> InsertJob(const proto::JobSpec& spec, std::int64_t now_unix_ms);
+  // Writes the job's state, progress, best design and error (status.job_id names the row).
+  absl::Status UpdateJob(const proto::JobStatus& status);
+  absl::StatusOr<std::vector<proto::JobStatus>> ListJobs();
+  // NotFound if there is no such job.
+  absl::StatusOr<proto::JobStatus> GetJob(std::uint64_t job_id);
+
+  // Journals finished evaluations in one transaction. A (job, evaluation) already stored is
+  // left unchanged (duplicates are ignored, not an error).
+  absl::Status AppendEvaluations(std::span<const EvaluationRecord> records);
+  absl::StatusOr<std::vector<EvaluationRecord>> LoadEvaluations(std::uint64_t job_id);
+  absl::StatusOr<std::int64_t> CountEvaluations(std::uint64_t job_id);
+
+  // Replaces the job's checkpoint (an engine's serialized state) and its progress row, in one
+  // transaction.
+  absl::Status SaveCheckpoint(const proto::JobStatus& status, const std::string& engine_state);
+  absl::StatusOr<std::optional<std::string>> LoadCheckpoint(std::uint64_t job_id);
+
+  // Writes every evaluation of the job as CSV: job, evaluation, candidate, instance_index,
+  // instance, seed, cost, score, worker, wall_seconds.
+  absl::Status WriteEvaluationsCsv(std::uint64_t job_id, const std::string& path);
+
+ private:
+  explicit JobStore(sqlite3* db) : db_(db) {}
+  absl::Status Exec(const char* sql);
+  absl::StatusOr<sqlite3_stmt*> Prepare(const char* sql);
+  absl::Status Error(absl::string_view what) const;
+
+  sqlite3* db_;
+  sqlite3_stmt* insert_evaluation_ = nullptr;
+  sqlite3_stmt* insert_candidate_ = nullptr;
+};
+
+}  // namespace shepherd::service

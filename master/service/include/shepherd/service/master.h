@@ -1,0 +1,57 @@
+// The master of the design service: owns every job's engine and dispatches evaluations to the
+// workers that ask for work, over one ZeroMQ ROUTER socket shared by workers and clients, and
+// publishes progress on a PUB socket. See docs/service.md for the protocol and failure handling.
+//
+// Guarantees: every finished evaluation is committed to the job store before it is
+// acknowledged or given to the engine; engines are checkpointed, so a master started again on
+// the same state directory resumes every unfinished job and ends it with the same design;
+// malformed input is logged and dropped (an error reply where one is possible).
+// Threading: Run() is a single-threaded poll loop; Create() and Run() may be on different
+// threads but not concurrently. Stop it by setting the flag passed to Run().
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "shepherd/service/engine_factory.h"
+
+namespace shepherd::service {
+
+struct MasterOptions {
+  std::string listen_endpoint = "tcp://127.0.0.1:5555";  // ROUTER: workers and clients
+  std::string status_endpoint = "tcp://127.0.0.1:5556";  // PUB: status events
+  std::string state_dir;                                 // job store, CSV exports
+  int heartbeat_interval_ms = 1000;
+  int liveness = 3;                 // silent intervals before a worker is declared dead
+  int checkpoint_interval_ms = 1000;
+  int progress_interval_ms = 250;   // status events per running job at most this often
+  int max_batch = 256;              // evaluations per EvaluationBatch message
+  EngineFactory engines = DefaultEngineFactory();
+};
+
+class Master {
+ public:
+  // Opens the store in state_dir (created if missing), binds both sockets and restores every
+  // unfinished job. Errors: the state directory or the endpoints cannot be used (named).
+  static absl::StatusOr<std::unique_ptr<Master>> Create(MasterOptions options);
+  ~Master();
+
+  // Serves until `stop` is true (checked at least every 50 ms); checkpoints every running job
+  // before returning. Error: the job store failed (the master cannot keep its promises).
+  absl::Status Run(const std::atomic<bool>& stop);
+
+  // The endpoints actually bound (a port given as 0 or * resolved).
+  std::string listen_endpoint() const;
+  std::string status_endpoint() const;
+
+  class Impl;
+
+ private:
+  explicit Master(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace shepherd::service

@@ -1,0 +1,39 @@
+// Framing of the protocol (proto/shepherd/protocol.proto) on ZeroMQ sockets: one Envelope per
+// frame, versioned, size-capped. Shared by the master, the worker and the client so that every
+// peer applies the same rules.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+#include "shepherd/protocol.pb.h"
+
+namespace shepherd::service {
+
+inline constexpr std::uint32_t kProtocolVersion = 1;
+// Messages over this size are refused with ERROR_TOO_LARGE (the payload is dropped unread).
+inline constexpr std::size_t kMaxMessageBytes = 16u << 20;
+// ZeroMQ's own cap (ZMQ_MAXMSGSIZE): a peer sending more is disconnected by libzmq.
+inline constexpr std::int64_t kHardMaxMessageBytes = 64ll << 20;
+
+// An envelope with the current version and `request_id`.
+proto::Envelope NewEnvelope(std::uint64_t request_id = 0);
+
+std::string Encode(const proto::Envelope& envelope);
+
+// Parses and checks one frame. Errors (with the ErrorCode to send back in `*code`):
+// too large, not an Envelope, wrong version, no body.
+absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code);
+
+proto::Envelope MakeError(proto::ErrorCode code, absl::string_view message,
+                          std::uint64_t request_id = 0);
+
+// "tcp://0.0.0.0:5556" seen from a client that reached the master at "tcp://10.0.0.2:5555"
+// becomes "tcp://10.0.0.2:5556" (wildcard hosts replaced by the master's host).
+std::string ResolveAdvertised(std::string_view endpoint, std::string_view master_endpoint);
+
+}  // namespace shepherd::service

@@ -1,0 +1,84 @@
+#include "shepherd/service/client.h"
+
+#include <chrono>
+
+#include "absl/strings/str_cat.h"
+#include "shepherd/service/wire.h"
+#include "zmq.hpp"
+
+namespace shepherd::service {
+
+struct Client::Sockets {
+  zmq::context_t context{1};
+  zmq::socket_t socket{context, zmq::socket_type::dealer};
+};
+
+Client::Client(std::string master_endpoint, int timeout_ms)
+    : endpoint_(std::move(master_endpoint)), timeout_ms_(timeout_ms),
+      sockets_(std::make_unique<Sockets>()) {}
+
+Client::~Client() = default;
+
+absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
+  request.set_version(kProtocolVersion);
+  request.set_request_id(next_request_id_++);
+  try {
+    if (request.request_id() == 1) {
+      sockets_->socket.set(zmq::sockopt::linger, 0);
+      sockets_->socket.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
+      sockets_->socket.connect(endpoint_);
+    }
+    std::string payload = Encode(request);
+    sockets_->socket.send(zmq::buffer(payload), zmq::send_flags::dontwait);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
+    for (;;) {
+      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) break;
+      zmq::pollitem_t items[] = {{sockets_->socket.handle(), 0, ZMQ_POLLIN, 0}};
+      zmq::poll(items, 1, left);
+      if (!(items[0].revents & ZMQ_POLLIN)) continue;
+      zmq::message_t reply;
+      if (!sockets_->socket.recv(reply, zmq::recv_flags::dontwait)) continue;
+      while (sockets_->socket.get(zmq::sockopt::rcvmore)) {
+        zmq::message_t more;
+        (void)sockets_->socket.recv(more);
+      }
+      proto::ErrorCode code;
+      auto envelope = Decode(reply.to_string_view(), &code);
+      if (!envelope.ok()) {
+        return absl::InternalError(
+            absl::StrCat("bad reply from the master: ", envelope.status().message()));
+      }
+      if (envelope->request_id() != request.request_id() && !envelope->has_error()) {
+        continue;  // a late reply to an earlier request
+      }
+      if (envelope->has_error()) {
+        const std::string& msg = envelope->error().message();
+        switch (envelope->error().code()) {
+          case proto::ERROR_NOT_FOUND: return absl::NotFoundError(msg);
+          case proto::ERROR_INVALID_ARGUMENT: return absl::InvalidArgumentError(msg);
+          case proto::ERROR_VERSION:
+            return absl::FailedPreconditionError(absl::StrCat("protocol mismatch: ", msg));
+          default: return absl::InternalError(absl::StrCat("master: ", msg));
+        }
+      }
+      return *envelope;
+    }
+  } catch (const zmq::error_t& e) {
+    return absl::UnavailableError(absl::StrCat("cannot reach the master at ", endpoint_, ": ",
+                                               e.what()));
+  }
+  return absl::UnavailableError(absl::StrCat("no reply from the master at ", endpoint_,
+                                             " within ", timeout_ms_, " ms (is it running?)"));
+}
+
+absl::StatusOr<std::string> StatusEndpoint(Client& client) {
+  proto::Envelope req;
+  req.mutable_get_master_info();
+  auto reply = client.Call(req);
+  if (!reply.ok()) return reply.status();
+  return ResolveAdvertised(reply->master_info().status_endpoint(), client.endpoint());
+}
+
+}  // namespace shepherd::service

@@ -1,0 +1,133 @@
+#include "shepherd/service/job_spec.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "google/protobuf/io/tokenizer.h"
+#include "google/protobuf/text_format.h"
+#include "shepherd/common/seeds.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::service {
+namespace {
+
+// Keeps the first error as "LINE:COLUMN: message" (1-based).
+class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
+ public:
+  explicit FirstErrorCollector(std::string_view text) : text_(text) {}
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (!error_.empty()) return;
+    // Protobuf reports an unknown enum value at the token after it; point at the value itself.
+    const std::string marker = "Unknown enumeration value of \"";
+    if (message.rfind(marker, 0) == 0) {
+      std::size_t end = message.find('"', marker.size());
+      std::string value = message.substr(marker.size(), end - marker.size());
+      std::size_t offset = 0;
+      for (int l = 0; l < line && offset != std::string_view::npos; ++l) {
+        offset = text_.find('\n', offset);
+        if (offset != std::string_view::npos) ++offset;
+      }
+      if (offset != std::string_view::npos && !value.empty()) {
+        std::size_t at = text_.substr(0, offset + column).rfind(value);
+        if (at != std::string_view::npos) {
+          std::size_t line_start = text_.rfind('\n', at);
+          line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
+          line = static_cast<int>(std::count(text_.begin(), text_.begin() + at, '\n'));
+          column = static_cast<int>(at - line_start);
+        }
+      }
+    }
+    error_ = absl::StrCat(line + 1, ":", column + 1, ": ", message);
+  }
+  void AddWarning(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string_view text_;
+  std::string error_;
+};
+
+absl::Status Positive(std::string_view field, bool has, double value) {
+  if (has && !(value > 0)) {
+    return absl::InvalidArgumentError(absl::StrCat("simulation.", std::string(field), " must be > 0, got ",
+                                                   value));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_view source_name) {
+  proto::JobSpec spec;
+  google::protobuf::TextFormat::Parser parser;
+  FirstErrorCollector errors(text);
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(std::string(text), &spec)) {
+    return absl::InvalidArgumentError(absl::StrCat(std::string(source_name), ":", errors.error()));
+  }
+  absl::Status valid = ValidateJobSpec(spec);
+  if (!valid.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(std::string(source_name), ": ", valid.message()));
+  }
+  return spec;
+}
+
+absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read job file ", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseJobSpec(text.str(), path);
+}
+
+absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
+  if (spec.method() == proto::METHOD_UNSPECIFIED) {
+    return absl::InvalidArgumentError(
+        "method: missing (METHOD_PISTACCHIO, METHOD_EVOCMY or METHOD_IRACE)");
+  }
+  if (spec.scenario().empty() && spec.engine().instances().empty()) {
+    return absl::InvalidArgumentError("scenario: missing (e.g. \"herding-c2\")");
+  }
+  if (!spec.scenario().empty()) {
+    auto scenario = sim::ParseScenario(spec.scenario());
+    if (!scenario.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat("scenario: ", scenario.status().message()));
+    }
+  }
+  if (spec.budget() <= 0 && spec.engine().budget() <= 0) {
+    return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
+  }
+  const proto::SimulationSettings& s = spec.simulation();
+  if (s.has_sheep() && s.sheep() < 0) {
+    return absl::InvalidArgumentError(absl::StrCat("simulation.sheep must be >= 0, got ", s.sheep()));
+  }
+  for (absl::Status st : {Positive("shepherds", s.has_shepherds(), s.shepherds()),
+                          Positive("control_steps", s.has_control_steps(), s.control_steps()),
+                          Positive("control_period", s.has_control_period(), s.control_period()),
+                          Positive("physics_substeps", s.has_physics_substeps(),
+                                   s.physics_substeps()),
+                          Positive("velocity_iterations", s.has_velocity_iterations(),
+                                   s.velocity_iterations()),
+                          Positive("position_iterations", s.has_position_iterations(),
+                                   s.position_iterations()),
+                          Positive("camera_range", s.has_camera_range(), s.camera_range())}) {
+    if (!st.ok()) return st;
+  }
+  return absl::OkStatus();
+}
+
+proto::EngineConfig EngineConfigForJob(const proto::JobSpec& spec) {
+  proto::EngineConfig config = spec.engine();
+  if (config.method() == proto::METHOD_UNSPECIFIED) config.set_method(spec.method());
+  if (config.budget() <= 0) config.set_budget(spec.budget());
+  if (config.seed() == 0) config.set_seed(DeriveSeed(spec.seed(), "engine", 0));
+  if (config.instances().empty() && !spec.scenario().empty()) {
+    config.add_instances(spec.scenario());
+  }
+  return config;
+}
+
+}  // namespace shepherd::service

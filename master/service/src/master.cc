@@ -1,0 +1,889 @@
+#include "shepherd/service/master.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "shepherd/service/job_spec.h"
+#include "shepherd/service/job_store.h"
+#include "shepherd/service/wire.h"
+#include "spdlog/spdlog.h"
+#include "src/fmt_absl.h"
+#include "zmq.hpp"
+#include "zmq_addon.hpp"
+
+namespace shepherd::service {
+namespace {
+
+std::int64_t SteadyMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::int64_t UnixMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+bool Finished(proto::JobState s) {
+  return s == proto::JOB_DONE || s == proto::JOB_FAILED || s == proto::JOB_CANCELLED;
+}
+
+void SetDesign(const engine::Design& d, proto::DesignInfo* out) {
+  out->set_candidate(d.candidate);
+  out->set_controller(d.controller);
+  out->set_estimated_cost(d.estimated_cost);
+  out->set_evaluations(d.evaluations);
+}
+
+constexpr std::int64_t kMaxCredit = 1 << 20;
+
+}  // namespace
+
+class Master::Impl {
+ public:
+  explicit Impl(MasterOptions options)
+      : options_(std::move(options)), router_(context_, zmq::socket_type::router),
+        publisher_(context_, zmq::socket_type::pub) {}
+
+  absl::Status Init();
+  absl::Status Run(const std::atomic<bool>& stop);
+  std::string listen_endpoint;
+  std::string status_endpoint;
+
+ private:
+  // An evaluation handed out by an engine and not yet journaled.
+  struct Outstanding {
+    engine::EvaluationTask task;
+    std::string worker;  // routing identity of the worker running it; empty while queued
+  };
+
+  struct Job {
+    proto::JobStatus status;
+    proto::JobSpec spec;
+    std::unique_ptr<engine::Engine> engine;
+    std::unordered_map<std::uint64_t, Outstanding> outstanding;
+    std::deque<std::uint64_t> queue;  // ids waiting for a worker (may hold stale ids)
+    std::int64_t in_flight = 0;
+    // Results journaled before a restart that the restored engine has not seen yet.
+    std::unordered_map<std::uint64_t, EvaluationRecord> stored;
+    std::int64_t dispatched = 0;
+    std::int64_t last_checkpoint_ms = 0;
+    std::int64_t results_at_checkpoint = -1;
+    std::int64_t last_progress_ms = 0;
+    std::int64_t results_at_progress = -1;
+    std::deque<std::pair<std::int64_t, std::int64_t>> rate_samples;  // (ms, results)
+  };
+
+  struct Worker {
+    std::string identity;
+    proto::WorkerInfo info;
+    std::int64_t credit = 0;
+    std::int64_t last_seen_ms = 0;
+    std::int64_t last_sent_ms = 0;
+    std::set<std::pair<std::uint64_t, std::uint64_t>> in_flight;  // (job, evaluation)
+  };
+
+  absl::Status RestoreJobs();
+  void HandleFrame(std::vector<zmq::message_t>& parts);
+  void HandleEnvelope(const std::string& identity, bool req_style, proto::Envelope& e);
+  void Send(const std::string& identity, bool req_style, const proto::Envelope& e);
+  void SendToWorker(Worker& w, const proto::Envelope& e);
+
+  void OnHello(const std::string& identity, const proto::Hello& hello);
+  void OnResults(Worker& w, const proto::ResultBatch& batch);
+  void RemoveWorker(const std::string& identity, const std::string& why);
+
+  proto::Envelope OnSubmit(const proto::SubmitJob& m, std::uint64_t request_id);
+  proto::Envelope OnListJobs(std::uint64_t request_id);
+  proto::Envelope OnJobStatus(std::uint64_t job_id, std::uint64_t request_id);
+  proto::Envelope OnJobResult(std::uint64_t job_id, std::uint64_t request_id);
+  proto::Envelope OnCancel(std::uint64_t job_id, std::uint64_t request_id);
+  proto::Envelope OnListWorkers(std::uint64_t request_id);
+
+  // Moves the engine's ready tasks into the queue, feeding back stored results first.
+  void PullTasks(Job& job);
+  absl::Status FeedResult(Job& job, const EvaluationRecord& r);
+  void MaybeFinish(Job& job);
+  void FailJob(Job& job, const std::string& why);
+  void Dispatch();
+  void DispatchTo(Worker& w);
+  void Timers(std::int64_t now);
+  void Checkpoint(Job& job);
+  void RefreshStatus(Job& job);
+  void Publish(const std::string& topic, const proto::StatusEvent& event);
+  void PublishJob(Job& job, const char* kind);
+  proto::WorkerInfo WorkerInfoOf(const Worker& w) const;
+
+  MasterOptions options_;
+  zmq::context_t context_;
+  zmq::socket_t router_;
+  zmq::socket_t publisher_;
+  std::unique_ptr<JobStore> store_;
+  std::map<std::uint64_t, Job> jobs_;  // unfinished jobs (and finished ones of this session)
+  std::map<std::string, Worker> workers_;  // by routing identity
+  std::uint64_t next_batch_id_ = 1;
+  std::int64_t last_beat_ms_ = 0;
+  std::size_t dispatch_cursor_ = 0;
+  std::int64_t dropped_frames_ = 0;
+  absl::Status fatal_;
+};
+
+absl::Status Master::Impl::Init() {
+  std::error_code ec;
+  std::filesystem::create_directories(options_.state_dir, ec);
+  if (ec) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot create state directory ", options_.state_dir, ": ", ec.message()));
+  }
+  std::filesystem::create_directories(std::filesystem::path(options_.state_dir) / "results", ec);
+  auto store = JobStore::Open((std::filesystem::path(options_.state_dir) / "jobs.db").string());
+  if (!store.ok()) return store.status();
+  store_ = std::move(*store);
+  try {
+    router_.set(zmq::sockopt::linger, 0);
+    router_.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
+    router_.set(zmq::sockopt::sndhwm, 100000);
+    router_.set(zmq::sockopt::rcvhwm, 100000);
+    router_.bind(options_.listen_endpoint);
+    listen_endpoint = router_.get(zmq::sockopt::last_endpoint);
+  } catch (const zmq::error_t& e) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot listen on ", options_.listen_endpoint, ": ", e.what()));
+  }
+  try {
+    publisher_.set(zmq::sockopt::linger, 0);
+    publisher_.set(zmq::sockopt::sndhwm, 10000);
+    publisher_.bind(options_.status_endpoint);
+    status_endpoint = publisher_.get(zmq::sockopt::last_endpoint);
+  } catch (const zmq::error_t& e) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot bind status socket ", options_.status_endpoint, ": ", e.what()));
+  }
+  {
+    // So that scripts and tests started with port * find the ports.
+    std::ofstream out(std::filesystem::path(options_.state_dir) / "master.endpoints");
+    out << listen_endpoint << '\n' << status_endpoint << '\n';
+  }
+  return RestoreJobs();
+}
+
+absl::Status Master::Impl::RestoreJobs() {
+  auto rows = store_->ListJobs();
+  if (!rows.ok()) return rows.status();
+  for (proto::JobStatus& row : *rows) {
+    if (Finished(row.state())) continue;
+    Job job;
+    job.spec = row.spec();
+    job.status = row;
+    auto checkpoint = store_->LoadCheckpoint(row.job_id());
+    if (!checkpoint.ok()) return checkpoint.status();
+    absl::StatusOr<std::unique_ptr<engine::Engine>> engine;
+    if (checkpoint->has_value()) {
+      proto::EngineState state;
+      if (!state.ParseFromString(**checkpoint)) {
+        engine = absl::DataLossError("checkpoint is not an EngineState");
+      } else {
+        engine = options_.engines.restore(state);
+      }
+    } else {
+      engine = options_.engines.create(EngineConfigForJob(job.spec));
+    }
+    auto records = store_->LoadEvaluations(row.job_id());
+    if (!records.ok()) return records.status();
+    job.status.set_results(static_cast<std::int64_t>(records->size()));
+    auto [it, inserted] = jobs_.emplace(row.job_id(), std::move(job));
+    Job& j = it->second;
+    if (!engine.ok()) {
+      FailJob(j, absl::StrCat("cannot restore the engine: ", engine.status().message()));
+      continue;
+    }
+    j.engine = std::move(*engine);
+    for (EvaluationRecord& r : *records) j.stored.emplace(r.evaluation_id, std::move(r));
+    j.status.set_state(proto::JOB_RUNNING);
+    spdlog::info("job {}: resumed with {} journaled evaluations{}", row.job_id(),
+                 j.status.results(), checkpoint->has_value() ? " from its checkpoint" : "");
+    PullTasks(j);
+    MaybeFinish(j);
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
+  spdlog::info("master: listening on {}, status on {}, state in {}", listen_endpoint,
+               status_endpoint, options_.state_dir);
+  std::vector<zmq::message_t> parts;
+  while (!stop.load() && fatal_.ok()) {
+    zmq::pollitem_t items[] = {{router_.handle(), 0, ZMQ_POLLIN, 0}};
+    try {
+      zmq::poll(items, 1, std::chrono::milliseconds(50));
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EINTR) return absl::InternalError(absl::StrCat("poll: ", e.what()));
+    }
+    if (items[0].revents & ZMQ_POLLIN) {
+      // Drain what has arrived (bounded, so timers still run under load).
+      for (int n = 0; n < 4096; ++n) {
+        parts.clear();
+        zmq::recv_result_t got;
+        try {
+          got = zmq::recv_multipart(router_, std::back_inserter(parts),
+                                    zmq::recv_flags::dontwait);
+        } catch (const zmq::error_t& e) {
+          if (e.num() == EINTR) break;
+          spdlog::warn("master: receive failed: {}", e.what());
+          break;
+        }
+        if (!got) break;
+        HandleFrame(parts);
+        if (!fatal_.ok()) break;
+      }
+      Dispatch();
+    }
+    Timers(SteadyMs());
+  }
+  for (auto& [id, job] : jobs_) {
+    if (job.status.state() == proto::JOB_RUNNING) Checkpoint(job);
+  }
+  spdlog::info("master: stopped{}", fatal_.ok() ? "" : absl::StrCat(": ", fatal_.message()));
+  return fatal_;
+}
+
+void Master::Impl::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
+  std::string payload = Encode(e);
+  try {
+    router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    if (req_style) router_.send(zmq::message_t(), zmq::send_flags::sndmore);
+    router_.send(zmq::buffer(payload), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t& err) {
+    spdlog::debug("master: send failed: {}", err.what());
+  }
+}
+
+void Master::Impl::SendToWorker(Worker& w, const proto::Envelope& e) {
+  Send(w.identity, false, e);
+  w.last_sent_ms = SteadyMs();
+}
+
+void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
+  if (parts.empty()) return;
+  std::string identity = parts[0].to_string();
+  bool req_style = false;
+  std::string_view payload;
+  if (parts.size() == 2) {
+    payload = parts[1].to_string_view();
+  } else if (parts.size() == 3 && parts[1].size() == 0) {
+    req_style = true;  // a REQ socket's envelope: [identity][empty][payload]
+    payload = parts[2].to_string_view();
+  } else {
+    ++dropped_frames_;
+    spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
+    Send(identity, false, MakeError(proto::ERROR_MALFORMED, "expected one frame per message"));
+    return;
+  }
+  proto::ErrorCode code;
+  auto envelope = Decode(payload, &code);
+  if (!envelope.ok()) {
+    ++dropped_frames_;
+    spdlog::warn("master: dropped a frame: {}", envelope.status().message());
+    Send(identity, req_style, MakeError(code, envelope.status().message()));
+    return;
+  }
+  HandleEnvelope(identity, req_style, *envelope);
+}
+
+void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
+                                  proto::Envelope& e) {
+  const std::uint64_t rid = e.request_id();
+  auto worker_it = workers_.find(identity);
+  if (worker_it != workers_.end()) worker_it->second.last_seen_ms = SteadyMs();
+  auto need_worker = [&]() -> Worker* {
+    if (worker_it != workers_.end()) return &worker_it->second;
+    Send(identity, req_style,
+         MakeError(proto::ERROR_UNKNOWN_WORKER, "unknown worker: send Hello first", rid));
+    return nullptr;
+  };
+  switch (e.body_case()) {
+    case proto::Envelope::kHello:
+      OnHello(identity, e.hello());
+      return;
+    case proto::Envelope::kWorkRequest:
+      if (Worker* w = need_worker()) {
+        w->credit = std::clamp<std::int64_t>(w->credit + e.work_request().slots(), 0, kMaxCredit);
+      }
+      return;
+    case proto::Envelope::kResultBatch:
+      if (Worker* w = need_worker()) OnResults(*w, e.result_batch());
+      return;
+    case proto::Envelope::kHeartbeat:
+      need_worker();
+      return;
+    case proto::Envelope::kGoodbye:
+      if (worker_it != workers_.end()) RemoveWorker(identity, "said goodbye");
+      return;
+    case proto::Envelope::kError:
+      spdlog::warn("master: peer reports error {}: {}", proto::ErrorCode_Name(e.error().code()),
+                   e.error().message());
+      return;
+    case proto::Envelope::kSubmitJob:
+      Send(identity, req_style, OnSubmit(e.submit_job(), rid));
+      return;
+    case proto::Envelope::kListJobs:
+      Send(identity, req_style, OnListJobs(rid));
+      return;
+    case proto::Envelope::kGetJobStatus:
+      Send(identity, req_style, OnJobStatus(e.get_job_status().job_id(), rid));
+      return;
+    case proto::Envelope::kGetJobResult:
+      Send(identity, req_style, OnJobResult(e.get_job_result().job_id(), rid));
+      return;
+    case proto::Envelope::kCancelJob:
+      Send(identity, req_style, OnCancel(e.cancel_job().job_id(), rid));
+      return;
+    case proto::Envelope::kListWorkers:
+      Send(identity, req_style, OnListWorkers(rid));
+      return;
+    case proto::Envelope::kGetMasterInfo: {
+      proto::Envelope reply = NewEnvelope(rid);
+      proto::MasterInfo* info = reply.mutable_master_info();
+      info->set_protocol_version(kProtocolVersion);
+      info->set_listen_endpoint(listen_endpoint);
+      info->set_status_endpoint(status_endpoint);
+      info->set_state_dir(options_.state_dir);
+      Send(identity, req_style, reply);
+      return;
+    }
+    default:
+      ++dropped_frames_;
+      spdlog::warn("master: dropped an unexpected message (field {})",
+                   static_cast<int>(e.body_case()));
+      Send(identity, req_style,
+           MakeError(proto::ERROR_MALFORMED, "message type not accepted by the master", rid));
+      return;
+  }
+}
+
+void Master::Impl::OnHello(const std::string& identity, const proto::Hello& hello) {
+  if (hello.worker_id().empty() || hello.threads() <= 0 || hello.slots() < 0) {
+    Send(identity, false,
+         MakeError(proto::ERROR_INVALID_ARGUMENT,
+                   "hello: worker_id must be set, threads > 0 and slots >= 0"));
+    return;
+  }
+  // The same worker on a new connection (it reconnected): forget the old one.
+  std::vector<std::string> stale;
+  for (auto& [id, w] : workers_) {
+    if (id == identity || w.info.worker_id() == hello.worker_id()) stale.push_back(id);
+  }
+  for (const std::string& id : stale) RemoveWorker(id, "reconnected");
+  Worker w;
+  w.identity = identity;
+  w.info.set_worker_id(hello.worker_id());
+  w.info.set_hostname(hello.hostname());
+  w.info.set_threads(hello.threads());
+  w.info.set_zero_cost(hello.zero_cost());
+  w.info.set_connected_unix_ms(UnixMs());
+  w.credit = std::min<std::int64_t>(hello.slots(), kMaxCredit);
+  w.last_seen_ms = SteadyMs();
+  auto [it, inserted] = workers_.emplace(identity, std::move(w));
+  proto::Envelope welcome = NewEnvelope();
+  welcome.mutable_welcome()->set_heartbeat_interval_ms(options_.heartbeat_interval_ms);
+  welcome.mutable_welcome()->set_liveness(options_.liveness);
+  SendToWorker(it->second, welcome);
+  spdlog::info("master: worker {} ({} threads, {} slots) joined", hello.worker_id(),
+               hello.threads(), hello.slots());
+  proto::StatusEvent event;
+  *event.mutable_worker_joined() = WorkerInfoOf(it->second);
+  Publish("worker.joined", event);
+}
+
+void Master::Impl::RemoveWorker(const std::string& identity, const std::string& why) {
+  auto it = workers_.find(identity);
+  if (it == workers_.end()) return;
+  Worker& w = it->second;
+  std::int64_t requeued = 0;
+  // Back to the front of their jobs' queues, in id order, to be dispatched first.
+  for (auto rit = w.in_flight.rbegin(); rit != w.in_flight.rend(); ++rit) {
+    auto job_it = jobs_.find(rit->first);
+    if (job_it == jobs_.end()) continue;
+    Job& job = job_it->second;
+    auto o = job.outstanding.find(rit->second);
+    if (o == job.outstanding.end() || o->second.worker != identity) continue;
+    o->second.worker.clear();
+    --job.in_flight;
+    job.queue.push_front(rit->second);
+    ++requeued;
+  }
+  spdlog::info("master: worker {} left ({}); {} evaluations re-dispatched", w.info.worker_id(),
+               why, requeued);
+  proto::StatusEvent event;
+  *event.mutable_worker_left() = WorkerInfoOf(w);
+  workers_.erase(it);
+  Publish("worker.left", event);
+}
+
+void Master::Impl::OnResults(Worker& w, const proto::ResultBatch& batch) {
+  std::vector<EvaluationRecord> records;
+  records.reserve(batch.results_size());
+  const std::int64_t now_unix = UnixMs();
+  std::int64_t ignored = 0;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
+  for (const proto::EvaluationResult& r : batch.results()) {
+    auto job_it = jobs_.find(r.job_id());
+    if (job_it == jobs_.end() || job_it->second.status.state() != proto::JOB_RUNNING) {
+      ++ignored;
+      continue;
+    }
+    Job& job = job_it->second;
+    auto o = job.outstanding.find(r.evaluation_id());
+    if (o == job.outstanding.end() || o->second.task.seed != r.seed() ||
+        !seen.insert({r.job_id(), r.evaluation_id()}).second) {
+      ++ignored;  // late (already journaled), duplicate, or not ours
+      continue;
+    }
+    if (!r.error().empty()) {
+      FailJob(job, absl::StrCat("evaluation ", r.evaluation_id(), " failed on worker ",
+                                w.info.worker_id(), ": ", r.error()));
+      continue;
+    }
+    const engine::EvaluationTask& t = o->second.task;
+    EvaluationRecord rec;
+    rec.job_id = r.job_id();
+    rec.evaluation_id = t.id;
+    rec.candidate = t.candidate;
+    rec.instance_index = t.instance_index;
+    rec.instance = t.instance;
+    rec.seed = t.seed;
+    rec.controller = t.controller;
+    rec.cost = r.cost();
+    rec.score = r.score();
+    rec.worker = w.info.worker_id();
+    rec.wall_seconds = r.wall_seconds();
+    rec.finished_unix_ms = now_unix;
+    records.push_back(std::move(rec));
+  }
+  if (ignored > 0) spdlog::debug("master: ignored {} late or duplicate results", ignored);
+  // Journal first: only a committed result is acknowledged or shown to an engine.
+  if (absl::Status st = store_->AppendEvaluations(records); !st.ok()) {
+    spdlog::error("master: cannot journal results, stopping: {}", st.message());
+    fatal_ = st;
+    return;
+  }
+  std::set<std::uint64_t> touched;
+  for (const EvaluationRecord& rec : records) {
+    Job& job = jobs_.at(rec.job_id);
+    if (job.status.state() != proto::JOB_RUNNING) continue;  // failed in this batch
+    auto o = job.outstanding.find(rec.evaluation_id);
+    if (!o->second.worker.empty()) {
+      --job.in_flight;
+      auto holder = workers_.find(o->second.worker);
+      if (holder != workers_.end()) holder->second.in_flight.erase({rec.job_id, rec.evaluation_id});
+    }
+    job.outstanding.erase(o);
+    job.status.set_results(job.status.results() + 1);
+    if (absl::Status st = FeedResult(job, rec); !st.ok()) {
+      FailJob(job, std::string(st.message()));
+      continue;
+    }
+    touched.insert(rec.job_id);
+  }
+  w.info.set_completed(w.info.completed() + static_cast<std::int64_t>(records.size()));
+  for (std::uint64_t id : touched) {
+    Job& job = jobs_.at(id);
+    if (job.status.state() != proto::JOB_RUNNING) continue;
+    PullTasks(job);
+    MaybeFinish(job);
+  }
+  proto::Envelope ack = NewEnvelope();
+  for (const proto::EvaluationResult& r : batch.results()) {
+    ack.mutable_result_ack()->add_job_ids(r.job_id());
+    ack.mutable_result_ack()->add_evaluation_ids(r.evaluation_id());
+  }
+  if (batch.results_size() > 0) SendToWorker(w, ack);
+  w.credit = std::clamp<std::int64_t>(w.credit + batch.slots(), 0, kMaxCredit);
+}
+
+absl::Status Master::Impl::FeedResult(Job& job, const EvaluationRecord& r) {
+  engine::EvaluationResult result;
+  result.task_id = r.evaluation_id;
+  result.cost = r.cost;
+  result.score = r.score;
+  absl::Status st = job.engine->AddResult(result);
+  if (absl::IsFailedPrecondition(st)) {
+    spdlog::debug("job {}: engine dropped result {}: {}", job.status.job_id(), r.evaluation_id,
+                  st.message());
+    return absl::OkStatus();
+  }
+  if (!st.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("engine refused the result of evaluation ", r.evaluation_id, ": ",
+                     st.message()));
+  }
+  return absl::OkStatus();
+}
+
+void Master::Impl::PullTasks(Job& job) {
+  for (;;) {
+    std::vector<engine::EvaluationTask> tasks = job.engine->TakeReadyTasks();
+    if (tasks.empty()) return;
+    bool fed = false;
+    for (engine::EvaluationTask& t : tasks) {
+      auto stored = job.stored.find(t.id);
+      if (stored != job.stored.end() && stored->second.seed == t.seed) {
+        // Finished before a restart: give the journaled result back instead of re-running it.
+        if (absl::Status st = FeedResult(job, stored->second); !st.ok()) {
+          FailJob(job, std::string(st.message()));
+          return;
+        }
+        job.stored.erase(stored);
+        fed = true;
+        continue;
+      }
+      const std::uint64_t id = t.id;
+      job.outstanding[id] = Outstanding{std::move(t), {}};
+      job.queue.push_back(id);
+    }
+    if (!fed) return;
+  }
+}
+
+void Master::Impl::MaybeFinish(Job& job) {
+  if (job.status.state() != proto::JOB_RUNNING || !job.engine->Done()) return;
+  job.status.set_state(proto::JOB_DONE);
+  job.status.set_finished_unix_ms(UnixMs());
+  job.queue.clear();
+  job.outstanding.clear();
+  job.stored.clear();
+  RefreshStatus(job);
+  Checkpoint(job);
+  spdlog::info("job {}: done, best cost {} ({} evaluations)", job.status.job_id(),
+               job.status.best().estimated_cost(), job.status.results());
+  PublishJob(job, "state");
+}
+
+void Master::Impl::FailJob(Job& job, const std::string& why) {
+  spdlog::error("job {}: failed: {}", job.status.job_id(), why);
+  job.status.set_state(proto::JOB_FAILED);
+  job.status.set_error(why);
+  job.status.set_finished_unix_ms(UnixMs());
+  for (auto& [id, w] : workers_) {
+    for (auto it = w.in_flight.begin(); it != w.in_flight.end();) {
+      it = it->first == job.status.job_id() ? w.in_flight.erase(it) : std::next(it);
+    }
+  }
+  job.queue.clear();
+  job.outstanding.clear();
+  job.in_flight = 0;
+  if (absl::Status st = store_->UpdateJob(job.status); !st.ok()) {
+    spdlog::error("job {}: cannot record the failure: {}", job.status.job_id(), st.message());
+  }
+  PublishJob(job, "state");
+}
+
+void Master::Impl::Dispatch() {
+  if (workers_.empty()) return;
+  // Start from a rotating worker so that no worker is always served first.
+  std::vector<Worker*> order;
+  for (auto& [id, w] : workers_) order.push_back(&w);
+  const std::size_t start = dispatch_cursor_++ % order.size();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    Worker& w = *order[(start + k) % order.size()];
+    if (w.credit > 0) DispatchTo(w);
+  }
+}
+
+void Master::Impl::DispatchTo(Worker& w) {
+  while (w.credit > 0) {
+    // Fair share: the running job with the fewest evaluations in flight goes first.
+    std::vector<Job*> ready;
+    for (auto& [id, job] : jobs_) {
+      if (job.status.state() != proto::JOB_RUNNING) continue;
+      while (!job.queue.empty()) {
+        auto o = job.outstanding.find(job.queue.front());
+        if (o != job.outstanding.end() && o->second.worker.empty()) break;
+        job.queue.pop_front();  // stale: finished or already running elsewhere
+      }
+      if (!job.queue.empty()) ready.push_back(&job);
+    }
+    if (ready.empty()) return;
+    Job& job = **std::min_element(ready.begin(), ready.end(), [](Job* a, Job* b) {
+      return a->in_flight < b->in_flight;
+    });
+    std::int64_t chunk = std::min<std::int64_t>(w.credit, options_.max_batch);
+    if (ready.size() > 1) chunk = std::max<std::int64_t>(1, chunk / static_cast<std::int64_t>(ready.size()));
+    proto::Envelope e = NewEnvelope();
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    batch->set_job_id(job.status.job_id());
+    batch->set_batch_id(next_batch_id_++);
+    *batch->mutable_simulation() = job.spec.simulation();
+    while (batch->evaluations_size() < chunk && !job.queue.empty()) {
+      const std::uint64_t id = job.queue.front();
+      job.queue.pop_front();
+      auto o = job.outstanding.find(id);
+      if (o == job.outstanding.end() || !o->second.worker.empty()) continue;
+      o->second.worker = w.identity;
+      const engine::EvaluationTask& t = o->second.task;
+      proto::Evaluation* ev = batch->add_evaluations();
+      ev->set_evaluation_id(t.id);
+      ev->set_candidate(t.candidate);
+      ev->set_controller(t.controller);
+      ev->set_instance_index(t.instance_index);
+      ev->set_instance(t.instance);
+      ev->set_seed(t.seed);
+      w.in_flight.insert({job.status.job_id(), t.id});
+    }
+    const std::int64_t n = batch->evaluations_size();
+    if (n == 0) continue;
+    job.in_flight += n;
+    job.dispatched += n;
+    w.credit -= n;
+    SendToWorker(w, e);
+  }
+}
+
+void Master::Impl::Timers(std::int64_t now) {
+  // Liveness: a worker silent for `liveness` intervals is dead; its work goes elsewhere.
+  const std::int64_t deadline = static_cast<std::int64_t>(options_.heartbeat_interval_ms) *
+                                options_.liveness;
+  std::vector<std::string> dead;
+  for (auto& [id, w] : workers_) {
+    if (now - w.last_seen_ms > deadline) dead.push_back(id);
+  }
+  for (const std::string& id : dead) {
+    RemoveWorker(id, absl::StrCat("silent for more than ", deadline, " ms"));
+  }
+  if (!dead.empty()) Dispatch();
+  for (auto& [id, w] : workers_) {
+    if (now - w.last_sent_ms >= options_.heartbeat_interval_ms) {
+      proto::Envelope beat = NewEnvelope();
+      beat.mutable_heartbeat();
+      SendToWorker(w, beat);
+    }
+  }
+  for (auto& [id, job] : jobs_) {
+    if (job.status.state() != proto::JOB_RUNNING) continue;
+    if (now - job.last_checkpoint_ms >= options_.checkpoint_interval_ms &&
+        job.status.results() != job.results_at_checkpoint) {
+      Checkpoint(job);
+    }
+    if (now - job.last_progress_ms >= options_.progress_interval_ms &&
+        job.status.results() != job.results_at_progress) {
+      job.last_progress_ms = now;
+      job.results_at_progress = job.status.results();
+      PublishJob(job, "progress");
+    }
+  }
+  if (now - last_beat_ms_ >= 1000) {
+    last_beat_ms_ = now;
+    proto::StatusEvent event;
+    int running = 0;
+    for (auto& [id, job] : jobs_) running += job.status.state() == proto::JOB_RUNNING;
+    event.mutable_master()->set_workers(static_cast<int>(workers_.size()));
+    event.mutable_master()->set_running_jobs(running);
+    event.mutable_master()->set_listen_endpoint(listen_endpoint);
+    Publish("master", event);
+  }
+}
+
+void Master::Impl::Checkpoint(Job& job) {
+  job.last_checkpoint_ms = SteadyMs();
+  job.results_at_checkpoint = job.status.results();
+  RefreshStatus(job);
+  std::string state = job.engine->SaveState().SerializeAsString();
+  if (absl::Status st = store_->SaveCheckpoint(job.status, state); !st.ok()) {
+    spdlog::error("job {}: checkpoint failed: {}", job.status.job_id(), st.message());
+    fatal_ = st;
+  }
+}
+
+void Master::Impl::RefreshStatus(Job& job) {
+  if (job.engine) {
+    engine::Progress p = job.engine->GetProgress();
+    job.status.set_budget(p.budget);
+    job.status.set_budget_used(p.budget_used);
+    job.status.set_iteration(p.iteration);
+    std::optional<engine::Design> best = job.engine->BestDesign();
+    if (best) SetDesign(*best, job.status.mutable_best());
+  }
+  job.status.set_workers(static_cast<int>(workers_.size()));
+  job.status.set_in_flight(job.in_flight);
+  job.status.set_dispatched(job.dispatched);
+  const std::int64_t now = SteadyMs();
+  job.rate_samples.emplace_back(now, job.status.results());
+  while (job.rate_samples.size() > 2 && now - job.rate_samples.front().first > 3000) {
+    job.rate_samples.pop_front();
+  }
+  const auto& [t0, r0] = job.rate_samples.front();
+  job.status.set_evaluations_per_second(
+      now > t0 ? 1000.0 * static_cast<double>(job.status.results() - r0) /
+                     static_cast<double>(now - t0)
+               : 0.0);
+}
+
+void Master::Impl::Publish(const std::string& topic, const proto::StatusEvent& event) {
+  proto::StatusEvent e = event;
+  e.set_unix_ms(UnixMs());
+  std::string payload = e.SerializeAsString();
+  try {
+    publisher_.send(zmq::buffer(topic), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    publisher_.send(zmq::buffer(payload), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t& err) {
+    spdlog::debug("master: publish failed: {}", err.what());
+  }
+}
+
+void Master::Impl::PublishJob(Job& job, const char* kind) {
+  RefreshStatus(job);
+  proto::StatusEvent event;
+  *event.mutable_job() = job.status;
+  event.mutable_job()->clear_spec();  // large and constant: ask for it with `status`
+  Publish(absl::StrCat("job.", job.status.job_id(), ".", kind), event);
+}
+
+proto::WorkerInfo Master::Impl::WorkerInfoOf(const Worker& w) const {
+  proto::WorkerInfo info = w.info;
+  info.set_in_flight(static_cast<std::int64_t>(w.in_flight.size()));
+  info.set_last_seen_ms_ago(SteadyMs() - w.last_seen_ms);
+  return info;
+}
+
+proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, std::uint64_t rid) {
+  if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
+    return MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
+  }
+  auto engine = options_.engines.create(EngineConfigForJob(m.spec()));
+  if (!engine.ok()) {
+    return MakeError(proto::ERROR_INVALID_ARGUMENT,
+                     absl::StrCat("engine: ", engine.status().message()), rid);
+  }
+  auto id = store_->InsertJob(m.spec(), UnixMs());
+  if (!id.ok()) return MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
+  Job job;
+  job.spec = m.spec();
+  job.engine = std::move(*engine);
+  job.status.set_job_id(*id);
+  job.status.set_name(m.spec().name());
+  job.status.set_state(proto::JOB_RUNNING);
+  job.status.set_created_unix_ms(UnixMs());
+  Job& j = jobs_.emplace(*id, std::move(job)).first->second;
+  Checkpoint(j);  // the job row says "running" from now on
+  spdlog::info("job {}: submitted ({}, {}, budget {})", *id, proto::Method_Name(m.spec().method()),
+               m.spec().scenario(), j.status.budget());
+  PullTasks(j);
+  MaybeFinish(j);
+  PublishJob(j, "state");
+  Dispatch();
+  proto::Envelope reply = NewEnvelope(rid);
+  reply.mutable_submit_job_reply()->set_job_id(*id);
+  return reply;
+}
+
+proto::Envelope Master::Impl::OnListJobs(std::uint64_t rid) {
+  auto rows = store_->ListJobs();
+  if (!rows.ok()) return MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
+  proto::Envelope reply = NewEnvelope(rid);
+  for (proto::JobStatus& row : *rows) {
+    auto live = jobs_.find(row.job_id());
+    if (live != jobs_.end()) {
+      RefreshStatus(live->second);
+      row = live->second.status;
+      row.set_created_unix_ms(row.created_unix_ms());
+    }
+    row.clear_spec();
+    *reply.mutable_list_jobs_reply()->add_jobs() = std::move(row);
+  }
+  return reply;
+}
+
+proto::Envelope Master::Impl::OnJobStatus(std::uint64_t job_id, std::uint64_t rid) {
+  auto row = store_->GetJob(job_id);
+  if (!row.ok()) return MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
+  proto::Envelope reply = NewEnvelope(rid);
+  auto live = jobs_.find(job_id);
+  if (live != jobs_.end()) {
+    RefreshStatus(live->second);
+    proto::JobStatus s = live->second.status;
+    *s.mutable_spec() = row->spec();
+    s.set_created_unix_ms(row->created_unix_ms());
+    *reply.mutable_job_status() = s;
+  } else {
+    *reply.mutable_job_status() = *row;
+  }
+  return reply;
+}
+
+proto::Envelope Master::Impl::OnJobResult(std::uint64_t job_id, std::uint64_t rid) {
+  proto::Envelope status = OnJobStatus(job_id, rid);
+  if (status.has_error()) return status;
+  std::string csv = (std::filesystem::absolute(options_.state_dir) / "results" /
+                     absl::StrCat("job-", job_id, "-evaluations.csv"))
+                        .string();
+  if (absl::Status st = store_->WriteEvaluationsCsv(job_id, csv); !st.ok()) {
+    return MakeError(proto::ERROR_INTERNAL, st.message(), rid);
+  }
+  proto::Envelope reply = NewEnvelope(rid);
+  proto::JobResult* result = reply.mutable_job_result();
+  *result->mutable_status() = status.job_status();
+  if (status.job_status().has_best()) *result->mutable_best() = status.job_status().best();
+  result->set_evaluations_csv(csv);
+  return reply;
+}
+
+proto::Envelope Master::Impl::OnCancel(std::uint64_t job_id, std::uint64_t rid) {
+  auto live = jobs_.find(job_id);
+  if (live != jobs_.end() && live->second.status.state() == proto::JOB_RUNNING) {
+    Job& job = live->second;
+    Checkpoint(job);
+    job.status.set_state(proto::JOB_CANCELLED);
+    job.status.set_finished_unix_ms(UnixMs());
+    for (auto& [id, w] : workers_) {
+      for (auto it = w.in_flight.begin(); it != w.in_flight.end();) {
+        it = it->first == job_id ? w.in_flight.erase(it) : std::next(it);
+      }
+    }
+    job.queue.clear();
+    job.outstanding.clear();
+    job.in_flight = 0;
+    if (absl::Status st = store_->UpdateJob(job.status); !st.ok()) {
+      return MakeError(proto::ERROR_INTERNAL, st.message(), rid);
+    }
+    spdlog::info("job {}: cancelled", job_id);
+    PublishJob(job, "state");
+  }
+  return OnJobStatus(job_id, rid);
+}
+
+proto::Envelope Master::Impl::OnListWorkers(std::uint64_t rid) {
+  proto::Envelope reply = NewEnvelope(rid);
+  for (auto& [id, w] : workers_) {
+    *reply.mutable_list_workers_reply()->add_workers() = WorkerInfoOf(w);
+  }
+  return reply;
+}
+
+absl::StatusOr<std::unique_ptr<Master>> Master::Create(MasterOptions options) {
+  if (options.state_dir.empty()) return absl::InvalidArgumentError("state_dir: missing");
+  if (options.heartbeat_interval_ms <= 0 || options.liveness <= 0 || options.max_batch <= 0) {
+    return absl::InvalidArgumentError(
+        "heartbeat_interval_ms, liveness and max_batch must be positive");
+  }
+  auto impl = std::make_unique<Impl>(std::move(options));
+  if (absl::Status st = impl->Init(); !st.ok()) return st;
+  return std::unique_ptr<Master>(new Master(std::move(impl)));
+}
+
+Master::Master(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Master::~Master() = default;
+absl::Status Master::Run(const std::atomic<bool>& stop) { return impl_->Run(stop); }
+std::string Master::listen_endpoint() const { return impl_->listen_endpoint; }
+std::string Master::status_endpoint() const { return impl_->status_endpoint; }
+
+}  // namespace shepherd::service

@@ -1,0 +1,73 @@
+#include "shepherd/service/wire.h"
+
+#include "absl/strings/str_cat.h"
+
+namespace shepherd::service {
+
+proto::Envelope NewEnvelope(std::uint64_t request_id) {
+  proto::Envelope e;
+  e.set_version(kProtocolVersion);
+  e.set_request_id(request_id);
+  return e;
+}
+
+std::string Encode(const proto::Envelope& envelope) { return envelope.SerializeAsString(); }
+
+absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code) {
+  *code = proto::ERROR_UNSPECIFIED;
+  if (frame.size() > kMaxMessageBytes) {
+    *code = proto::ERROR_TOO_LARGE;
+    return absl::InvalidArgumentError(absl::StrCat("message of ", frame.size(),
+                                                   " bytes exceeds the cap of ",
+                                                   kMaxMessageBytes));
+  }
+  if (frame.empty()) {
+    *code = proto::ERROR_MALFORMED;
+    return absl::InvalidArgumentError("empty frame");
+  }
+  proto::Envelope e;
+  if (!e.ParseFromArray(frame.data(), static_cast<int>(frame.size()))) {
+    *code = proto::ERROR_MALFORMED;
+    return absl::InvalidArgumentError(
+        absl::StrCat("frame of ", frame.size(), " bytes is not a protocol Envelope"));
+  }
+  if (e.version() != kProtocolVersion) {
+    *code = proto::ERROR_VERSION;
+    return absl::InvalidArgumentError(absl::StrCat("protocol version ", e.version(),
+                                                   " is not supported (this peer speaks ",
+                                                   kProtocolVersion, ")"));
+  }
+  if (e.body_case() == proto::Envelope::BODY_NOT_SET) {
+    *code = proto::ERROR_MALFORMED;
+    return absl::InvalidArgumentError("envelope without a message body");
+  }
+  return e;
+}
+
+proto::Envelope MakeError(proto::ErrorCode code, absl::string_view message,
+                          std::uint64_t request_id) {
+  proto::Envelope e = NewEnvelope(request_id);
+  e.mutable_error()->set_code(code);
+  e.mutable_error()->set_message(std::string(message));
+  return e;
+}
+
+std::string ResolveAdvertised(std::string_view endpoint, std::string_view master_endpoint) {
+  auto host_of = [](std::string_view ep, std::size_t* host_begin, std::size_t* host_end) {
+    std::size_t scheme = ep.find("://");
+    *host_begin = scheme == std::string_view::npos ? 0 : scheme + 3;
+    std::size_t colon = ep.rfind(':');
+    *host_end = (colon == std::string_view::npos || colon < *host_begin) ? ep.size() : colon;
+  };
+  std::size_t b = 0, e = 0, mb = 0, me = 0;
+  host_of(endpoint, &b, &e);
+  std::string_view host = endpoint.substr(b, e - b);
+  if (host != "*" && host != "0.0.0.0" && host != "::" && host != "[::]") {
+    return std::string(endpoint);
+  }
+  host_of(master_endpoint, &mb, &me);
+  return std::string(endpoint.substr(0, b)) + std::string(master_endpoint.substr(mb, me - mb)) +
+         std::string(endpoint.substr(e));
+}
+
+}  // namespace shepherd::service

@@ -1,0 +1,141 @@
+#include "shepherd/service/job_store.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "gtest/gtest.h"
+#include "test_util.h"
+
+namespace shepherd::service {
+namespace {
+
+EvaluationRecord Record(std::uint64_t job, std::uint64_t id, double cost) {
+  EvaluationRecord r;
+  r.job_id = job;
+  r.evaluation_id = id;
+  r.candidate = id / 2;
+  r.instance_index = static_cast<int>(id % 2);
+  r.instance = "herding-c2";
+  r.seed = 0xFFFFFFFFFFFFFFF0ull + id;  // above 2^63: stored as the same 64 bits
+  r.controller = "--nstates 1 --s0 1 --cle0 0";
+  r.cost = cost;
+  r.score = -cost;
+  r.worker = "w1";
+  r.wall_seconds = 0.004;
+  r.finished_unix_ms = 1000 + static_cast<std::int64_t>(id);
+  return r;
+}
+
+TEST(JobStoreTest, JobsRoundTripAndUpdate) {
+  std::string dir = test::TempDir("store");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok()) << store.status();
+  proto::JobSpec spec = test::SyntheticJob(100, 7);
+  auto a = (*store)->InsertJob(spec, 111);
+  auto b = (*store)->InsertJob(spec, 222);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(*a, 1u);
+  EXPECT_EQ(*b, 2u);
+  auto job = (*store)->GetJob(*a);
+  ASSERT_TRUE(job.ok());
+  EXPECT_EQ(job->state(), proto::JOB_QUEUED);
+  EXPECT_EQ(job->spec().budget(), 100);
+  EXPECT_EQ(job->created_unix_ms(), 111);
+  EXPECT_FALSE(job->has_best());
+
+  job->set_state(proto::JOB_DONE);
+  job->set_results(100);
+  job->mutable_best()->set_controller("synthetic 0.3 0.6 0.5");
+  job->mutable_best()->set_estimated_cost(-0.125);
+  ASSERT_TRUE((*store)->UpdateJob(*job).ok());
+  auto again = (*store)->GetJob(*a);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->state(), proto::JOB_DONE);
+  EXPECT_EQ(again->best().controller(), "synthetic 0.3 0.6 0.5");
+  EXPECT_EQ(again->best().estimated_cost(), -0.125);
+  auto all = (*store)->ListJobs();
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all->size(), 2u);
+  EXPECT_TRUE(absl::IsNotFound((*store)->GetJob(99).status()));
+  proto::JobStatus missing;
+  missing.set_job_id(99);
+  EXPECT_TRUE(absl::IsNotFound((*store)->UpdateJob(missing)));
+}
+
+TEST(JobStoreTest, EvaluationsAreJournaledOnceAndSurviveReopening) {
+  std::string dir = test::TempDir("store");
+  {
+    auto store = JobStore::Open(dir + "/jobs.db");
+    ASSERT_TRUE(store.ok());
+    std::vector<EvaluationRecord> batch = {Record(1, 1, 0.5), Record(1, 2, 0.25)};
+    ASSERT_TRUE((*store)->AppendEvaluations(batch).ok());
+    // A duplicate (same job and evaluation) leaves the first result in place.
+    std::vector<EvaluationRecord> dup = {Record(1, 2, 9.0), Record(1, 3, 0.125)};
+    ASSERT_TRUE((*store)->AppendEvaluations(dup).ok());
+    proto::JobStatus no_such_job;
+    no_such_job.set_job_id(1);
+    // Job 1 has no row: the checkpoint's transaction is rolled back as a whole.
+    EXPECT_TRUE(absl::IsNotFound((*store)->SaveCheckpoint(no_such_job, "engine-bytes")));
+  }
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  auto loaded = (*store)->LoadEvaluations(1);
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_EQ(loaded->size(), 3u);
+  EXPECT_EQ((*loaded)[1].cost, 0.25);
+  EXPECT_EQ((*loaded)[1].seed, 0xFFFFFFFFFFFFFFF2ull);
+  EXPECT_EQ((*loaded)[1].controller, "--nstates 1 --s0 1 --cle0 0");
+  EXPECT_EQ(*(*store)->CountEvaluations(1), 3);
+  EXPECT_EQ(*(*store)->CountEvaluations(2), 0);
+  auto checkpoint = (*store)->LoadCheckpoint(1);
+  ASSERT_TRUE(checkpoint.ok());
+  EXPECT_FALSE(checkpoint->has_value());
+}
+
+TEST(JobStoreTest, CheckpointsReplaceEachOtherAndKeepBinaryData) {
+  std::string dir = test::TempDir("store");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  auto id = (*store)->InsertJob(test::SyntheticJob(10, 1), 0);
+  ASSERT_TRUE(id.ok());
+  proto::JobStatus s;
+  s.set_job_id(*id);
+  s.set_state(proto::JOB_RUNNING);
+  s.set_results(4);
+  ASSERT_TRUE((*store)->SaveCheckpoint(s, std::string("first", 5)).ok());
+  std::string binary("a\0b\xff", 4);
+  ASSERT_TRUE((*store)->SaveCheckpoint(s, binary).ok());
+  auto checkpoint = (*store)->LoadCheckpoint(*id);
+  ASSERT_TRUE(checkpoint.ok() && checkpoint->has_value());
+  EXPECT_EQ(**checkpoint, binary);
+  EXPECT_EQ((*store)->GetJob(*id)->state(), proto::JOB_RUNNING);
+}
+
+TEST(JobStoreTest, CsvHasEveryEvaluationWithExactCosts) {
+  std::string dir = test::TempDir("store");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  std::vector<EvaluationRecord> batch = {Record(3, 1, 0.1), Record(3, 2, 1.0 / 3.0)};
+  ASSERT_TRUE((*store)->AppendEvaluations(batch).ok());
+  ASSERT_TRUE((*store)->WriteEvaluationsCsv(3, dir + "/out.csv").ok());
+  std::ifstream in(dir + "/out.csv");
+  std::string header, line1, line2, extra;
+  std::getline(in, header);
+  std::getline(in, line1);
+  std::getline(in, line2);
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header,
+            "job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,wall_seconds");
+  EXPECT_EQ(line2, "3,2,1,0,herding-c2,18446744073709551602,0.33333333333333331,"
+                   "-0.33333333333333331,w1,0.004000");
+  EXPECT_EQ(std::stod(line1.substr(line1.find(",0.1") + 1)), 0.1);
+}
+
+TEST(JobStoreTest, UnopenablePathIsNamed) {
+  auto store = JobStore::Open("/nonexistent-dir/x/jobs.db");
+  ASSERT_FALSE(store.ok());
+  EXPECT_NE(store.status().message().find("/nonexistent-dir/x/jobs.db"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shepherd::service

@@ -1,0 +1,241 @@
+// The master with workers on threads of this process: results, fairness, bad input.
+#include "shepherd/service/master.h"
+
+#include "gtest/gtest.h"
+#include "shepherd/service/job_store.h"
+#include "shepherd/service/wire.h"
+#include "test_util.h"
+#include "zmq.hpp"
+
+namespace shepherd::service {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::vector<test::ReferenceEvaluation> StoredEvaluations(const std::string& dir,
+                                                         std::uint64_t job) {
+  auto store = JobStore::Open(dir + "/jobs.db");
+  EXPECT_TRUE(store.ok());
+  auto records = (*store)->LoadEvaluations(job);
+  EXPECT_TRUE(records.ok());
+  std::vector<test::ReferenceEvaluation> out;
+  for (const EvaluationRecord& r : *records) {
+    out.push_back({r.evaluation_id, r.candidate, r.seed, r.cost});
+  }
+  return out;
+}
+
+void ExpectSameAsInProcess(int workers, std::uint64_t shuffle) {
+  const proto::JobSpec spec = test::SyntheticJob(300, 77);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 9);
+  const std::string dir = test::TempDir("master");
+  std::uint64_t job = 0;
+  proto::JobStatus final_status;
+  {
+    test::MasterThread master(test::FastMasterOptions(dir));
+    std::vector<std::unique_ptr<test::WorkerThread>> pool;
+    for (int w = 0; w < workers; ++w) {
+      pool.push_back(std::make_unique<test::WorkerThread>(
+          test::FastWorkerOptions(master.endpoint(), 2, shuffle + static_cast<std::uint64_t>(w))));
+    }
+    Client client(master.endpoint(), 2000);
+    job = test::Submit(client, spec);
+    final_status = test::WaitForJob(client, job, 30s);
+    proto::Envelope req;
+    req.mutable_get_job_result()->set_job_id(job);
+    auto result = client.Call(req);
+    ASSERT_TRUE(result.ok()) << result.status();
+    EXPECT_EQ(result->job_result().best().controller(), reference.best.controller);
+    EXPECT_TRUE(std::filesystem::exists(result->job_result().evaluations_csv()));
+  }
+  EXPECT_EQ(final_status.state(), proto::JOB_DONE);
+  EXPECT_EQ(final_status.results(), 300);
+  EXPECT_EQ(final_status.best().controller(), reference.best.controller);
+  EXPECT_EQ(final_status.best().estimated_cost(), reference.best.estimated_cost);
+  EXPECT_EQ(StoredEvaluations(dir, job), reference.evaluations);
+}
+
+TEST(MasterTest, OneWorkerGivesTheInProcessResult) { ExpectSameAsInProcess(1, 100); }
+TEST(MasterTest, ThreeWorkersGiveTheInProcessResult) { ExpectSameAsInProcess(3, 200); }
+
+TEST(MasterTest, WorkerLeavingMidJobChangesNothing) {
+  const proto::JobSpec spec = test::SyntheticJob(240, 3);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 1);
+  const std::string dir = test::TempDir("master");
+  std::uint64_t job = 0;
+  {
+    test::MasterThread master(test::FastMasterOptions(dir));
+    auto quitter = std::make_unique<test::WorkerThread>(
+        test::FastWorkerOptions(master.endpoint(), 2, 5));
+    Client client(master.endpoint(), 2000);
+    job = test::Submit(client, spec);
+    while (quitter->evaluations_run() < 30) std::this_thread::sleep_for(1ms);
+    quitter.reset();  // leaves with evaluations in flight
+    test::WorkerThread late(test::FastWorkerOptions(master.endpoint(), 2, 6));
+    proto::JobStatus s = test::WaitForJob(client, job, 30s);
+    EXPECT_EQ(s.state(), proto::JOB_DONE);
+    EXPECT_EQ(s.best().controller(), reference.best.controller);
+    EXPECT_GT(late.evaluations_run(), 0);
+  }
+  EXPECT_EQ(StoredEvaluations(dir, job), reference.evaluations);
+}
+
+TEST(MasterTest, TwoJobsShareTheWorkers) {
+  const std::string dir = test::TempDir("master");
+  test::MasterThread master(test::FastMasterOptions(dir));
+  Client client(master.endpoint(), 2000);
+  // Submitted before any worker, so that neither has a head start.
+  std::uint64_t a = test::Submit(client, test::SyntheticJob(600, 1));
+  std::uint64_t b = test::Submit(client, test::SyntheticJob(600, 2));
+  test::WorkerThread w1(test::FastWorkerOptions(master.endpoint(), 2, 1));
+  test::WorkerThread w2(test::FastWorkerOptions(master.endpoint(), 2, 2));
+  proto::JobStatus sa, sb;
+  for (;;) {
+    proto::Envelope req;
+    req.mutable_list_jobs();
+    auto reply = client.Call(req);
+    ASSERT_TRUE(reply.ok());
+    ASSERT_EQ(reply->list_jobs_reply().jobs_size(), 2);
+    sa = reply->list_jobs_reply().jobs(0);
+    sb = reply->list_jobs_reply().jobs(1);
+    if (sa.state() == proto::JOB_DONE || sb.state() == proto::JOB_DONE) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  // When the first is done, the other has had a fair share (it cannot be far behind).
+  EXPECT_GE(std::min(sa.results(), sb.results()), 400) << sa.results() << " vs " << sb.results();
+  test::WaitForJob(client, a, 30s);
+  test::WaitForJob(client, b, 30s);
+}
+
+TEST(MasterTest, CancelStopsAJob) {
+  const std::string dir = test::TempDir("master");
+  test::MasterThread master(test::FastMasterOptions(dir));
+  Client client(master.endpoint(), 2000);
+  std::uint64_t job = test::Submit(client, test::SyntheticJob(100000, 1));
+  test::WorkerThread w(test::FastWorkerOptions(master.endpoint(), 2, 1));
+  proto::Envelope req;
+  req.mutable_cancel_job()->set_job_id(job);
+  auto reply = client.Call(req);
+  ASSERT_TRUE(reply.ok()) << reply.status();
+  EXPECT_EQ(reply->job_status().state(), proto::JOB_CANCELLED);
+  std::this_thread::sleep_for(100ms);
+  proto::JobStatus s = test::WaitForJob(client, job, 1s);
+  EXPECT_EQ(s.state(), proto::JOB_CANCELLED);
+  EXPECT_LT(s.results(), 100000);
+  proto::Envelope missing;
+  missing.mutable_get_job_status()->set_job_id(424242);
+  EXPECT_TRUE(absl::IsNotFound(client.Call(missing).status()));
+  proto::Envelope bad;
+  bad.mutable_submit_job()->mutable_spec()->set_method(proto::METHOD_EVOCMY);
+  auto refused = client.Call(bad);
+  EXPECT_TRUE(absl::IsInvalidArgument(refused.status())) << refused.status();
+}
+
+// Sends raw frames to the master and returns the Error it answers with.
+class RawPeer {
+ public:
+  explicit RawPeer(const std::string& endpoint) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+  }
+  proto::ErrorCode Exchange(const std::vector<std::string>& frames) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      socket_.send(zmq::buffer(frames[i]),
+                   i + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+    }
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+    zmq::poll(items, 1, std::chrono::milliseconds(3000));
+    if (!(items[0].revents & ZMQ_POLLIN)) return proto::ERROR_UNSPECIFIED;
+    zmq::message_t reply;
+    (void)socket_.recv(reply);
+    proto::Envelope e;
+    EXPECT_TRUE(e.ParseFromArray(reply.data(), static_cast<int>(reply.size())));
+    EXPECT_TRUE(e.has_error());
+    return e.error().code();
+  }
+
+ private:
+  zmq::context_t context_{1};
+  zmq::socket_t socket_{context_, zmq::socket_type::dealer};
+};
+
+TEST(MasterTest, HostileFramesAreAnsweredAndTheJobIsUnaffected) {
+  const proto::JobSpec spec = test::SyntheticJob(240, 21);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 1);
+  const std::string dir = test::TempDir("master");
+  test::MasterThread master(test::FastMasterOptions(dir));
+  Client client(master.endpoint(), 2000);
+  std::uint64_t job = test::Submit(client, spec);
+  test::WorkerThread w(test::FastWorkerOptions(master.endpoint(), 2, 1));
+  RawPeer peer(master.endpoint());
+
+  EXPECT_EQ(peer.Exchange({"\xff\xfe garbage \x01"}), proto::ERROR_MALFORMED);
+  std::string valid = Encode([] {
+    proto::Envelope e = NewEnvelope(5);
+    e.mutable_list_jobs();
+    return e;
+  }());
+  proto::Envelope full = NewEnvelope(1);
+  full.mutable_hello()->set_worker_id(std::string(300, 'w'));
+  std::string truncated = Encode(full).substr(0, 40);
+  EXPECT_EQ(peer.Exchange({truncated}), proto::ERROR_MALFORMED);
+  EXPECT_EQ(peer.Exchange({std::string()}), proto::ERROR_MALFORMED);
+  EXPECT_EQ(peer.Exchange({std::string(kMaxMessageBytes + 1, 'x')}), proto::ERROR_TOO_LARGE);
+  proto::Envelope old = NewEnvelope(1);
+  old.set_version(99);
+  old.mutable_list_jobs();
+  EXPECT_EQ(peer.Exchange({Encode(old)}), proto::ERROR_VERSION);
+  EXPECT_EQ(peer.Exchange({valid, valid}), proto::ERROR_MALFORMED);
+  proto::Envelope wrong_way = NewEnvelope(1);
+  wrong_way.mutable_evaluation_batch()->set_job_id(job);
+  EXPECT_EQ(peer.Exchange({Encode(wrong_way)}), proto::ERROR_MALFORMED);
+  // Results from a stranger are refused, not journaled.
+  proto::Envelope forged = NewEnvelope(1);
+  proto::EvaluationResult* r = forged.mutable_result_batch()->add_results();
+  r->set_job_id(job);
+  r->set_evaluation_id(1);
+  r->set_cost(-1e9);
+  EXPECT_EQ(peer.Exchange({Encode(forged)}), proto::ERROR_UNKNOWN_WORKER);
+  proto::Envelope bad_hello = NewEnvelope(1);
+  bad_hello.mutable_hello()->set_threads(-3);
+  EXPECT_EQ(peer.Exchange({Encode(bad_hello)}), proto::ERROR_INVALID_ARGUMENT);
+
+  proto::JobStatus s = test::WaitForJob(client, job, 30s);
+  EXPECT_EQ(s.state(), proto::JOB_DONE);
+  EXPECT_EQ(s.best().controller(), reference.best.controller);
+  master.Stop();
+  EXPECT_TRUE(master.status().ok()) << master.status();
+  EXPECT_EQ(StoredEvaluations(dir, job), reference.evaluations);
+}
+
+TEST(MasterTest, RestartResumesFromTheJournal) {
+  const proto::JobSpec spec = test::SyntheticJob(480, 8);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 1);
+  const std::string dir = test::TempDir("master");
+  std::uint64_t job = 0;
+  std::int64_t journaled = 0;
+  {
+    test::MasterThread master(test::FastMasterOptions(dir));
+    Client client(master.endpoint(), 2000);
+    job = test::Submit(client, spec);
+    test::WorkerThread w(test::FastWorkerOptions(master.endpoint(), 2, 1));
+    while (w.evaluations_run() < 100) std::this_thread::sleep_for(1ms);
+  }  // stopped (as by SIGTERM) mid-job
+  journaled = static_cast<std::int64_t>(StoredEvaluations(dir, job).size());
+  ASSERT_GT(journaled, 0);
+  ASSERT_LT(journaled, 480);
+  {
+    test::MasterThread master(test::FastMasterOptions(dir));
+    Client client(master.endpoint(), 2000);
+    test::WorkerThread w(test::FastWorkerOptions(master.endpoint(), 2, 2));
+    proto::JobStatus s = test::WaitForJob(client, job, 30s);
+    EXPECT_EQ(s.state(), proto::JOB_DONE);
+    EXPECT_EQ(s.best().controller(), reference.best.controller);
+    // Only what was not journaled ran again.
+    EXPECT_EQ(s.dispatched(), 480 - journaled);
+  }
+  EXPECT_EQ(StoredEvaluations(dir, job), reference.evaluations);
+}
+
+}  // namespace
+}  // namespace shepherd::service

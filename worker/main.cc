@@ -1,0 +1,51 @@
+// shepherd-worker: runs evaluations for a Shepherd master.
+//   shepherd-worker --master tcp://HOST:PORT [--threads K] [--zero-cost] [--log-level L]
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "CLI/CLI.hpp"
+#include "shepherd/common/log.h"
+#include "shepherd/worker/worker.h"
+#include "spdlog/spdlog.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shepherd-worker: runs simulations for a Shepherd master (stateless)"};
+  shepherd::worker::WorkerOptions options;
+  options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int prefetch = 0;
+  std::string log_level = "info";
+  app.add_option("--master", options.master_endpoint, "the master's address")
+      ->capture_default_str();
+  app.add_option("--threads", options.threads, "simulation threads (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--zero-cost", options.zero_cost,
+               "answer with the synthetic evaluator, instantly (benchmarks of the service)");
+  app.add_option("--prefetch", prefetch,
+                 "evaluations held per thread (default 2; 512 with --zero-cost)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--id", options.worker_id, "worker id (default host:pid:random)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 2);
+  if (absl::Status st = shepherd::InitLogging(log_level, "shepherd-worker"); !st.ok()) {
+    std::cerr << "shepherd-worker: " << st.message() << "\n";
+    return EXIT_FAILURE;
+  }
+  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnSignal);
+  shepherd::worker::Worker worker(options);
+  absl::Status st = worker.Run(g_stop);
+  if (!st.ok()) {
+    std::cerr << "shepherd-worker: " << st.message() << "\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}

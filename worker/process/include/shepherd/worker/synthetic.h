@@ -1,0 +1,22 @@
+// The synthetic evaluator: a cost that is a pure function of (controller, instance, seed) and
+// takes no time. It stands in for the simulator in the worker's --zero-cost mode (benchmarks of
+// the service) and in tests of the service that must not depend on the simulator.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace shepherd::worker {
+
+struct SyntheticOutcome {
+  double cost = 0.0;
+  double score = 0.0;
+};
+
+// For a controller "synthetic X Y Z" (what the synthetic test engine proposes): a smooth bowl
+// with its minimum at (0.3, 0.6, 0.5) plus seed-dependent noise; for any other controller a
+// hash of the text, in [0, 1), plus the same noise. score = -cost. Thread-safe, pure.
+SyntheticOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
+                                   std::uint64_t seed);
+
+}  // namespace shepherd::worker

@@ -1,0 +1,69 @@
+// The worker process's loop: connects to the master, says hello, asks for as many evaluations
+// as it has room for, runs them on K threads and returns the results in batches. It keeps no
+// state between evaluations: a worker may be killed at any time, the master re-dispatches.
+//
+// Failure handling (zguide's Paranoid Pirate): heartbeats both ways; when the master is silent
+// for `liveness` intervals the worker drops the connection and reconnects with exponential
+// backoff; results not yet acknowledged by the master are sent again after reconnecting.
+// Threading: Run() owns the calling thread plus K evaluation threads; stop it with the flag.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "shepherd/job.pb.h"
+#include "shepherd/protocol.pb.h"
+
+namespace shepherd::worker {
+
+struct EvaluationOutput {
+  double cost = 0.0;
+  double score = 0.0;
+  double wall_seconds = 0.0;
+};
+
+// Runs one evaluation. Called from the evaluation threads concurrently: must be thread-safe.
+using EvaluateFn = std::function<absl::StatusOr<EvaluationOutput>(
+    const proto::Evaluation&, const proto::SimulationSettings&)>;
+
+// The simulator (eval::Evaluate) when built in; otherwise an Unimplemented error.
+EvaluateFn SimulatorEvaluator();
+// The synthetic evaluator (synthetic.h): instant, a pure function of the request.
+EvaluateFn ZeroCostEvaluator();
+
+struct WorkerOptions {
+  std::string master_endpoint = "tcp://127.0.0.1:5555";
+  std::string worker_id;      // empty: hostname:pid:random
+  int threads = 1;
+  int prefetch = 2;           // evaluations held per thread (hides the round trip)
+  bool zero_cost = false;     // evaluate inline with ZeroCostEvaluator, no threads
+  int heartbeat_interval_ms = 1000;  // until the master's Welcome says otherwise
+  int liveness = 3;
+  int initial_backoff_ms = 100;
+  int max_backoff_ms = 4000;
+  EvaluateFn evaluate;        // empty: SimulatorEvaluator() (or ZeroCostEvaluator())
+};
+
+class Worker {
+ public:
+  explicit Worker(WorkerOptions options);
+  ~Worker();
+  // Serves until `stop` is true (checked at least every 50 ms), then says goodbye.
+  // Error: the options are invalid.
+  absl::Status Run(const std::atomic<bool>& stop);
+
+  // Counters, readable from any thread.
+  std::int64_t evaluations_run() const { return evaluations_run_.load(); }
+  std::int64_t connections() const { return connections_.load(); }
+
+ private:
+  class Impl;
+  WorkerOptions options_;
+  std::atomic<std::int64_t> evaluations_run_{0};
+  std::atomic<std::int64_t> connections_{0};
+};
+
+}  // namespace shepherd::worker

@@ -1,0 +1,44 @@
+#include "shepherd/worker/synthetic.h"
+
+#include <cstdio>
+#include <string>
+
+#include "shepherd/common/rng.h"
+
+namespace shepherd::worker {
+namespace {
+
+std::uint64_t Fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+double UnitFromBits(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);
+}
+
+}  // namespace
+
+SyntheticOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
+                                   std::uint64_t seed) {
+  const std::uint64_t text_hash = Fnv1a(instance, Fnv1a(controller));
+  const double noise = 0.05 * (UnitFromBits(MixBits(seed ^ text_hash)) - 0.5);
+  double base = 0.0;
+  double x = 0, y = 0, z = 0;
+  char tail = 0;
+  std::string text(controller);
+  if (std::sscanf(text.c_str(), "synthetic %lf %lf %lf%c", &x, &y, &z, &tail) == 3) {
+    base = (x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6) + (z - 0.5) * (z - 0.5);
+  } else {
+    base = UnitFromBits(MixBits(text_hash));
+  }
+  SyntheticOutcome out;
+  out.cost = base + noise;
+  out.score = -out.cost;
+  return out;
+}
+
+}  // namespace shepherd::worker

@@ -1,0 +1,425 @@
+#include "shepherd/worker/worker.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "shepherd/common/rng.h"
+#include "shepherd/service/wire.h"
+#include "shepherd/worker/synthetic.h"
+#include "spdlog/spdlog.h"
+#include "zmq.hpp"
+#include "zmq_addon.hpp"
+
+namespace shepherd::worker {
+namespace {
+
+using service::Decode;
+using service::Encode;
+using service::NewEnvelope;
+using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
+
+std::int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string DefaultWorkerId() {
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  // The random part tells two processes with a recycled pid apart; it is not a seed.
+  const auto t = static_cast<std::uint64_t>(
+      std::chrono::steady_clock::now().time_since_epoch().count());
+  return absl::StrCat(host, ":", getpid(), ":", MixBits(t) % 100000);
+}
+
+struct Item {
+  std::uint64_t session = 0;
+  std::uint64_t job_id = 0;
+  proto::Evaluation evaluation;
+  std::shared_ptr<const proto::SimulationSettings> simulation;
+};
+
+struct Done {
+  std::uint64_t session = 0;
+  proto::EvaluationResult result;
+};
+
+}  // namespace
+
+EvaluateFn ZeroCostEvaluator() {
+  return [](const proto::Evaluation& e,
+            const proto::SimulationSettings&) -> absl::StatusOr<EvaluationOutput> {
+    SyntheticOutcome o = SyntheticEvaluate(e.controller(), e.instance(), e.seed());
+    return EvaluationOutput{o.cost, o.score, 0.0};
+  };
+}
+
+class Worker::Impl {
+ public:
+  Impl(Worker* owner, const WorkerOptions& options) : owner_(owner), options_(options) {
+    evaluate_ = options_.evaluate
+                    ? options_.evaluate
+                    : (options_.zero_cost ? ZeroCostEvaluator() : SimulatorEvaluator());
+    worker_id_ = options_.worker_id.empty() ? DefaultWorkerId() : options_.worker_id;
+    capacity_ = options_.threads * options_.prefetch;
+    interval_ms_ = options_.heartbeat_interval_ms;
+    liveness_ = options_.liveness;
+  }
+
+  absl::Status Run(const std::atomic<bool>& stop);
+
+ private:
+  void EvaluationThread(int index);
+  bool Connect();
+  void SendHello();
+  void Send(const proto::Envelope& e);
+  void HandleMessage(const proto::Envelope& e, std::int64_t now);
+  void QueueBatch(const proto::EvaluationBatch& batch);
+  void SendFinished();
+  void SendResults(std::vector<proto::EvaluationResult> results, int slots);
+  proto::EvaluationResult RunOne(std::uint64_t job_id, const proto::Evaluation& ev,
+                                 const proto::SimulationSettings& sim);
+
+  Worker* owner_;
+  WorkerOptions options_;
+  EvaluateFn evaluate_;
+  std::string worker_id_;
+  int capacity_ = 1;
+  int interval_ms_ = 1000;
+  int liveness_ = 3;
+
+  zmq::context_t context_{1};
+  std::unique_ptr<zmq::socket_t> socket_;
+  std::unique_ptr<zmq::socket_t> wakeup_;  // PULL: evaluation threads say "results ready"
+  std::string wakeup_endpoint_;
+  std::int64_t last_recv_ms_ = 0;
+  std::int64_t last_sent_ms_ = 0;
+  std::int64_t last_hello_ms_ = 0;
+  bool connected_ = false;
+
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Item> queue_;
+  std::vector<Done> done_;
+  bool stopping_ = false;
+  std::atomic<std::uint64_t> session_{0};
+  std::vector<std::thread> threads_;
+
+  std::map<Key, proto::EvaluationResult> unacked_;
+};
+
+proto::EvaluationResult Worker::Impl::RunOne(std::uint64_t job_id, const proto::Evaluation& ev,
+                                             const proto::SimulationSettings& sim) {
+  proto::EvaluationResult r;
+  r.set_job_id(job_id);
+  r.set_evaluation_id(ev.evaluation_id());
+  r.set_seed(ev.seed());
+  const auto start = std::chrono::steady_clock::now();
+  absl::StatusOr<EvaluationOutput> out = evaluate_(ev, sim);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (out.ok()) {
+    r.set_cost(out->cost);
+    r.set_score(out->score);
+    r.set_wall_seconds(out->wall_seconds > 0 ? out->wall_seconds : wall);
+  } else {
+    r.set_error(std::string(out.status().message()));
+    r.set_wall_seconds(wall);
+  }
+  owner_->evaluations_run_.fetch_add(1);
+  return r;
+}
+
+void Worker::Impl::EvaluationThread(int index) {
+  zmq::socket_t notify(context_, zmq::socket_type::push);
+  notify.set(zmq::sockopt::linger, 0);
+  notify.connect(wakeup_endpoint_);
+  for (;;) {
+    Item item;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      item = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    proto::EvaluationResult r = RunOne(item.job_id, item.evaluation, *item.simulation);
+    bool was_empty;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      was_empty = done_.empty();
+      done_.push_back({item.session, std::move(r)});
+    }
+    if (was_empty) {
+      try {
+        notify.send(zmq::message_t(), zmq::send_flags::dontwait);
+      } catch (const zmq::error_t&) {
+      }
+    }
+    (void)index;
+  }
+}
+
+void Worker::Impl::Send(const proto::Envelope& e) {
+  if (!socket_) return;
+  std::string payload = Encode(e);
+  try {
+    socket_->send(zmq::buffer(payload), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t& err) {
+    spdlog::debug("worker: send failed: {}", err.what());
+  }
+  last_sent_ms_ = NowMs();
+}
+
+void Worker::Impl::SendHello() {
+  {
+    // A new session: evaluations queued for the previous one will be dispatched again by the
+    // master, so they are dropped here (the running ones finish and are reported).
+    std::lock_guard<std::mutex> lock(mu_);
+    queue_.clear();
+    session_.fetch_add(1);
+  }
+  proto::Envelope hello = NewEnvelope();
+  proto::Hello* h = hello.mutable_hello();
+  h->set_worker_id(worker_id_);
+  h->set_threads(options_.threads);
+  h->set_slots(capacity_);
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  h->set_hostname(host);
+  h->set_zero_cost(options_.zero_cost);
+  Send(hello);
+  last_hello_ms_ = NowMs();
+  if (!unacked_.empty()) {
+    std::vector<proto::EvaluationResult> again;
+    for (auto& [key, r] : unacked_) again.push_back(r);
+    spdlog::info("worker: sending {} unacknowledged results again", again.size());
+    SendResults(std::move(again), 0);
+  }
+}
+
+bool Worker::Impl::Connect() {
+  try {
+    socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
+    socket_->set(zmq::sockopt::linger, 0);
+    socket_->set(zmq::sockopt::maxmsgsize, service::kHardMaxMessageBytes);
+    socket_->set(zmq::sockopt::sndhwm, 100000);
+    socket_->set(zmq::sockopt::rcvhwm, 100000);
+    socket_->connect(options_.master_endpoint);
+  } catch (const zmq::error_t& e) {
+    spdlog::error("worker: cannot connect to {}: {}", options_.master_endpoint, e.what());
+    socket_.reset();
+    return false;
+  }
+  owner_->connections_.fetch_add(1);
+  last_recv_ms_ = NowMs();
+  connected_ = false;
+  SendHello();
+  return true;
+}
+
+void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
+  if (options_.zero_cost) {
+    std::vector<proto::EvaluationResult> results;
+    results.reserve(batch.evaluations_size());
+    for (const proto::Evaluation& ev : batch.evaluations()) {
+      results.push_back(RunOne(batch.job_id(), ev, batch.simulation()));
+    }
+    for (const proto::EvaluationResult& r : results) {
+      unacked_[{r.job_id(), r.evaluation_id()}] = r;
+    }
+    const int n = static_cast<int>(results.size());
+    SendResults(std::move(results), n);
+    return;
+  }
+  auto sim = std::make_shared<const proto::SimulationSettings>(batch.simulation());
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const proto::Evaluation& ev : batch.evaluations()) {
+      queue_.push_back({session_.load(), batch.job_id(), ev, sim});
+    }
+  }
+  cv_.notify_all();
+}
+
+void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int slots) {
+  proto::Envelope e = NewEnvelope();
+  proto::ResultBatch* b = e.mutable_result_batch();
+  for (proto::EvaluationResult& r : results) *b->add_results() = std::move(r);
+  b->set_slots(slots);
+  Send(e);
+}
+
+void Worker::Impl::SendFinished() {
+  std::vector<Done> done;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    done.swap(done_);
+  }
+  if (done.empty()) return;
+  const std::uint64_t session = session_.load();
+  int slots = 0;
+  std::vector<proto::EvaluationResult> results;
+  results.reserve(done.size());
+  for (Done& d : done) {
+    if (d.session == session) ++slots;  // a slot of this session is free again
+    unacked_[{d.result.job_id(), d.result.evaluation_id()}] = d.result;
+    results.push_back(std::move(d.result));
+  }
+  SendResults(std::move(results), slots);
+}
+
+void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
+  switch (e.body_case()) {
+    case proto::Envelope::kWelcome:
+      connected_ = true;
+      if (e.welcome().heartbeat_interval_ms() > 0) interval_ms_ = e.welcome().heartbeat_interval_ms();
+      if (e.welcome().liveness() > 0) liveness_ = e.welcome().liveness();
+      spdlog::info("worker {}: connected to {} ({} threads, {} slots)", worker_id_,
+                   options_.master_endpoint, options_.threads, capacity_);
+      return;
+    case proto::Envelope::kEvaluationBatch:
+      QueueBatch(e.evaluation_batch());
+      return;
+    case proto::Envelope::kResultAck: {
+      const auto& ack = e.result_ack();
+      for (int i = 0; i < ack.job_ids_size() && i < ack.evaluation_ids_size(); ++i) {
+        unacked_.erase({ack.job_ids(i), ack.evaluation_ids(i)});
+      }
+      return;
+    }
+    case proto::Envelope::kHeartbeat:
+      return;
+    case proto::Envelope::kError:
+      if (e.error().code() == proto::ERROR_UNKNOWN_WORKER) {
+        // The master restarted or declared us dead: introduce ourselves again.
+        if (now - last_hello_ms_ > 200) {
+          spdlog::info("worker {}: the master does not know us; saying hello again", worker_id_);
+          SendHello();
+        }
+        return;
+      }
+      spdlog::warn("worker: master reports {}: {}", proto::ErrorCode_Name(e.error().code()),
+                   e.error().message());
+      return;
+    default:
+      spdlog::warn("worker: dropped an unexpected message (field {})",
+                   static_cast<int>(e.body_case()));
+      return;
+  }
+}
+
+absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
+  wakeup_endpoint_ = absl::StrCat("inproc://shepherd-worker-", reinterpret_cast<std::uintptr_t>(this));
+  wakeup_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::pull);
+  wakeup_->set(zmq::sockopt::linger, 0);
+  wakeup_->bind(wakeup_endpoint_);
+  if (!options_.zero_cost) {
+    for (int i = 0; i < options_.threads; ++i) {
+      threads_.emplace_back([this, i] { EvaluationThread(i); });
+    }
+  }
+  int backoff = options_.initial_backoff_ms;
+  while (!stop.load()) {
+    if (!Connect()) return absl::InvalidArgumentError(
+        absl::StrCat("cannot connect to ", options_.master_endpoint));
+    bool alive = true;
+    while (!stop.load() && alive) {
+      zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0},
+                                 {wakeup_->handle(), 0, ZMQ_POLLIN, 0}};
+      try {
+        zmq::poll(items, 2, std::chrono::milliseconds(std::min(50, interval_ms_)));
+      } catch (const zmq::error_t& e) {
+        if (e.num() != EINTR) spdlog::warn("worker: poll: {}", e.what());
+      }
+      std::int64_t now = NowMs();
+      if (items[0].revents & ZMQ_POLLIN) {
+        for (int n = 0; n < 1024; ++n) {
+          zmq::message_t frame;
+          zmq::recv_result_t got;
+          try {
+            got = socket_->recv(frame, zmq::recv_flags::dontwait);
+          } catch (const zmq::error_t&) {
+            break;
+          }
+          if (!got) break;
+          last_recv_ms_ = now;
+          proto::ErrorCode code;
+          auto envelope = Decode(frame.to_string_view(), &code);
+          if (!envelope.ok()) {
+            spdlog::warn("worker: dropped a frame from the master: {}",
+                         std::string(envelope.status().message()));
+            continue;
+          }
+          if (connected_ || envelope->has_welcome() || envelope->has_error()) {
+            backoff = options_.initial_backoff_ms;
+          }
+          HandleMessage(*envelope, now);
+        }
+      }
+      if (items[1].revents & ZMQ_POLLIN) {
+        zmq::message_t m;
+        while (wakeup_->recv(m, zmq::recv_flags::dontwait)) {
+        }
+      }
+      SendFinished();
+      now = NowMs();
+      if (now - last_recv_ms_ > static_cast<std::int64_t>(interval_ms_) * liveness_) {
+        spdlog::warn("worker {}: no word from the master at {} for {} ms; reconnecting in {} ms",
+                     worker_id_, options_.master_endpoint, now - last_recv_ms_, backoff);
+        alive = false;
+      } else if (now - last_sent_ms_ >= interval_ms_) {
+        proto::Envelope beat = NewEnvelope();
+        beat.mutable_heartbeat();
+        Send(beat);
+      }
+    }
+    if (stop.load()) break;
+    socket_.reset();
+    for (int waited = 0; waited < backoff && !stop.load(); waited += 10) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    backoff = std::min(backoff * 2, options_.max_backoff_ms);
+  }
+  if (socket_) {
+    proto::Envelope bye = NewEnvelope();
+    bye.mutable_goodbye();
+    Send(bye);
+    socket_->set(zmq::sockopt::linger, 200);  // let the goodbye leave
+    socket_.reset();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  threads_.clear();
+  spdlog::info("worker {}: stopped after {} evaluations", worker_id_, owner_->evaluations_run());
+  return absl::OkStatus();
+}
+
+Worker::Worker(WorkerOptions options) : options_(std::move(options)) {}
+Worker::~Worker() = default;
+
+absl::Status Worker::Run(const std::atomic<bool>& stop) {
+  if (options_.threads <= 0 || options_.prefetch <= 0 || options_.liveness <= 0 ||
+      options_.heartbeat_interval_ms <= 0 || options_.initial_backoff_ms <= 0) {
+    return absl::InvalidArgumentError(
+        "threads, prefetch, liveness, heartbeat interval and backoff must be positive");
+  }
+  Impl impl(this, options_);
+  return impl.Run(stop);
+}
+
+}  // namespace shepherd::worker
