@@ -9,5 +9,6 @@
 namespace shepherd::cli {
 
 void AddSimulateCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
 
 }  // namespace shepherd::cli

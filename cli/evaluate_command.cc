@@ -1,0 +1,109 @@
+// shepherd evaluate: an irace 3.x target runner.
+//
+//   shepherd evaluate [--control-steps N] CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES...
+//
+// INSTANCE names the scenario ("herding-c2", or a path whose file name is one, so that
+// irace's trainInstancesDir may be used); SEED is the episode's seed; SWITCHES are the
+// configuration's irace command line, which for configs/pistacchio/parameters.txt is the
+// FSM string (an EvoCMY genome, rwalk, still or manual are accepted too). Prints the cost
+// alone on stdout (irace minimises it) and exits 0; on any bad input prints one line on
+// stderr and exits 1.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "commands.h"
+#include "shepherd/eval/evaluate.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::cli {
+namespace {
+
+// One line on stderr and exit code 1 (the convention of every subcommand, see commands.h):
+// CLI::RuntimeError carries the code out through main()'s app.exit().
+[[noreturn]] void Fail(std::string message) {
+  for (char& c : message) {
+    if (c == '\n') c = ' ';
+  }
+  std::fprintf(stderr, "shepherd: %s\n", message.c_str());
+  std::fflush(stderr);
+  throw CLI::RuntimeError(1);
+}
+
+[[noreturn]] void Fail(const absl::Status& status) { Fail(std::string(status.message())); }
+
+struct EvaluateOptions {
+  int control_steps = 0;  // 0: the default (SPEC 1's 1200)
+};
+
+// The scenario an irace instance names: its file name without directories or extension.
+absl::StatusOr<sim::Scenario> ScenarioOfInstance(const std::string& instance) {
+  std::string name = instance;
+  if (const auto slash = name.find_last_of('/'); slash != std::string::npos) {
+    name = name.substr(slash + 1);
+  }
+  if (const auto dot = name.find('.'); dot != std::string::npos) name = name.substr(0, dot);
+  auto scenario = sim::ParseScenario(name);
+  if (!scenario.ok()) {
+    return absl::InvalidArgumentError("INSTANCE '" + instance +
+                                      "': " + std::string(scenario.status().message()));
+  }
+  return scenario;
+}
+
+absl::StatusOr<std::uint64_t> ParseIraceSeed(const std::string& text) {
+  if (text.empty() || text.size() > 16 || text.find_first_not_of("0123456789") != std::string::npos) {
+    return absl::InvalidArgumentError("SEED '" + text + "' is not a non-negative integer");
+  }
+  return std::strtoull(text.c_str(), nullptr, 10);
+}
+
+void RunEvaluate(const EvaluateOptions& opt, const std::vector<std::string>& args) {
+  if (args.size() < 5) {
+    Fail(
+        "usage: shepherd evaluate CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... (got " +
+        std::to_string(args.size()) + " arguments)");
+  }
+  auto seed = ParseIraceSeed(args[2]);
+  if (!seed.ok()) Fail(seed.status());
+  auto scenario = ScenarioOfInstance(args[3]);
+  if (!scenario.ok()) Fail(scenario.status());
+  std::string controller;
+  for (size_t i = 4; i < args.size(); ++i) {
+    if (!controller.empty()) controller += ' ';
+    controller += args[i];
+  }
+  eval::EvaluationRequest request;
+  request.controller = controller;
+  request.scenario = *scenario;
+  request.seed = *seed;
+  if (opt.control_steps > 0) request.settings.control_steps = opt.control_steps;
+  auto outcome = eval::Evaluate(request);
+  if (!outcome.ok()) {
+    Fail("configuration " + args[0] + ": " + std::string(outcome.status().message()));
+  }
+  std::printf("%.17g\n", outcome->cost);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app) {
+  auto opt = std::make_shared<EvaluateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate",
+      "irace target runner: CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... -> the cost on "
+      "stdout (INSTANCE names the scenario, SWITCHES are the FSM string)");
+  cmd->add_option("--control-steps", opt->control_steps,
+                  "episode length in control steps (default 1200 = 120 s); give it before "
+                  "CONFIG_ID")
+      ->check(CLI::Range(1, 1000000));
+  // Everything from the first positional argument on is irace's, switches included.
+  cmd->prefix_command();
+  cmd->callback([opt, cmd] { RunEvaluate(*opt, cmd->remaining()); });
+}
+
+}  // namespace shepherd::cli
