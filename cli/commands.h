@@ -10,5 +10,7 @@ namespace shepherd::cli {
 
 void AddSimulateCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
+void AddTuneCommand(CLI::App& app);
+void AddDesignCommand(CLI::App& app);
 
 }  // namespace shepherd::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   shepherd::cli::AddSimulateCommand(app);
   shepherd::cli::AddEvaluateCommand(app);
+  shepherd::cli::AddTuneCommand(app);
+  shepherd::cli::AddDesignCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

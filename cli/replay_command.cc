@@ -1,0 +1,78 @@
+// shepherd replay: records one episode and writes it as an animated HTML page or an SVG still.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "controller_arg.h"
+#include "shepherd/common/seeds.h"
+#include "shepherd/experiment/replay.h"
+#include "shepherd/experiment/trace.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::cli {
+namespace {
+
+struct ReplayOptions {
+  std::string scenario;
+  std::string shepherd = "rwalk";
+  std::string seed = "1";
+  std::string out;
+};
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void RunReplay(const ReplayOptions& opt) {
+  auto scenario = sim::ParseScenario(opt.scenario);
+  if (!scenario.ok()) ExitWithError(scenario.status());
+  if (opt.seed.empty() || opt.seed.size() > 16 ||
+      opt.seed.find_first_not_of("0123456789") != std::string::npos ||
+      std::strtoull(opt.seed.c_str(), nullptr, 10) !=
+          ClampSeedForExport(std::strtoull(opt.seed.c_str(), nullptr, 10))) {
+    ExitWithError("--seed: '" + opt.seed + "' is not a seed (an integer from 0 to 2^53 - 1)");
+  }
+  const std::uint64_t seed = std::strtoull(opt.seed.c_str(), nullptr, 10);
+  const bool html = EndsWith(opt.out, ".html") || EndsWith(opt.out, ".htm");
+  if (!html && !EndsWith(opt.out, ".svg")) {
+    ExitWithError("--out: '" + opt.out + "' must end in .html (animation) or .svg (still)");
+  }
+  auto shepherds = ResolveShepherdController(opt.shepherd, *scenario);
+  if (!shepherds.ok()) ExitWithError(shepherds.status());
+  auto label = ControllerText(opt.shepherd);
+  auto trace = experiment::RecordEpisode(*scenario, sim::SimulationSettings{}, seed, *shepherds,
+                                         label.ok() ? *label : opt.shepherd);
+  if (!trace.ok()) ExitWithError(trace.status());
+  const std::string page =
+      html ? experiment::RenderReplayHtml(*trace) : experiment::RenderReplaySvg(*trace);
+  std::ofstream out(opt.out, std::ios::binary);
+  out << page;
+  out.close();
+  if (!out) ExitWithError("--out: cannot write '" + opt.out + "'");
+  std::printf("%s seed %llu: score %.17g cost %.17g -> %s\n",
+              sim::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
+              trace->result.score, trace->result.cost, opt.out.c_str());
+}
+
+}  // namespace
+
+void AddReplayCommand(CLI::App& app) {
+  auto opt = std::make_shared<ReplayOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "Record one episode as an animated HTML page (or an SVG still of the end)");
+  cmd->add_option("--scenario", opt->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--shepherd", opt->shepherd,
+                  "the shepherds' controller: an FSM string, an EvoCMY genome line, rwalk, "
+                  "still, manual, or a file holding one (designs/*.fsm, *.genome)")
+      ->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "the episode's seed (0 to 2^53 - 1)")->capture_default_str();
+  cmd->add_option("--out", opt->out, "FILE.html (animation) or FILE.svg (still)")->required();
+  cmd->callback([opt] { RunReplay(*opt); });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,42 @@
+// An episode recorded step by step (every robot's pose and LED, the mission's score over
+// time), for the replay viewer. Recording runs the real simulator (sim::RunEpisode) with an
+// observer; nothing here changes what the episode does.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "shepherd/sim/arena.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/robot_io.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::experiment {
+
+struct EpisodeTrace {
+  sim::Scenario scenario;
+  sim::ArenaModel arena;
+  std::string controller;  // the shepherds' controller as the user gave it (label only)
+  std::uint64_t seed = 0;
+  int shepherds = 0;
+  int sheep = 0;
+  double control_period = 0.1;  // s
+  // steps[t][i]: robot i after control step t (t = 0 is the initial placement).
+  std::vector<std::vector<sim::RobotSnapshot>> steps;
+  // The mission's score computed from the sheep's positions at every step (so score.back()
+  // equals result.score).
+  std::vector<double> score;
+  sim::EpisodeResult result;
+};
+
+// Runs the episode with the paper's layout of the scenario's mission, the sheep of its kind
+// and `shepherds`, recording every step. Errors: RunEpisode's.
+absl::StatusOr<EpisodeTrace> RecordEpisode(const sim::Scenario& scenario,
+                                           const sim::SimulationSettings& settings,
+                                           std::uint64_t seed,
+                                           const sim::ControllerFactory& shepherds,
+                                           std::string controller_label);
+
+}  // namespace shepherd::experiment
