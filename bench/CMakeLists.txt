@@ -11,3 +11,9 @@ foreach(src ${SHEPHERD_BENCH_SOURCES})
   endforeach()
   shepherd_defaults(${name})
 endforeach()
+
+# synthetic_target: noisy synthetic tuning problems with irace's target-runner convention, for
+# comparing `shepherd tune` with irace (bench/synthetic/, docs/engines.md).
+add_executable(synthetic_target synthetic_target.cc)
+target_link_libraries(synthetic_target PRIVATE shepherd_common)
+shepherd_defaults(synthetic_target)

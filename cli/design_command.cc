@@ -1,0 +1,106 @@
+// shepherd design: a whole design run (Pistacchio's Iterated F-race or EvoCMY's evolution) in
+// this process, on simulator threads. Progress on stderr; the design and its cost on stdout.
+#include <cinttypes>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "shepherd/common/seeds.h"
+#include "shepherd/engine/engine.h"
+#include "shepherd/local/local_runner.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::cli {
+namespace {
+
+struct DesignOptions {
+  std::string method, scenario;
+  std::int64_t budget = 0;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool json = false;
+};
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+void RunDesign(const DesignOptions& o) {
+  proto::EngineConfig config;
+  if (o.method == "pistacchio") {
+    config.set_method(proto::METHOD_PISTACCHIO);
+  } else if (o.method == "evocmy") {
+    config.set_method(proto::METHOD_EVOCMY);
+  } else {
+    ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
+  }
+  auto scenario = sim::ParseScenario(o.scenario);
+  if (!scenario.ok()) ExitWithError(scenario.status());
+  if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
+  if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  config.set_budget(o.budget);
+  config.set_seed(DeriveSeed(o.seed, "engine", 0));
+  config.add_instances(sim::ScenarioName(*scenario));
+  auto engine = engine::CreateEngine(config);
+  if (!engine.ok()) ExitWithError(engine.status());
+  int last_iteration = -1;
+  std::int64_t last_reported = 0;
+  auto progress = [&](const engine::Progress& p) {
+    if (p.iteration == last_iteration && p.results - last_reported < std::max<std::int64_t>(1, p.budget / 20)) return;
+    last_iteration = p.iteration;
+    last_reported = p.results;
+    std::fprintf(stderr, "design: %s %d, %" PRId64 "/%" PRId64 " simulations",
+                 o.method == "evocmy" ? "generation" : "iteration", p.iteration, p.results, p.budget);
+    if (p.best) std::fprintf(stderr, ", best mean cost %.6g", p.best->estimated_cost);
+    std::fprintf(stderr, "\n");
+  };
+  auto design = local::RunEngine(**engine, local::SimulatorEvaluator(), threads, progress);
+  if (!design.ok()) ExitWithError(design.status());
+  const std::int64_t used = (*engine)->GetProgress().budget_used;
+  if (o.json) {
+    std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
+                ", \"simulations\": %" PRId64 ", \"estimated_cost\": %.17g, \"evaluations\": %d, "
+                "\"controller\": %s}\n",
+                JsonString(o.method).c_str(), JsonString(sim::ScenarioName(*scenario)).c_str(), o.budget,
+                o.seed, used, design->estimated_cost, design->evaluations,
+                JsonString(design->controller).c_str());
+  } else {
+    std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),
+                sim::ScenarioName(*scenario).c_str(), used, o.budget);
+    std::printf("mean cost: %.10g (%d simulations of the design)\n", design->estimated_cost, design->evaluations);
+    std::printf("controller: %s\n", design->controller.c_str());
+  }
+}
+
+}  // namespace
+
+void AddDesignCommand(CLI::App& app) {
+  auto options = std::make_shared<DesignOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "design", "Design a controller in this process: Pistacchio (Iterated F-race) or EvoCMY (evolution)");
+  cmd->add_option("--method", options->method, "pistacchio or evocmy")->required();
+  cmd->add_option("--scenario", options->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--budget", options->budget, "simulations allowed")->required();
+  cmd->add_option("--seed", options->seed, "seed of the design run")->required();
+  cmd->add_option("--threads", options->threads, "simulation threads (default: all cores)");
+  cmd->add_flag("--json", options->json, "print the result as one JSON object");
+  cmd->callback([options] { RunDesign(*options); });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,1 @@
+shepherd_test(local_runner_test SOURCES local_runner_test.cc LIBS shepherd_local)

@@ -1,0 +1,124 @@
+#include "shepherd/local/local_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "shepherd/common/rng.h"
+#include "shepherd/engine/engine.h"
+
+namespace shepherd::local {
+namespace {
+
+constexpr char kSpace[] = "x \"--x \" r (0, 10)\ny \"--y \" i (0, 10)\nc \"--c \" c (a, b)\n";
+
+proto::EngineConfig Config() {
+  proto::EngineConfig c;
+  c.set_method(proto::METHOD_IRACE);
+  c.set_budget(400);
+  c.set_seed(17);
+  c.set_parameter_space(kSpace);
+  for (int i = 0; i < 5; ++i) c.add_instances("i" + std::to_string(i));
+  return c;
+}
+
+// A cost from the switches and the seed alone: "--x V --y W --c L".
+absl::StatusOr<engine::EvaluationResult> Evaluate(const engine::EvaluationTask& t) {
+  double x = 0, y = 0;
+  char c = 'a';
+  std::sscanf(t.controller.c_str(), "--x %lf --y %lf --c %c", &x, &y, &c);
+  Rng noise(t.seed + t.candidate);
+  engine::EvaluationResult r;
+  r.cost = (x - 4) * (x - 4) + (y - 2) * (y - 2) + (c == 'b' ? 0 : 3) + noise.Normal();
+  r.score = -r.cost;
+  return r;
+}
+
+TEST(LocalRunnerTest, ThreadsDoNotChangeTheDesign) {
+  auto one = engine::CreateEngine(Config());
+  auto four = engine::CreateEngine(Config());
+  ASSERT_TRUE(one.ok() && four.ok());
+  int calls = 0;
+  auto d1 = RunEngine(**one, Evaluate, 1, [&](const engine::Progress&) { ++calls; });
+  auto d4 = RunEngine(**four, Evaluate, 4);
+  ASSERT_TRUE(d1.ok()) << d1.status();
+  ASSERT_TRUE(d4.ok()) << d4.status();
+  EXPECT_EQ(d1->controller, d4->controller);
+  EXPECT_EQ(d1->estimated_cost, d4->estimated_cost);
+  EXPECT_EQ(calls, (*one)->GetProgress().results);
+  EXPECT_LE((*one)->GetProgress().budget_used, 400);
+}
+
+TEST(LocalRunnerTest, EvaluatorErrorsStopTheRun) {
+  auto e = engine::CreateEngine(Config());
+  ASSERT_TRUE(e.ok());
+  auto failing = [](const engine::EvaluationTask&) -> absl::StatusOr<engine::EvaluationResult> {
+    return absl::InternalError("boom");
+  };
+  auto d = RunEngine(**e, failing, 3);
+  EXPECT_EQ(d.status().code(), absl::StatusCode::kInternal);
+  EXPECT_EQ(RunEngine(**e, Evaluate, 0).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+class TargetRunnerTest : public ::testing::Test {
+ protected:
+  std::string Script(const std::string& name, const std::string& body) {
+    const auto dir = std::filesystem::temp_directory_path() / ("shepherd_local_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto path = dir / name;
+    std::ofstream(path) << "#!/bin/sh\n" << body;
+    std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+    return path.string();
+  }
+  engine::EvaluationTask Task() {
+    engine::EvaluationTask t;
+    t.id = 7;
+    t.candidate = 3;
+    t.instance_index = 4;
+    t.instance = "inst-a";
+    t.seed = 12345;
+    t.controller = "--x 1.5 --c b";
+    return t;
+  }
+};
+
+TEST_F(TargetRunnerTest, IraceCallingConventionAndLastLine) {
+  // Prints its arguments, then the cost: seed + instance id / 10 + number of switches.
+  const std::string runner = Script("ok.sh",
+                                    "echo \"args: $*\"\n"
+                                    "echo \"$3 $2 $# $1 $4 $5 $6 $7 $8\" >&2\n"
+                                    "echo\n"
+                                    "echo \"$(( $3 + $2 )).25 extra words\"\n");
+  auto r = TargetRunnerEvaluator(runner)(Task());
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->task_id, 7u);
+  EXPECT_DOUBLE_EQ(r->cost, 12345 + 5 + 0.25);  // INSTANCE_ID is 1-based
+  EXPECT_DOUBLE_EQ(r->score, -r->cost);
+}
+
+TEST_F(TargetRunnerTest, ArgumentsAreSplitAsIraceDoes) {
+  const std::string runner = Script("args.sh", "[ \"$1 $2 $3 $4 $5 $6 $7 $8\" = \"3 5 12345 inst-a --x 1.5 --c b\" ] && echo 1 || echo 0\n");
+  auto r = TargetRunnerEvaluator(runner)(Task());
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->cost, 1.0);
+}
+
+TEST_F(TargetRunnerTest, FailuresAreErrors) {
+  auto bad_exit = TargetRunnerEvaluator(Script("exit.sh", "echo 3\nexit 2\n"))(Task());
+  EXPECT_FALSE(bad_exit.ok());
+  EXPECT_NE(bad_exit.status().message().find("status 2"), std::string::npos);
+  auto not_number = TargetRunnerEvaluator(Script("text.sh", "echo 3\necho oops\n"))(Task());
+  EXPECT_FALSE(not_number.ok());
+  EXPECT_NE(not_number.status().message().find("oops"), std::string::npos);
+  auto silent = TargetRunnerEvaluator(Script("silent.sh", "true\n"))(Task());
+  EXPECT_FALSE(silent.ok());
+  auto missing = TargetRunnerEvaluator("/nonexistent/runner")(Task());
+  EXPECT_FALSE(missing.ok());
+}
+
+}  // namespace
+}  // namespace shepherd::local
