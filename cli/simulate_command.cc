@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -13,6 +16,7 @@
 #include "commands.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/sheep.h"
+#include "shepherd/control/shepherd_factory.h"
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/sim/scenario.h"
@@ -21,9 +25,24 @@ namespace shepherd::cli {
 namespace {
 
 // The shepherds' controller named on the command line. The one place that turns --shepherd
-// text into controllers: built-in names for now (still, rwalk).
-absl::StatusOr<sim::ControllerFactory> ResolveShepherd(std::string_view text) {
-  return control::BuiltinShepherdFactory(text);
+// text into controllers: an FSM string, a file holding an FSM string or an EvoCMY genome
+// ('#' lines are comments), rwalk, still, or manual (the scenario's hand-made design).
+absl::StatusOr<sim::ControllerFactory> ResolveShepherd(std::string_view text,
+                                                       const sim::Scenario& scenario) {
+  std::string controller(text);
+  std::error_code ec;
+  if (controller.rfind("--", 0) != 0 && std::filesystem::is_regular_file(controller, ec)) {
+    std::ifstream in(controller);
+    std::ostringstream contents;
+    contents << in.rdbuf();
+    if (in.bad()) return absl::InvalidArgumentError("--shepherd: cannot read '" + controller + "'");
+    controller = contents.str();
+  }
+  auto factory = control::MakeShepherdFactory(controller, scenario);
+  if (!factory.ok()) {
+    return absl::InvalidArgumentError("--shepherd: " + std::string(factory.status().message()));
+  }
+  return factory;
 }
 
 // A seed: a decimal integer in [0, 2^53) (seeds.h: seeds survive JSON and R exactly).
@@ -114,7 +133,7 @@ void RunSimulate(const SimulateOptions& opt) {
     if (!parsed.ok()) ExitWithError(parsed.status());
     range = *parsed;
   }
-  auto shepherds = ResolveShepherd(opt.shepherd);
+  auto shepherds = ResolveShepherd(opt.shepherd, *scenario);
   if (!shepherds.ok()) ExitWithError(shepherds.status());
   const sim::ControllerFactory sheep = control::SheepFactory(scenario->sheep);
 
@@ -161,7 +180,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--scenario", opt->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
   cmd->add_option("--seed", opt->seed, "the episode's seed (0 to 2^53 - 1)");
   cmd->add_option("--seeds", opt->seeds, "a range of seeds A-B, one episode each");
-  cmd->add_option("--shepherd", opt->shepherd, "the shepherds' controller: still or rwalk")
+  cmd->add_option("--shepherd", opt->shepherd,
+                  "the shepherds' controller: an FSM string, a file (FSM string or genome), "
+                  "rwalk, still or manual")
       ->capture_default_str();
   cmd->add_option("--trace", opt->trace,
                   "write every control step to this CSV file "
