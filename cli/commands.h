@@ -9,6 +9,14 @@
 namespace shepherd::cli {
 
 void AddSimulateCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
+void AddSubmitCommand(CLI::App& app);
+void AddJobsCommand(CLI::App& app);
+void AddStatusCommand(CLI::App& app);
+void AddWatchCommand(CLI::App& app);
+void AddResultCommand(CLI::App& app);
+void AddCancelCommand(CLI::App& app);
+void AddWorkersCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
 void AddDesignCommand(CLI::App& app);

@@ -12,6 +12,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "shepherd 0.1.0");
   app.require_subcommand(1);
   shepherd::cli::AddSimulateCommand(app);
+  shepherd::cli::AddRunCommand(app);
+  shepherd::cli::AddSubmitCommand(app);
+  shepherd::cli::AddJobsCommand(app);
+  shepherd::cli::AddStatusCommand(app);
+  shepherd::cli::AddWatchCommand(app);
+  shepherd::cli::AddResultCommand(app);
+  shepherd::cli::AddCancelCommand(app);
+  shepherd::cli::AddWorkersCommand(app);
   shepherd::cli::AddEvaluateCommand(app);
   shepherd::cli::AddTuneCommand(app);
   shepherd::cli::AddDesignCommand(app);

@@ -1,0 +1,29 @@
+// shepherd cancel JOB: stops a job (its evaluations so far stay in the store).
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "service_cli.h"
+
+namespace shepherd::cli {
+
+void AddCancelCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("cancel", "Cancel a job");
+  auto options = std::make_shared<ServiceOptions>();
+  auto job = std::make_shared<std::uint64_t>(0);
+  cmd->add_option("JOB", *job, "job id")->required();
+  AddServiceOptions(cmd, options.get());
+  cmd->callback([options, job] {
+    service::Client client(options->master, options->timeout_ms);
+    proto::Envelope req;
+    req.mutable_cancel_job()->set_job_id(*job);
+    const proto::JobStatus s = CallOrExit(client, req).job_status();
+    if (options->json) {
+      std::cout << ToJson(s) << std::endl;
+    } else {
+      std::cout << "job " << s.job_id() << ": " << JobStateName(s.state()) << "\n";
+    }
+  });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,186 @@
+// shepherd run JOBFILE: the embedded default. Starts a master and local workers on this
+// machine (the shepherd-master and shepherd-worker binaries installed next to `shepherd`),
+// runs the job to the end with the live progress bar, prints the best design and its cost,
+// and stops them.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "cli_util.h"
+#include "commands.h"
+#include "service_cli.h"
+#include "shepherd/service/job_spec.h"
+
+extern char** environ;
+
+namespace shepherd::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOptions {
+  ServiceOptions service;
+  std::string job_file;
+  int workers = 1;
+  int threads = 0;
+  std::string state_dir;
+  std::string log_level = "warn";
+  bool zero_cost = false;
+  bool synthetic_engine = false;
+};
+
+// `name` next to this executable, in the build tree's sibling folder, or on PATH.
+std::string FindBinary(const std::string& name, const std::string& build_folder) {
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& candidate :
+         {self.parent_path() / name, self.parent_path().parent_path() / build_folder / name}) {
+      if (fs::exists(candidate)) return candidate.string();
+    }
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::string_view rest(path);
+    while (!rest.empty()) {
+      std::size_t colon = rest.find(':');
+      fs::path candidate = fs::path(std::string(rest.substr(0, colon))) / name;
+      if (fs::exists(candidate)) return candidate.string();
+      if (colon == std::string_view::npos) break;
+      rest.remove_prefix(colon + 1);
+    }
+  }
+  ExitWithError(absl::StrCat("cannot find ", name, " next to shepherd or on PATH"));
+}
+
+pid_t Spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    ExitWithError(absl::StrCat("cannot start ", args[0]));
+  }
+  return pid;
+}
+
+// SIGTERM, then SIGKILL after a grace period.
+void StopAll(std::vector<pid_t>& pids) {
+  for (pid_t p : pids) kill(p, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (pid_t p : pids) {
+    for (;;) {
+      int status = 0;
+      pid_t r = waitpid(p, &status, WNOHANG);
+      if (r == p || r < 0) break;
+      if (std::chrono::steady_clock::now() > deadline) {
+        kill(p, SIGKILL);
+        waitpid(p, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  pids.clear();
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run a job to the end on this machine (starts a master and local workers)");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("JOBFILE", o->job_file, "job file, protobuf text format (configs/jobs/)")
+      ->required();
+  cmd->add_option("--workers", o->workers, "worker processes")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "simulation threads per worker (default: cores / workers)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--state-dir", o->state_dir,
+                  "the master's state directory (default: a new folder under /tmp)");
+  cmd->add_option("--log-level", o->log_level, "log level of the master and workers")
+      ->capture_default_str();
+  cmd->add_flag("--json", o->service.json, "print the result as JSON");
+  cmd->add_flag("--zero-cost", o->zero_cost, "workers use the synthetic evaluator (testing)")
+      ->group("");
+  cmd->add_flag("--synthetic-engine", o->synthetic_engine,
+                "the master uses the synthetic engine (testing)")
+      ->group("");
+  cmd->callback([o] {
+    auto spec = service::LoadJobSpecFile(o->job_file);
+    if (!spec.ok()) ExitWithError(spec.status());
+    const std::string master_bin = FindBinary("shepherd-master", "master");
+    const std::string worker_bin = FindBinary("shepherd-worker", "worker");
+    if (o->state_dir.empty()) {
+      o->state_dir = (fs::temp_directory_path() /
+                      absl::StrCat("shepherd-run-", getpid(), "-",
+                                   std::chrono::system_clock::now().time_since_epoch().count()))
+                         .string();
+    }
+    std::error_code ec;
+    fs::create_directories(o->state_dir, ec);
+    fs::path endpoints = fs::path(o->state_dir) / "master.endpoints";
+    fs::remove(endpoints, ec);
+    std::vector<pid_t> children;
+    std::vector<std::string> master_args = {master_bin, "--listen", "tcp://127.0.0.1:*",
+                                            "--status", "tcp://127.0.0.1:*", "--state-dir",
+                                            o->state_dir, "--log-level", o->log_level};
+    if (o->synthetic_engine) master_args.push_back("--synthetic-engine");
+    pid_t master = Spawn(master_args);
+    children.push_back(master);
+    std::string listen;
+    for (int waited = 0; listen.empty(); waited += 20) {
+      std::ifstream in(endpoints);
+      std::string a, b;
+      if (in >> a >> b) listen = a;
+      int status = 0;
+      if (listen.empty() && (waitpid(master, &status, WNOHANG) == master || waited > 10000)) {
+        children.clear();
+        ExitWithError(absl::StrCat("the master did not start (state directory ", o->state_dir,
+                                   ")"));
+      }
+      if (listen.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = o->threads > 0 ? o->threads : std::max(1, cores / o->workers);
+    for (int w = 0; w < o->workers; ++w) {
+      std::vector<std::string> args = {worker_bin, "--master", listen, "--threads",
+                                       std::to_string(threads), "--log-level", o->log_level};
+      if (o->zero_cost) args.push_back("--zero-cost");
+      children.push_back(Spawn(args));
+    }
+    proto::JobResult result;
+    try {
+      service::Client client(listen, 5000);
+      proto::Envelope req;
+      *req.mutable_submit_job()->mutable_spec() = *spec;
+      const std::uint64_t job = CallOrExit(client, req).submit_job_reply().job_id();
+      WatchJob(client, job, false);
+      proto::Envelope get;
+      get.mutable_get_job_result()->set_job_id(job);
+      result = CallOrExit(client, get).job_result();
+    } catch (...) {
+      StopAll(children);
+      throw;
+    }
+    StopAll(children);
+    PrintResult(result, o->service.json);
+    if (result.status().state() != proto::JOB_DONE) {
+      ExitWithError(absl::StrCat("job ", result.status().job_id(), " ended ",
+                                 JobStateName(result.status().state()),
+                                 result.status().error().empty() ? "" : ": ",
+                                 result.status().error()));
+    }
+  });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,183 @@
+#include "service_cli.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "cli_util.h"
+#include "google/protobuf/util/json_util.h"
+#include "shepherd/status.pb.h"
+#include "zmq.hpp"
+#include "zmq_addon.hpp"
+
+namespace shepherd::cli {
+
+void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
+  command->add_option("--master", options->master, "the master's address")
+      ->capture_default_str();
+  command->add_flag("--json", options->json, "print JSON instead of text");
+  command->add_option("--timeout-ms", options->timeout_ms,
+                      "how long to wait for the master's reply")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+proto::Envelope CallOrExit(service::Client& client, proto::Envelope request) {
+  auto reply = client.Call(std::move(request));
+  if (!reply.ok()) ExitWithError(reply.status());
+  return *reply;
+}
+
+std::string ToJson(const google::protobuf::Message& message) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  options.always_print_primitive_fields = true;
+  std::string out;
+  (void)google::protobuf::util::MessageToJsonString(message, &out, options);
+  return out;
+}
+
+std::string JobStateName(proto::JobState state) {
+  switch (state) {
+    case proto::JOB_QUEUED: return "queued";
+    case proto::JOB_RUNNING: return "running";
+    case proto::JOB_DONE: return "done";
+    case proto::JOB_FAILED: return "failed";
+    case proto::JOB_CANCELLED: return "cancelled";
+    default: return "unknown";
+  }
+}
+
+std::string MethodName(proto::Method method) {
+  switch (method) {
+    case proto::METHOD_PISTACCHIO: return "pistacchio";
+    case proto::METHOD_EVOCMY: return "evocmy";
+    case proto::METHOD_IRACE: return "irace";
+    default: return "-";
+  }
+}
+
+std::string ProgressLine(const proto::JobStatus& s, int width) {
+  const double budget = s.budget() > 0 ? static_cast<double>(s.budget()) : 1.0;
+  const double fraction = std::min(1.0, static_cast<double>(s.results()) / budget);
+  const int filled = static_cast<int>(fraction * width + 0.5);
+  std::string bar = std::string(filled, '#') + std::string(width - filled, '.');
+  std::string best = s.has_best() ? absl::StrFormat("%.4g", s.best().estimated_cost()) : "-";
+  return absl::StrFormat("job %d [%s] %3.0f%% %d/%d evaluations | best cost %s | %.0f ev/s | "
+                         "%d workers | %s",
+                         s.job_id(), bar, 100.0 * fraction, s.results(), s.budget(), best,
+                         s.evaluations_per_second(), s.workers(), JobStateName(s.state()));
+}
+
+namespace {
+
+bool Finished(proto::JobState s) {
+  return s == proto::JOB_DONE || s == proto::JOB_FAILED || s == proto::JOB_CANCELLED;
+}
+
+proto::JobStatus QueryStatus(service::Client& client, std::uint64_t job_id) {
+  proto::Envelope req;
+  req.mutable_get_job_status()->set_job_id(job_id);
+  return CallOrExit(client, req).job_status();
+}
+
+}  // namespace
+
+proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool json) {
+  auto status_endpoint = service::StatusEndpoint(client);
+  if (!status_endpoint.ok()) ExitWithError(status_endpoint.status());
+  zmq::context_t context{1};
+  zmq::socket_t sub(context, zmq::socket_type::sub);
+  sub.set(zmq::sockopt::linger, 0);
+  sub.set(zmq::sockopt::subscribe, job_id ? absl::StrCat("job.", job_id, ".") : "job.");
+  sub.connect(*status_endpoint);
+  const bool tty = isatty(STDERR_FILENO);
+  std::map<std::uint64_t, proto::JobStatus> last;
+  auto draw = [&](const proto::JobStatus& s, bool final_line) {
+    if (json) {
+      std::cout << ToJson(s) << std::endl;
+      return;
+    }
+    if (tty) {
+      std::fprintf(stderr, "\r\033[K%s%s", ProgressLine(s).c_str(), final_line ? "\n" : "");
+    } else {
+      std::fprintf(stderr, "%s\n", ProgressLine(s).c_str());
+    }
+    std::fflush(stderr);
+  };
+  proto::JobStatus current;
+  if (job_id) {
+    current = QueryStatus(client, job_id);  // also: the job exists
+    draw(current, Finished(current.state()));
+    if (Finished(current.state())) return current;
+  }
+  auto last_event = std::chrono::steady_clock::now();
+  auto last_draw = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  for (;;) {
+    zmq::pollitem_t items[] = {{sub.handle(), 0, ZMQ_POLLIN, 0}};
+    zmq::poll(items, 1, std::chrono::milliseconds(500));
+    const auto now = std::chrono::steady_clock::now();
+    if (items[0].revents & ZMQ_POLLIN) {
+      std::vector<zmq::message_t> parts;
+      if (!zmq::recv_multipart(sub, std::back_inserter(parts), zmq::recv_flags::dontwait) ||
+          parts.size() != 2) {
+        continue;
+      }
+      proto::StatusEvent event;
+      if (!event.ParseFromArray(parts[1].data(), static_cast<int>(parts[1].size())) ||
+          !event.has_job()) {
+        continue;
+      }
+      last_event = now;
+      const proto::JobStatus& s = event.job();
+      const bool done = Finished(s.state());
+      // Redraw at most 10 times a second on a terminal, once a second otherwise.
+      const auto gap = tty || json ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+      if (done || now - last_draw >= gap) {
+        draw(s, done);
+        last_draw = now;
+      }
+      if (job_id && done) return QueryStatus(client, job_id);
+      continue;
+    }
+    if (now - last_event > std::chrono::seconds(3)) {
+      // Quiet: ask directly (a finished job, or a master that went away).
+      last_event = now;
+      if (job_id) {
+        current = QueryStatus(client, job_id);
+        draw(current, Finished(current.state()));
+        if (Finished(current.state())) return current;
+      } else {
+        proto::Envelope req;
+        req.mutable_list_jobs();
+        CallOrExit(client, req);
+      }
+    }
+  }
+}
+
+void PrintResult(const proto::JobResult& r, bool json) {
+  if (json) {
+    std::cout << ToJson(r) << std::endl;
+    return;
+  }
+  const proto::JobStatus& s = r.status();
+  std::cout << "job " << s.job_id() << " (" << JobStateName(s.state()) << ", " << s.results()
+            << "/" << s.budget() << " evaluations)\n";
+  if (!s.error().empty()) std::cout << "error: " << s.error() << "\n";
+  if (r.has_best()) {
+    std::cout << "best design: " << r.best().controller() << "\n"
+              << "cost: " << absl::StrFormat("%.17g", r.best().estimated_cost()) << " (mean of "
+              << r.best().evaluations() << " evaluations)\n";
+  } else {
+    std::cout << "best design: none yet\n";
+  }
+  std::cout << "evaluations: " << r.evaluations_csv() << "\n";
+}
+
+}  // namespace shepherd::cli

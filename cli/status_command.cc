@@ -1,0 +1,43 @@
+// shepherd status JOB: one job's state and progress.
+#include <iostream>
+#include <memory>
+
+#include "absl/strings/str_format.h"
+#include "commands.h"
+#include "service_cli.h"
+
+namespace shepherd::cli {
+
+void AddStatusCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("status", "Show a job's state and progress");
+  auto options = std::make_shared<ServiceOptions>();
+  auto job = std::make_shared<std::uint64_t>(0);
+  cmd->add_option("JOB", *job, "job id")->required();
+  AddServiceOptions(cmd, options.get());
+  cmd->callback([options, job] {
+    service::Client client(options->master, options->timeout_ms);
+    proto::Envelope req;
+    req.mutable_get_job_status()->set_job_id(*job);
+    const proto::JobStatus s = CallOrExit(client, req).job_status();
+    if (options->json) {
+      std::cout << ToJson(s) << std::endl;
+      return;
+    }
+    std::cout << "job:         " << s.job_id() << " " << s.name() << "\n"
+              << "state:       " << JobStateName(s.state()) << "\n"
+              << "method:      " << MethodName(s.spec().method()) << " on "
+              << s.spec().scenario() << ", seed " << s.spec().seed() << "\n"
+              << "evaluations: " << s.results() << " of " << s.budget() << " (" << s.in_flight()
+              << " running)\n"
+              << "iteration:   " << s.iteration() << "\n"
+              << "rate:        " << absl::StrFormat("%.1f", s.evaluations_per_second())
+              << " evaluations/s, " << s.workers() << " workers\n";
+    if (s.has_best()) {
+      std::cout << "best cost:   " << absl::StrFormat("%.6g", s.best().estimated_cost()) << "\n"
+                << "best design: " << s.best().controller() << "\n";
+    }
+    if (!s.error().empty()) std::cout << "error:       " << s.error() << "\n";
+  });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,33 @@
+// shepherd submit JOBFILE: sends a job to the master, prints its id.
+#include <iostream>
+#include <memory>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "service_cli.h"
+#include "shepherd/service/job_spec.h"
+
+namespace shepherd::cli {
+
+void AddSubmitCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("submit", "Submit a design job (a .txtpb job file) to the master");
+  auto options = std::make_shared<ServiceOptions>();
+  auto file = std::make_shared<std::string>();
+  cmd->add_option("JOBFILE", *file, "job file, protobuf text format (configs/jobs/)")->required();
+  AddServiceOptions(cmd, options.get());
+  cmd->callback([options, file] {
+    auto spec = service::LoadJobSpecFile(*file);
+    if (!spec.ok()) ExitWithError(spec.status());
+    service::Client client(options->master, options->timeout_ms);
+    proto::Envelope req;
+    *req.mutable_submit_job()->mutable_spec() = *spec;
+    proto::Envelope reply = CallOrExit(client, req);
+    if (options->json) {
+      std::cout << ToJson(reply.submit_job_reply()) << std::endl;
+    } else {
+      std::cout << reply.submit_job_reply().job_id() << std::endl;
+    }
+  });
+}
+
+}  // namespace shepherd::cli
