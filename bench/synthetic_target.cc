@@ -122,11 +122,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "synthetic_target: unknown problem in instance '%s'\n", argv[4]);
     return 1;
   }
-  // Instances scale the landscape and add an offset (so that ranks, not raw costs, matter);
-  // the noise depends on the seed only: configurations run with one seed share it, as
-  // runs of a real stochastic algorithm with one seed are correlated.
-  shepherd::Rng rng(shepherd::DeriveSeed(seed, "synthetic", static_cast<std::uint64_t>(k)));
-  const double cost = q * (1.0 + 0.2 * k) + k + rng.Normal(0.0, 1.0) + 0.3 * rng.Normal(0.0, 1.0) * q;
+  // Instances scale the landscape and add an offset (so that ranks, not raw costs, matter).
+  // The noise has a part shared by every configuration run with one seed (runs of a real
+  // stochastic algorithm with one seed are correlated) and a part of the configuration's own
+  // that grows with its cost, so that ranks on one instance are noisy and racing matters.
+  std::string text;
+  for (int i = 5; i < argc; ++i) text += std::string(argv[i]) + " ";
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a of the switches
+  for (unsigned char ch : text) hash = (hash ^ ch) * 0x100000001b3ULL;
+  shepherd::Rng shared(shepherd::DeriveSeed(seed, "synthetic", static_cast<std::uint64_t>(k)));
+  shepherd::Rng own(shepherd::DeriveSeed(seed, "configuration", hash));
+  const double cost = q * (1.0 + 0.2 * k) + k + shared.Normal(0.0, 1.0) + own.Normal(0.0, 0.5 + 0.2 * q);
   std::printf("%.10g\n", cost);
   return 0;
 }

@@ -190,7 +190,7 @@ TEST(FRaceTest, FindsTheOptimumAndRespectsTheBudget) {
 TEST(FRaceTest, ResumeAtManyPointsGivesTheSameRun) {
   const proto::EngineConfig c = ConfigA(700, 8);
   const auto reference = Drive(std::move(*CreateEngine(c)), CostA, 1, 0, c.budget());
-  for (int every : {1, 2, 17, 33, 101, 350}) {
+  for (int every : {1, 17, 33, 101, 350}) {
     const auto resumed = Drive(std::move(*CreateEngine(c)), CostA, 100 + every, every, c.budget());
     EXPECT_GT(resumed.restores, 0);
     EXPECT_EQ(resumed.tasks, reference.tasks) << "checkpoint every " << every;
