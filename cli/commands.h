@@ -20,5 +20,7 @@ void AddWorkersCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
 void AddDesignCommand(CLI::App& app);
+void AddReplayCommand(CLI::App& app);
+void AddExperimentCommand(CLI::App& app);
 
 }  // namespace shepherd::cli

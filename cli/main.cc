@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   shepherd::cli::AddEvaluateCommand(app);
   shepherd::cli::AddTuneCommand(app);
   shepherd::cli::AddDesignCommand(app);
+  shepherd::cli::AddReplayCommand(app);
+  shepherd::cli::AddExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,77 @@
+// shepherd experiment: the paper's protocol (SPEC 8) as one command, into a results folder.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "shepherd/experiment/runner.h"
+#include "shepherd/experiment/spec.h"
+
+namespace shepherd::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void RequestStop(int) { g_stop.store(true); }
+
+struct ExperimentOptions {
+  std::string file;
+  std::string out;
+  std::string master;
+  bool local = false;
+  int threads = 2;
+};
+
+void RunExperimentCommand(const ExperimentOptions& opt) {
+  if (!opt.master.empty() && opt.local) ExitWithError("give one of --master ADDR or --local");
+  if (opt.threads < 1) ExitWithError("--threads must be at least 1");
+  auto experiment = experiment::LoadExperimentFile(opt.file);
+  if (!experiment.ok()) ExitWithError(experiment.status());
+  std::string out = opt.out;
+  if (out.empty()) {
+    out = "results/" + (experiment->spec.name().empty() ? std::string("experiment")
+                                                        : experiment->spec.name());
+  }
+  experiment::RunOptions options;
+  options.threads = opt.threads;
+  options.master = opt.master;
+  options.progress = &std::cout;
+  options.stop = &g_stop;
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGTERM, RequestStop);
+  auto summary = experiment::RunExperiment(*experiment, out, options);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!summary.ok()) ExitWithError(summary.status());
+  std::printf("%d of %d runs done (%d now, %d before), %lld simulations; results in %s\n",
+              summary->already_done + summary->done_now, summary->planned, summary->done_now,
+              summary->already_done, static_cast<long long>(summary->simulations), out.c_str());
+  if (summary->stopped) {
+    std::printf("stopped: run the same command again to resume\n");
+    ExitWithError("experiment stopped before the end", 3);
+  }
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App& app) {
+  auto opt = std::make_shared<ExperimentOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "experiment",
+      "Run an experiment (scenarios x methods x design runs, then assessment) into a results "
+      "folder; stop with Ctrl-C and run again to resume");
+  cmd->add_option("EXPFILE", opt->file, "experiment spec, e.g. configs/experiments/quick.txtpb")
+      ->required();
+  cmd->add_option("--out", opt->out, "results folder (default results/<experiment name>)");
+  cmd->add_option("--master", opt->master, "run the design runs as jobs on this master (tcp://HOST:PORT)");
+  cmd->add_flag("--local", opt->local, "run everything in this process (the default)");
+  cmd->add_option("--threads", opt->threads, "simulations at a time with --local")
+      ->capture_default_str();
+  cmd->callback([opt] { RunExperimentCommand(*opt); });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,36 @@
+// One automatic design run as a job on a running master (`shepherd experiment --master`):
+// submit, follow, fetch the design and every evaluation.
+#pragma once
+
+#include <atomic>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "shepherd/experiment/results.h"
+#include "shepherd/experiment/spec.h"
+#include "shepherd/job.pb.h"
+
+namespace shepherd::experiment {
+
+struct MasterDesign {
+  std::string controller;
+  double estimated_cost = 0.0;
+  std::vector<EvaluationRow> evaluations;  // in task order
+};
+
+// The job of a design run: the run's seed as the job's seed (so its engine is the one a local
+// run creates), the experiment's engine options and simulation settings.
+proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
+
+// Submits the run's job to `endpoint`, polls it every second (progress lines to `progress`),
+// and reads its result; the master's evaluations CSV must be readable from here (same machine
+// or shared folder). `stop` set: the job is cancelled and Cancelled returned.
+// Errors: Unavailable (no master), the job's failure, an unreadable evaluations file;
+// Unimplemented in a build without the service.
+absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms, const Experiment& e,
+                            const PlannedRun& run, const std::atomic<bool>* stop,
+                            std::ostream* progress, MasterDesign& out);
+
+}  // namespace shepherd::experiment

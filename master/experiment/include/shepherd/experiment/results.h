@@ -1,0 +1,79 @@
+// The results folder of an experiment (docs/experiments.md): tidy CSV tables, written as the
+// experiment goes and read back by `shepherd report` (which needs nothing else).
+//
+//   evaluations.csv  method,scenario,run,task,candidate,instance,seed,cost,score
+//   designs.csv      method,scenario,run,seed,engine_seed,budget,evaluations,estimated_cost,
+//                    design_file,design
+//   assessment.csv   method,scenario,run,seed,score,cost
+//   designs/<method>-<scenario>-<run>.fsm | .genome   (the design, usable by AutoMoDe)
+//
+// Numbers are printed with 17 significant digits (doubles round-trip exactly).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+namespace shepherd::experiment {
+
+struct EvaluationRow {
+  std::string method, scenario;
+  int run = 0;
+  std::uint64_t task = 0, candidate = 0;
+  int instance = 0;
+  std::uint64_t seed = 0;
+  double cost = 0.0, score = 0.0;
+};
+
+struct DesignRow {
+  std::string method, scenario;
+  int run = 0;
+  std::uint64_t seed = 0;         // the design run's seed (0: manual, rwalk)
+  std::uint64_t engine_seed = 0;  // its engine's generator seed (0: manual, rwalk)
+  std::int64_t budget = 0;        // simulations allowed (0: manual, rwalk)
+  std::int64_t evaluations = 0;   // simulations used
+  double estimated_cost = 0.0;    // the engine's estimate of the design's cost (NaN: none)
+  std::string design_file;        // relative to the folder: designs/<key>.fsm|.genome
+  std::string design;             // FSM string; for EvoCMY the genome file path (= design_file)
+};
+
+struct AssessmentRow {
+  std::string method, scenario;
+  int run = 0;
+  std::uint64_t seed = 0;
+  double score = 0.0, cost = 0.0;
+};
+
+inline constexpr std::string_view kEvaluationsHeader =
+    "method,scenario,run,task,candidate,instance,seed,cost,score";
+inline constexpr std::string_view kDesignsHeader =
+    "method,scenario,run,seed,engine_seed,budget,evaluations,estimated_cost,design_file,design";
+inline constexpr std::string_view kAssessmentHeader = "method,scenario,run,seed,score,cost";
+
+// One CSV line each (no newline).
+std::string FormatRow(const EvaluationRow& r);
+std::string FormatRow(const DesignRow& r);
+std::string FormatRow(const AssessmentRow& r);
+
+struct ResultsTables {
+  std::vector<EvaluationRow> evaluations;
+  std::vector<DesignRow> designs;
+  std::vector<AssessmentRow> assessments;
+};
+
+// Reads the three tables of `dir`. A missing file is an empty table (except when
+// `require_all`); a last line without its newline (an interrupted write) is ignored.
+// Errors: InvalidArgument "FILE:LINE: ..." naming the bad field.
+absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_all = false);
+
+// CSV fields: quoted when they hold a comma, a quote or a line break.
+std::string CsvField(std::string_view field);
+// Splits one CSV line into fields. Error: an unterminated quote.
+absl::StatusOr<std::vector<std::string>> SplitCsvLine(std::string_view line);
+// Doubles with 17 significant digits ("nan" for NaN).
+std::string ExactNumber(double v);
+
+}  // namespace shepherd::experiment

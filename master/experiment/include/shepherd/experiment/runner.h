@@ -1,0 +1,43 @@
+// Runs an experiment into a results folder (results.h), resumably: a design run is written
+// (its evaluations, then its design, then its assessment) only once it is complete, and a
+// restarted experiment skips every run the folder already holds. A run interrupted midway is
+// started again from its beginning (its seeds are fixed, so it is the same run).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "shepherd/experiment/spec.h"
+
+namespace shepherd::experiment {
+
+struct RunOptions {
+  int threads = 2;                 // simulations at a time (--local)
+  std::string master;              // non-empty: submit design runs to this master (tcp://...)
+  int master_timeout_ms = 5000;    // per request to the master
+  std::ostream* progress = nullptr;  // live progress lines (none if null)
+  double progress_interval_s = 10.0;  // between progress lines within a design run
+  // Polled between simulations: true stops the experiment (the current run is dropped).
+  const std::atomic<bool>* stop = nullptr;
+  // Tests: stop by itself after completing this many new runs (< 0: never).
+  int stop_after_runs = -1;
+};
+
+struct RunSummary {
+  int planned = 0;        // runs in the plan (design runs + fixed-design assessments)
+  int already_done = 0;   // found complete in the folder and skipped
+  int done_now = 0;       // completed by this call
+  std::int64_t simulations = 0;  // simulated by this call (design + assessment)
+  bool stopped = false;   // ended by `stop` or stop_after_runs before the plan was complete
+};
+
+// Errors: the folder holds a different experiment (FailedPrecondition naming the file), an
+// unwritable folder, an engine or simulation error, or the master's error.
+absl::StatusOr<RunSummary> RunExperiment(const Experiment& experiment, const std::string& dir,
+                                         const RunOptions& options);
+
+}  // namespace shepherd::experiment

@@ -1,0 +1,79 @@
+// Experiment specs (configs/experiments/*.txtpb) and the plan they stand for: which design
+// runs and assessments there are, and every seed (SPEC 8; docs/experiments.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "shepherd/engine.pb.h"
+#include "shepherd/experiment.pb.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/scenario.h"
+
+namespace shepherd::experiment {
+
+// The four methods of the paper; in the paper's order of presentation in its figures.
+enum class Method { kRWalk, kManual, kEvoCmy, kPistacchio };
+
+std::string MethodName(Method m);        // "rwalk", "manual", "evocmy", "pistacchio"
+std::string MethodLabel(Method m);       // "R-Walk", "Manual", "EvoCMY", "Pistacchio"
+absl::StatusOr<Method> ParseMethod(std::string_view name);
+// Pistacchio and EvoCMY design; manual and rwalk have one fixed design per scenario.
+bool IsAutomatic(Method m);
+// Every method in display order.
+std::vector<Method> AllMethods();
+
+// A validated spec with its defaults applied.
+struct Experiment {
+  proto::ExperimentSpec spec;         // as given, defaults filled in
+  std::vector<sim::Scenario> scenarios;
+  std::vector<Method> methods;        // display order
+  int runs = 10;
+  std::int64_t budget = 100000;
+  double confidence = 0.95;
+  sim::SimulationSettings settings;
+};
+
+// Errors: InvalidArgument naming `source_name` with the line and column of a syntax error, or
+// the invalid field ("scenarios: 'x' ...", "runs must be >= 1").
+absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name);
+absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path);
+// The spec in canonical text form (what the results folder keeps as experiment.txtpb).
+std::string CanonicalText(const Experiment& experiment);
+
+// Seeds (all kept below 2^53, seeds.h):
+//   design run r of method m on scenario s: DeriveSeed(seed, "run/<m>/<s>", r); it plays the
+//     role of a job's seed: the engine's generator is DeriveSeed(run seed, "engine", 0), as
+//     for `shepherd submit` (service::EngineConfigForJob), so --local and --master agree.
+//   assessment r on scenario s: DeriveSeed(seed, "assess/<s>", r), shared by every method
+//     (paired observations; fresh: no engine ever draws it).
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const sim::Scenario& s, int run);
+std::uint64_t EngineSeed(std::uint64_t run_seed);
+std::uint64_t AssessmentSeed(const Experiment& e, const sim::Scenario& s, int run);
+
+// One row of the plan: design run `run` (1-based) of `method` on `scenario`; for manual and
+// rwalk there is no design process, and `run` numbers the assessments.
+struct PlannedRun {
+  Method method;
+  sim::Scenario scenario;
+  int run = 1;
+  std::uint64_t run_seed = 0;         // 0 for manual and rwalk
+  std::uint64_t assessment_seed = 0;
+};
+// Runs in the order they are carried out: run 1 of every scenario and method, then run 2, ...
+// (so a partial experiment has every scenario).
+std::vector<PlannedRun> Plan(const Experiment& e);
+
+// The engine configuration of an automatic design run.
+proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run);
+
+// The controller of a manual or rwalk design (the manual FSM of the scenario, R-Walk's FSM).
+absl::StatusOr<std::string> FixedDesign(Method m, const sim::Scenario& s);
+
+// Key of a run in file names and tables: "<method>-<scenario>-<run>", e.g. "evocmy-herding-c2-3".
+std::string RunKey(Method m, const sim::Scenario& s, int run);
+
+}  // namespace shepherd::experiment

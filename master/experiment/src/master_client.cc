@@ -1,0 +1,128 @@
+#include "shepherd/experiment/master_client.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+#ifdef SHEPHERD_HAVE_SERVICE
+#include "shepherd/service/client.h"
+#endif
+
+namespace shepherd::experiment {
+
+proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
+  proto::JobSpec job;
+  job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(run.method, run.scenario, run.run)));
+  job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
+                                                   : proto::METHOD_EVOCMY);
+  job.set_scenario(sim::ScenarioName(run.scenario));
+  job.set_budget(e.budget);
+  job.set_seed(run.run_seed);
+  *job.mutable_engine()->mutable_frace() = e.spec.frace();
+  *job.mutable_engine()->mutable_evolution() = e.spec.evolution();
+  *job.mutable_simulation() = e.spec.simulation();
+  return job;
+}
+
+#ifdef SHEPHERD_HAVE_SERVICE
+namespace {
+
+// The master's CSV: job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,
+// wall_seconds.
+absl::Status ReadMasterEvaluations(const std::string& path, const PlannedRun& run,
+                                   std::vector<EvaluationRow>& rows) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read the master's evaluations file ", path));
+  std::string line;
+  std::getline(in, line);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    auto fields = SplitCsvLine(line);
+    if (!fields.ok() || fields->size() < 8) {
+      return absl::InvalidArgumentError(absl::StrCat(path, ":", number, ": not an evaluation row"));
+    }
+    const auto& f = *fields;
+    EvaluationRow r;
+    r.method = std::string(MethodName(run.method));
+    r.scenario = sim::ScenarioName(run.scenario);
+    r.run = run.run;
+    r.task = std::stoull(f[1]);
+    r.candidate = std::stoull(f[2]);
+    r.instance = std::stoi(f[3]);
+    r.seed = std::stoull(f[5]);
+    r.cost = std::stod(f[6]);
+    r.score = std::stod(f[7]);
+    rows.push_back(std::move(r));
+  }
+  std::sort(rows.begin(), rows.end(),
+            [](const EvaluationRow& a, const EvaluationRow& b) { return a.task < b.task; });
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms, const Experiment& e,
+                            const PlannedRun& run, const std::atomic<bool>* stop,
+                            std::ostream* progress, MasterDesign& out) {
+  service::Client client(endpoint, timeout_ms);
+  proto::Envelope submit;
+  *submit.mutable_submit_job()->mutable_spec() = JobSpecFor(e, run);
+  auto reply = client.Call(submit);
+  if (!reply.ok()) return reply.status();
+  if (!reply->has_submit_job_reply()) return absl::InternalError("the master did not answer SubmitJob");
+  const std::uint64_t job_id = reply->submit_job_reply().job_id();
+  auto last_line = std::chrono::steady_clock::now();
+  while (true) {
+    if (stop != nullptr && stop->load()) {
+      proto::Envelope cancel;
+      cancel.mutable_cancel_job()->set_job_id(job_id);
+      (void)client.Call(cancel);
+      return absl::CancelledError("stopped");
+    }
+    proto::Envelope ask;
+    ask.mutable_get_job_status()->set_job_id(job_id);
+    auto status = client.Call(ask);
+    if (!status.ok()) return status.status();
+    const proto::JobStatus& s = status->job_status();
+    if (s.state() == proto::JOB_DONE) break;
+    if (s.state() == proto::JOB_FAILED || s.state() == proto::JOB_CANCELLED) {
+      return absl::InternalError(absl::StrCat("job ", job_id, " on ", endpoint, " ended ",
+                                              proto::JobState_Name(s.state()), ": ", s.error()));
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && std::chrono::duration<double>(now - last_line).count() >= 10.0) {
+      last_line = now;
+      *progress << absl::StrFormat("  job %d: %d/%d simulations, %d workers, %.0f sims/s", job_id,
+                                   s.results(), s.budget(), s.workers(), s.evaluations_per_second())
+                << std::endl;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  proto::Envelope get;
+  get.mutable_get_job_result()->set_job_id(job_id);
+  auto result = client.Call(get);
+  if (!result.ok()) return result.status();
+  const proto::JobResult& r = result->job_result();
+  out.controller = r.best().controller();
+  out.estimated_cost = r.best().estimated_cost();
+  return ReadMasterEvaluations(r.evaluations_csv(), run, out.evaluations);
+}
+
+#else
+
+absl::Status DesignOnMaster(const std::string&, int, const Experiment&, const PlannedRun&,
+                            const std::atomic<bool>*, std::ostream*, MasterDesign&) {
+  return absl::UnimplementedError("this build has no service client (shepherd_service)");
+}
+
+#endif
+
+}  // namespace shepherd::experiment

@@ -1,0 +1,211 @@
+#include "shepherd/experiment/results.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+
+namespace shepherd::experiment {
+namespace {
+
+bool ParseU64(const std::string& s, std::uint64_t& out) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  out = std::strtoull(s.c_str(), nullptr, 10);
+  return errno == 0;
+}
+
+bool ParseI64(const std::string& s, std::int64_t& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && end && *end == '\0';
+}
+
+bool ParseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end && *end == '\0';
+}
+
+// Reads `path` as CSV with the given header; calls row(fields, where) for each data line.
+template <typename Fn>
+absl::Status ReadTable(const std::string& path, std::string_view header, bool required, Fn row) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    if (required) return absl::NotFoundError(absl::StrCat("cannot read ", path));
+    return absl::OkStatus();
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  size_t pos = 0;
+  int line_number = 0;
+  const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
+  while (pos < text.size()) {
+    const size_t end = text.find('\n', pos);
+    if (end == std::string::npos) break;  // an interrupted last line
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string where = absl::StrCat(path, ":", line_number);
+    if (line_number == 1) {
+      if (line != header) {
+        return absl::InvalidArgumentError(
+            absl::StrCat(where, ": header is '", line, "', expected '", std::string(header), "'"));
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    auto fields = SplitCsvLine(line);
+    if (!fields.ok()) return absl::InvalidArgumentError(absl::StrCat(where, ": ", fields.status().message()));
+    if (fields->size() != columns) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, ": ", fields->size(), " fields, expected ", columns));
+    }
+    absl::Status s = row(*fields, where);
+    if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status BadField(const std::string& where, std::string_view name, const std::string& value) {
+  return absl::InvalidArgumentError(absl::StrCat(where, ": ", std::string(name), " '", value, "' is not valid"));
+}
+
+}  // namespace
+
+std::string CsvField(std::string_view field) {
+  if (field.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(field);
+  std::string out = "\"";
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+absl::StatusOr<std::vector<std::string>> SplitCsvLine(std::string_view line) {
+  std::vector<std::string> fields;
+  std::string current;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          current += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        current += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(std::move(current));
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (quoted) return absl::InvalidArgumentError("unterminated quoted field");
+  fields.push_back(std::move(current));
+  return fields;
+}
+
+std::string ExactNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+std::string FormatRow(const EvaluationRow& r) {
+  return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.task, ",", r.candidate, ",",
+                      r.instance, ",", r.seed, ",", ExactNumber(r.cost), ",", ExactNumber(r.score));
+}
+
+std::string FormatRow(const DesignRow& r) {
+  return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.seed, ",", r.engine_seed, ",",
+                      r.budget, ",", r.evaluations, ",", ExactNumber(r.estimated_cost), ",",
+                      CsvField(r.design_file), ",", CsvField(r.design));
+}
+
+std::string FormatRow(const AssessmentRow& r) {
+  return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.seed, ",",
+                      ExactNumber(r.score), ",", ExactNumber(r.cost));
+}
+
+absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_all) {
+  ResultsTables t;
+  absl::Status s = ReadTable(
+      dir + "/evaluations.csv", kEvaluationsHeader, require_all,
+      [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+        EvaluationRow r;
+        r.method = f[0];
+        r.scenario = f[1];
+        std::int64_t run = 0, instance = 0;
+        if (!ParseI64(f[2], run)) return BadField(where, "run", f[2]);
+        if (!ParseU64(f[3], r.task)) return BadField(where, "task", f[3]);
+        if (!ParseU64(f[4], r.candidate)) return BadField(where, "candidate", f[4]);
+        if (!ParseI64(f[5], instance)) return BadField(where, "instance", f[5]);
+        if (!ParseU64(f[6], r.seed)) return BadField(where, "seed", f[6]);
+        if (!ParseDouble(f[7], r.cost)) return BadField(where, "cost", f[7]);
+        if (!ParseDouble(f[8], r.score)) return BadField(where, "score", f[8]);
+        r.run = static_cast<int>(run);
+        r.instance = static_cast<int>(instance);
+        t.evaluations.push_back(std::move(r));
+        return absl::OkStatus();
+      });
+  if (!s.ok()) return s;
+  s = ReadTable(dir + "/designs.csv", kDesignsHeader, require_all,
+                [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+                  DesignRow r;
+                  r.method = f[0];
+                  r.scenario = f[1];
+                  std::int64_t run = 0;
+                  if (!ParseI64(f[2], run)) return BadField(where, "run", f[2]);
+                  if (!ParseU64(f[3], r.seed)) return BadField(where, "seed", f[3]);
+                  if (!ParseU64(f[4], r.engine_seed)) return BadField(where, "engine_seed", f[4]);
+                  if (!ParseI64(f[5], r.budget)) return BadField(where, "budget", f[5]);
+                  if (!ParseI64(f[6], r.evaluations)) return BadField(where, "evaluations", f[6]);
+                  if (!ParseDouble(f[7], r.estimated_cost)) return BadField(where, "estimated_cost", f[7]);
+                  r.run = static_cast<int>(run);
+                  r.design_file = f[8];
+                  r.design = f[9];
+                  t.designs.push_back(std::move(r));
+                  return absl::OkStatus();
+                });
+  if (!s.ok()) return s;
+  s = ReadTable(dir + "/assessment.csv", kAssessmentHeader, require_all,
+                [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+                  AssessmentRow r;
+                  r.method = f[0];
+                  r.scenario = f[1];
+                  std::int64_t run = 0;
+                  if (!ParseI64(f[2], run)) return BadField(where, "run", f[2]);
+                  if (!ParseU64(f[3], r.seed)) return BadField(where, "seed", f[3]);
+                  if (!ParseDouble(f[4], r.score)) return BadField(where, "score", f[4]);
+                  if (!ParseDouble(f[5], r.cost)) return BadField(where, "cost", f[5]);
+                  r.run = static_cast<int>(run);
+                  t.assessments.push_back(std::move(r));
+                  return absl::OkStatus();
+                });
+  if (!s.ok()) return s;
+  return t;
+}
+
+}  // namespace shepherd::experiment

@@ -1,0 +1,376 @@
+#include "shepherd/experiment/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "shepherd/engine/engine.h"
+#include "shepherd/eval/evaluate.h"
+#include "shepherd/experiment/master_client.h"
+#include "shepherd/experiment/results.h"
+#include "shepherd/local/local_runner.h"
+
+namespace shepherd::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using Key = std::tuple<std::string, std::string, int>;  // method, scenario, run
+
+Key KeyOf(const PlannedRun& p) {
+  return {std::string(MethodName(p.method)), sim::ScenarioName(p.scenario), p.run};
+}
+
+absl::Status ReadWholeFile(const fs::path& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read ", path.string()));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  out = buffer.str();
+  return absl::OkStatus();
+}
+
+absl::Status WriteWholeFile(const fs::path& path, std::string_view text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) return absl::InternalError(absl::StrCat("cannot write ", tmp.string()));
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) return absl::InternalError(absl::StrCat("cannot rename ", tmp.string(), ": ", ec.message()));
+  return absl::OkStatus();
+}
+
+// Cuts an interrupted last line and writes the header of a new or empty table.
+absl::Status PrepareTable(const fs::path& path, std::string_view header) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    std::string text;
+    absl::Status s = ReadWholeFile(path, text);
+    if (!s.ok()) return s;
+    const size_t last = text.rfind('\n');
+    const size_t keep = last == std::string::npos ? 0 : last + 1;
+    if (keep != text.size()) {
+      fs::resize_file(path, keep, ec);
+      if (ec) return absl::InternalError(absl::StrCat("cannot truncate ", path.string()));
+    }
+    if (keep > 0) return absl::OkStatus();
+  }
+  return WriteWholeFile(path, std::string(header) + "\n");
+}
+
+// Appends lines and flushes them to the file before returning.
+absl::Status AppendLines(const fs::path& path, const std::string& lines) {
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  out << lines;
+  out.flush();
+  out.close();
+  if (!out) return absl::InternalError(absl::StrCat("cannot append to ", path.string()));
+  return absl::OkStatus();
+}
+
+std::string FormatSeconds(double s) {
+  if (s < 60) return absl::StrFormat("%.0f s", s);
+  if (s < 3600) return absl::StrFormat("%.1f min", s / 60);
+  return absl::StrFormat("%.1f h", s / 3600);
+}
+
+class Runner {
+ public:
+  Runner(const Experiment& e, fs::path dir, const RunOptions& options)
+      : e_(e), dir_(std::move(dir)), options_(options) {}
+
+  absl::StatusOr<RunSummary> Run();
+
+ private:
+  absl::Status PrepareFolder(const ResultsTables& tables);
+  bool StopRequested() const {
+    return options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed);
+  }
+  void Say(const std::string& line) {
+    if (options_.progress) *options_.progress << line << std::endl;
+  }
+  // Designs one automatic run; fills the rows. Cancelled if a stop was requested.
+  absl::Status Design(const PlannedRun& run, DesignRow& design, std::vector<EvaluationRow>& rows);
+  absl::Status DesignLocally(const PlannedRun& run, DesignRow& design,
+                             std::vector<EvaluationRow>& rows);
+  absl::StatusOr<AssessmentRow> Assess(const PlannedRun& run, const std::string& controller);
+  absl::Status WriteDesignFile(const PlannedRun& run, const std::string& controller,
+                               DesignRow& design);
+
+  const Experiment& e_;
+  fs::path dir_;
+  const RunOptions& options_;
+  RunSummary summary_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+absl::Status Runner::PrepareFolder(const ResultsTables& tables) {
+  std::error_code ec;
+  fs::create_directories(dir_ / "designs", ec);
+  if (ec) return absl::InternalError(absl::StrCat("cannot create ", (dir_ / "designs").string(), ": ", ec.message()));
+  const fs::path spec_path = dir_ / "experiment.txtpb";
+  const std::string canonical = CanonicalText(e_);
+  if (fs::exists(spec_path, ec)) {
+    std::string existing;
+    absl::Status s = ReadWholeFile(spec_path, existing);
+    if (!s.ok()) return s;
+    if (existing != canonical) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          spec_path.string(), " holds a different experiment: use another results folder, or "
+                              "the same experiment file to resume"));
+    }
+  } else {
+    absl::Status s = WriteWholeFile(spec_path, canonical);
+    if (!s.ok()) return s;
+  }
+  for (auto [name, header] : {std::pair{"evaluations.csv", kEvaluationsHeader},
+                              std::pair{"designs.csv", kDesignsHeader},
+                              std::pair{"assessment.csv", kAssessmentHeader}}) {
+    absl::Status s = PrepareTable(dir_ / name, header);
+    if (!s.ok()) return s;
+  }
+  // Evaluations of runs that never finished are dropped: the run starts over.
+  std::set<Key> finished;
+  for (const DesignRow& d : tables.designs) finished.insert({d.method, d.scenario, d.run});
+  bool stale = false;
+  for (const EvaluationRow& r : tables.evaluations) {
+    if (!finished.count({r.method, r.scenario, r.run})) stale = true;
+  }
+  if (stale) {
+    std::string text = std::string(kEvaluationsHeader) + "\n";
+    for (const EvaluationRow& r : tables.evaluations) {
+      if (finished.count({r.method, r.scenario, r.run})) absl::StrAppend(&text, FormatRow(r), "\n");
+    }
+    absl::Status s = WriteWholeFile(dir_ / "evaluations.csv", text);
+    if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Runner::WriteDesignFile(const PlannedRun& run, const std::string& controller,
+                                     DesignRow& design) {
+  const bool genome = controller.rfind("evocmy", 0) == 0;
+  design.design_file = absl::StrCat("designs/", RunKey(run.method, run.scenario, run.run),
+                                    genome ? ".genome" : ".fsm");
+  std::string text = absl::StrCat("# ", MethodLabel(run.method), " design for ",
+                                  sim::ScenarioName(run.scenario), ", run ", run.run);
+  if (IsAutomatic(run.method)) {
+    absl::StrAppend(&text, ", design-run seed ", run.run_seed, ", budget ", e_.budget);
+  }
+  absl::StrAppend(&text, "\n", controller, "\n");
+  design.design = genome ? design.design_file : controller;
+  return WriteWholeFile(dir_ / design.design_file, text);
+}
+
+absl::StatusOr<AssessmentRow> Runner::Assess(const PlannedRun& run, const std::string& controller) {
+  auto scenario_name = sim::ScenarioName(run.scenario);
+  eval::EvaluationRequest request;
+  request.controller = controller;
+  request.scenario = run.scenario;
+  request.seed = run.assessment_seed;
+  request.settings = e_.settings;
+  auto outcome = eval::Evaluate(request);
+  if (!outcome.ok()) {
+    return absl::InternalError(absl::StrCat("assessing ", RunKey(run.method, run.scenario, run.run),
+                                            ": ", outcome.status().message()));
+  }
+  ++summary_.simulations;
+  AssessmentRow row;
+  row.method = std::string(MethodName(run.method));
+  row.scenario = scenario_name;
+  row.run = run.run;
+  row.seed = run.assessment_seed;
+  row.score = outcome->score;
+  row.cost = outcome->cost;
+  return row;
+}
+
+absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
+                                   std::vector<EvaluationRow>& rows) {
+  const proto::EngineConfig config = EngineConfigFor(e_, run);
+  auto engine = engine::CreateEngine(config);
+  if (!engine.ok()) return engine.status();
+  std::mutex mu;
+  std::map<std::uint64_t, EvaluationRow> recorded;  // by task id: the table is in task order
+  const std::string method(MethodName(run.method));
+  const std::string scenario = sim::ScenarioName(run.scenario);
+  local::TaskEvaluator evaluator =
+      [&](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
+    if (StopRequested()) return absl::CancelledError("stopped");
+    auto s = sim::ParseScenario(task.instance);
+    if (!s.ok()) return s.status();
+    eval::EvaluationRequest request;
+    request.controller = task.controller;
+    request.scenario = *s;
+    request.seed = task.seed;
+    request.settings = e_.settings;
+    auto outcome = eval::Evaluate(request);
+    if (!outcome.ok()) return outcome.status();
+    engine::EvaluationResult result;
+    result.task_id = task.id;
+    result.cost = outcome->cost;
+    result.score = outcome->score;
+    EvaluationRow row{method,      scenario,      run.run,       task.id,      task.candidate,
+                      task.instance_index, task.seed, outcome->cost, outcome->score};
+    std::lock_guard lock(mu);
+    recorded[task.id] = std::move(row);
+    return result;
+  };
+  auto last_line = std::chrono::steady_clock::now();
+  const std::string key = RunKey(run.method, run.scenario, run.run);
+  local::ProgressCallback progress = [&](const engine::Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_line).count() < options_.progress_interval_s) return;
+    last_line = now;
+    Say(absl::StrFormat("  %s: %d/%d simulations, iteration %d, best estimate %s", key,
+                        p.results, p.budget, p.iteration,
+                        p.best ? absl::StrFormat("%.4g", p.best->estimated_cost) : "-"));
+  };
+  auto best = local::RunEngine(**engine, evaluator, std::max(1, options_.threads), progress);
+  if (!best.ok()) {
+    if (StopRequested()) return absl::CancelledError("stopped");
+    return best.status();
+  }
+  for (auto& [id, row] : recorded) rows.push_back(std::move(row));
+  summary_.simulations += static_cast<std::int64_t>(rows.size());
+  design.seed = run.run_seed;
+  design.engine_seed = config.seed();
+  design.budget = e_.budget;
+  design.evaluations = static_cast<std::int64_t>(rows.size());
+  design.estimated_cost = best->estimated_cost;
+  return WriteDesignFile(run, best->controller, design);
+}
+
+absl::Status Runner::Design(const PlannedRun& run, DesignRow& design,
+                            std::vector<EvaluationRow>& rows) {
+  if (options_.master.empty()) return DesignLocally(run, design, rows);
+  MasterDesign remote;
+  absl::Status s = DesignOnMaster(options_.master, options_.master_timeout_ms, e_, run,
+                                  options_.stop, options_.progress, remote);
+  if (!s.ok()) return s;
+  rows = std::move(remote.evaluations);
+  summary_.simulations += static_cast<std::int64_t>(rows.size());
+  design.seed = run.run_seed;
+  design.engine_seed = EngineSeed(run.run_seed);
+  design.budget = e_.budget;
+  design.evaluations = static_cast<std::int64_t>(rows.size());
+  design.estimated_cost = remote.estimated_cost;
+  return WriteDesignFile(run, remote.controller, design);
+}
+
+absl::StatusOr<RunSummary> Runner::Run() {
+  auto tables = ReadResults(dir_.string());
+  if (!tables.ok()) return tables.status();
+  absl::Status prepared = PrepareFolder(*tables);
+  if (!prepared.ok()) return prepared;
+
+  std::map<Key, DesignRow> designs;
+  for (const DesignRow& d : tables->designs) designs[{d.method, d.scenario, d.run}] = d;
+  std::set<Key> assessed;
+  for (const AssessmentRow& a : tables->assessments) assessed.insert({a.method, a.scenario, a.run});
+
+  const std::vector<PlannedRun> plan = Plan(e_);
+  summary_.planned = static_cast<int>(plan.size());
+  for (const PlannedRun& run : plan) {
+    if (assessed.count(KeyOf(run)) && designs.count(KeyOf(run))) ++summary_.already_done;
+  }
+  Say(absl::StrFormat("experiment %s: %d runs planned, %d already done, %s", e_.spec.name(),
+                      summary_.planned, summary_.already_done,
+                      options_.master.empty()
+                          ? absl::StrFormat("%d local threads", std::max(1, options_.threads))
+                          : "master " + options_.master));
+  int position = 0;
+  for (const PlannedRun& run : plan) {
+    ++position;
+    const Key key = KeyOf(run);
+    if (assessed.count(key) && designs.count(key)) continue;
+    if (StopRequested() ||
+        (options_.stop_after_runs >= 0 && summary_.done_now >= options_.stop_after_runs)) {
+      summary_.stopped = true;
+      break;
+    }
+    const auto run_start = std::chrono::steady_clock::now();
+    const std::string name = RunKey(run.method, run.scenario, run.run);
+    auto found = designs.find(key);
+    DesignRow design;
+    if (found != designs.end()) {
+      design = found->second;
+    } else {
+      design.method = std::string(MethodName(run.method));
+      design.scenario = sim::ScenarioName(run.scenario);
+      design.run = run.run;
+      std::vector<EvaluationRow> rows;
+      if (IsAutomatic(run.method)) {
+        Say(absl::StrFormat("[%d/%d] %s: designing (budget %d, seed %d)", position,
+                            summary_.planned, name, e_.budget, run.run_seed));
+        absl::Status s = Design(run, design, rows);
+        if (absl::IsCancelled(s)) {
+          summary_.stopped = true;
+          Say(absl::StrFormat("stopped during %s; it starts over on resume", name));
+          break;
+        }
+        if (!s.ok()) return s;
+      } else {
+        auto controller = FixedDesign(run.method, run.scenario);
+        if (!controller.ok()) return controller.status();
+        design.estimated_cost = std::numeric_limits<double>::quiet_NaN();
+        absl::Status s = WriteDesignFile(run, *controller, design);
+        if (!s.ok()) return s;
+      }
+      std::string lines;
+      for (const EvaluationRow& r : rows) absl::StrAppend(&lines, FormatRow(r), "\n");
+      absl::Status s = AppendLines(dir_ / "evaluations.csv", lines);
+      if (!s.ok()) return s;
+      s = AppendLines(dir_ / "designs.csv", FormatRow(design) + "\n");
+      if (!s.ok()) return s;
+      designs[key] = design;
+    }
+    // The design's controller: the FSM string, or the genome file's contents.
+    std::string controller = design.design;
+    if (design.design_file.size() > 7 &&
+        design.design_file.compare(design.design_file.size() - 7, 7, ".genome") == 0) {
+      absl::Status s = ReadWholeFile(dir_ / design.design_file, controller);
+      if (!s.ok()) return s;
+    }
+    auto assessment = Assess(run, controller);
+    if (!assessment.ok()) return assessment.status();
+    absl::Status s = AppendLines(dir_ / "assessment.csv", FormatRow(*assessment) + "\n");
+    if (!s.ok()) return s;
+    assessed.insert(key);
+    ++summary_.done_now;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int remaining = summary_.planned - summary_.already_done - summary_.done_now;
+    Say(absl::StrFormat(
+        "[%d/%d] %s: done in %s, assessment score %.4g (seed %d); %d runs left, %s elapsed",
+        position, summary_.planned, name,
+        FormatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count()),
+        assessment->score, run.assessment_seed, remaining, FormatSeconds(elapsed)));
+  }
+  if (!summary_.stopped) Say(absl::StrFormat("experiment %s: complete", e_.spec.name()));
+  return summary_;
+}
+
+}  // namespace
+
+absl::StatusOr<RunSummary> RunExperiment(const Experiment& experiment, const std::string& dir,
+                                         const RunOptions& options) {
+  Runner runner(experiment, dir, options);
+  return runner.Run();
+}
+
+}  // namespace shepherd::experiment

@@ -1,0 +1,201 @@
+#include "shepherd/experiment/spec.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "google/protobuf/io/tokenizer.h"
+#include "google/protobuf/text_format.h"
+#include "shepherd/common/seeds.h"
+#include "shepherd/control/manual_designs.h"
+#include "shepherd/control/shepherd_factory.h"
+
+namespace shepherd::experiment {
+namespace {
+
+class FirstError final : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int line, int column, const std::string& message) override {
+    if (error_.empty()) error_ = absl::StrCat(line + 1, ":", column + 1, ": ", message);
+  }
+  void AddWarning(int, int, const std::string&) override {}
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string error_;
+};
+
+absl::Status ApplySettings(const proto::SimulationSettings& p, sim::SimulationSettings& s) {
+  if (p.has_shepherds()) s.shepherds = p.shepherds();
+  if (p.has_sheep()) s.sheep = p.sheep();
+  if (p.has_control_steps()) s.control_steps = p.control_steps();
+  if (p.has_control_period()) s.control_period = p.control_period();
+  if (p.has_physics_substeps()) s.physics_substeps = p.physics_substeps();
+  if (p.has_velocity_iterations()) s.velocity_iterations = p.velocity_iterations();
+  if (p.has_position_iterations()) s.position_iterations = p.position_iterations();
+  if (p.has_noise()) s.noise = p.noise();
+  if (p.has_camera_range()) s.camera_range = p.camera_range();
+  absl::Status valid = sim::ValidateSettings(s);
+  if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat("simulation: ", valid.message()));
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+std::string MethodName(Method m) {
+  switch (m) {
+    case Method::kRWalk: return "rwalk";
+    case Method::kManual: return "manual";
+    case Method::kEvoCmy: return "evocmy";
+    case Method::kPistacchio: break;
+  }
+  return "pistacchio";
+}
+
+std::string MethodLabel(Method m) {
+  switch (m) {
+    case Method::kRWalk: return "R-Walk";
+    case Method::kManual: return "Manual";
+    case Method::kEvoCmy: return "EvoCMY";
+    case Method::kPistacchio: break;
+  }
+  return "Pistacchio";
+}
+
+std::vector<Method> AllMethods() {
+  return {Method::kRWalk, Method::kManual, Method::kEvoCmy, Method::kPistacchio};
+}
+
+absl::StatusOr<Method> ParseMethod(std::string_view name) {
+  for (Method m : AllMethods()) {
+    if (MethodName(m) == name) return m;
+  }
+  return absl::InvalidArgumentError(absl::StrCat(
+      "method '", std::string(name), "' is none of pistacchio, evocmy, manual, rwalk"));
+}
+
+bool IsAutomatic(Method m) { return m == Method::kEvoCmy || m == Method::kPistacchio; }
+
+absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name) {
+  const std::string source(source_name);
+  Experiment e;
+  google::protobuf::TextFormat::Parser parser;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(std::string(text), &e.spec)) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ":", errors.error()));
+  }
+  auto bad = [&](const std::string& what) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": ", what));
+  };
+  proto::ExperimentSpec& spec = e.spec;
+  if (spec.scenarios().empty()) {
+    for (const sim::Scenario& s : sim::AllScenarios()) spec.add_scenarios(sim::ScenarioName(s));
+  }
+  for (const std::string& name : spec.scenarios()) {
+    auto s = sim::ParseScenario(name);
+    if (!s.ok()) return bad(absl::StrCat("scenarios: ", s.status().message()));
+    for (const auto& seen : e.scenarios) {
+      if (seen == *s) return bad(absl::StrCat("scenarios: '", name, "' is listed twice"));
+    }
+    e.scenarios.push_back(*s);
+  }
+  if (spec.methods().empty()) {
+    for (Method m : {Method::kPistacchio, Method::kEvoCmy, Method::kManual, Method::kRWalk}) {
+      spec.add_methods(std::string(MethodName(m)));
+    }
+  }
+  std::vector<bool> present(4, false);
+  for (const std::string& name : spec.methods()) {
+    auto m = ParseMethod(name);
+    if (!m.ok()) return bad(absl::StrCat("methods: ", m.status().message()));
+    if (present[static_cast<int>(*m)]) return bad(absl::StrCat("methods: '", name, "' is listed twice"));
+    present[static_cast<int>(*m)] = true;
+  }
+  for (Method m : AllMethods()) {
+    if (present[static_cast<int>(m)]) e.methods.push_back(m);
+  }
+  if (spec.runs() == 0) spec.set_runs(10);
+  if (spec.runs() < 1 || spec.runs() > 1000) return bad("runs must be in 1..1000");
+  if (spec.budget() == 0) spec.set_budget(100000);
+  if (spec.budget() < 1) return bad("budget must be >= 1");
+  if (spec.confidence() == 0.0) spec.set_confidence(0.95);
+  if (!(spec.confidence() > 0.0 && spec.confidence() < 1.0)) return bad("confidence must be in (0, 1)");
+  if (spec.seed() != ClampSeedForExport(spec.seed())) return bad("seed must be below 2^53");
+  e.runs = spec.runs();
+  e.budget = spec.budget();
+  e.confidence = spec.confidence();
+  absl::Status settings = ApplySettings(spec.simulation(), e.settings);
+  if (!settings.ok()) return bad(std::string(settings.message()));
+  return e;
+}
+
+absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read experiment file ", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseExperiment(text.str(), path);
+}
+
+std::string CanonicalText(const Experiment& experiment) {
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(experiment.spec, &text);
+  return text;
+}
+
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const sim::Scenario& s, int run) {
+  return ClampSeedForExport(DeriveSeed(
+      e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", sim::ScenarioName(s)), run));
+}
+
+std::uint64_t EngineSeed(std::uint64_t run_seed) { return DeriveSeed(run_seed, "engine", 0); }
+
+std::uint64_t AssessmentSeed(const Experiment& e, const sim::Scenario& s, int run) {
+  return ClampSeedForExport(
+      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", sim::ScenarioName(s)), run));
+}
+
+std::vector<PlannedRun> Plan(const Experiment& e) {
+  std::vector<PlannedRun> plan;
+  for (int run = 1; run <= e.runs; ++run) {
+    for (const sim::Scenario& s : e.scenarios) {
+      for (Method m : e.methods) {
+        PlannedRun p{m, s, run, IsAutomatic(m) ? DesignRunSeed(e, m, s, run) : 0,
+                     AssessmentSeed(e, s, run)};
+        plan.push_back(p);
+      }
+    }
+  }
+  return plan;
+}
+
+proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run) {
+  proto::EngineConfig config;
+  config.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
+                                                      : proto::METHOD_EVOCMY);
+  config.set_budget(e.budget);
+  config.set_seed(EngineSeed(run.run_seed));
+  config.add_instances(sim::ScenarioName(run.scenario));
+  *config.mutable_frace() = e.spec.frace();
+  *config.mutable_evolution() = e.spec.evolution();
+  return config;
+}
+
+absl::StatusOr<std::string> FixedDesign(Method m, const sim::Scenario& s) {
+  if (m == Method::kRWalk) return std::string(control::kRWalkFsmString);
+  if (m == Method::kManual) {
+    auto design = control::ManualDesignFor(s);
+    if (!design.ok()) return design.status();
+    return design->fsm_string;
+  }
+  return absl::InvalidArgumentError(
+      absl::StrCat(MethodName(m), " designs by running its engine, it has no fixed design"));
+}
+
+std::string RunKey(Method m, const sim::Scenario& s, int run) {
+  return absl::StrCat(MethodName(m), "-", sim::ScenarioName(s), "-", run);
+}
+
+}  // namespace shepherd::experiment
