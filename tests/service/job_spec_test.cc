@@ -26,7 +26,7 @@ TEST(JobSpecTest, TypoNamesLineAndColumn) {
   ASSERT_FALSE(spec.ok());
   EXPECT_TRUE(absl::IsInvalidArgument(spec.status()));
   const std::string msg(spec.status().message());
-  EXPECT_NE(msg.find("bad.txtpb:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bad.txtpb:3:3:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("budgt"), std::string::npos) << msg;
 }
 

@@ -1,6 +1,7 @@
 #include "shepherd/service/job_spec.h"
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -20,18 +21,23 @@ class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
   void AddError(int line, google::protobuf::io::ColumnNumber column,
                 const std::string& message) override {
     if (!error_.empty()) return;
-    // Protobuf reports an unknown enum value at the token after it; point at the value itself.
-    const std::string marker = "Unknown enumeration value of \"";
-    if (message.rfind(marker, 0) == 0) {
-      std::size_t end = message.find('"', marker.size());
-      std::string value = message.substr(marker.size(), end - marker.size());
+    // Protobuf reports an unknown field or enum value at the token after it: point at the
+    // name itself (the last occurrence of the quoted name before the reported position).
+    std::string name;
+    for (const char* marker : {"Unknown enumeration value of \"", "has no field named \""}) {
+      std::size_t at = message.find(marker);
+      if (at == std::string::npos) continue;
+      at += std::strlen(marker);
+      name = message.substr(at, message.find('"', at) - at);
+    }
+    if (!name.empty()) {
       std::size_t offset = 0;
       for (int l = 0; l < line && offset != std::string_view::npos; ++l) {
         offset = text_.find('\n', offset);
         if (offset != std::string_view::npos) ++offset;
       }
-      if (offset != std::string_view::npos && !value.empty()) {
-        std::size_t at = text_.substr(0, offset + column).rfind(value);
+      if (offset != std::string_view::npos) {
+        std::size_t at = text_.substr(0, offset + column).rfind(name);
         if (at != std::string_view::npos) {
           std::size_t line_start = text_.rfind('\n', at);
           line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
