@@ -1,6 +1,11 @@
 shepherd_test(eval_test
   SOURCES evaluate_test.cc
   LIBS shepherd_eval)
+# 360 full episodes: a few seconds.
+shepherd_test(eval_manual_designs_test
+  SOURCES manual_designs_test.cc
+  LIBS shepherd_eval
+  LABELS slow)
 shepherd_test(eval_irace_e2e_test
   SOURCES irace_e2e_test.cc
   LIBS shepherd_eval
