@@ -157,6 +157,52 @@ TEST(EpisodeTest, RepelledSheepDisperseFromCyanShepherds) {
   EXPECT_GT(total / 4, 0.3);
 }
 
+TEST(PhysicsTest, Box2dProfilingTimerIsSwitchedOff) {
+  // world.cc replaces Box2D's gettimeofday-based step timer (docs/simulator.md).
+  EXPECT_TRUE(Box2dTimerDisabled());
+}
+
+// Two robots drive head-on at full speed, from start gaps that sample every phase of the
+// first contact. Returns the worst overlap after any control step, and after 1.5 s of
+// pushing against each other.
+struct HeadOn {
+  double worst = 0.0, pushing = 0.0;
+};
+HeadOn WorstHeadOn(int substeps) {
+  SimulationSettings s = NoiselessSettings();
+  s.physics_substeps = substeps;
+  HeadOn result;
+  for (int k = 0; k < 20; ++k) {
+    const double gap = 0.1 + 0.0012 * k;
+    World world(ArenaModel{}, s);
+    world.AddRobot(Role::kShepherd, {-kRobotRadius - gap / 2, 0.0}, 0.0, 1);
+    world.AddRobot(Role::kShepherd, {kRobotRadius + gap / 2, 0.0}, 3.14159265358979, 2);
+    for (int t = 0; t < 15; ++t) {
+      world.SetActuators(0, Actuators{kMaxWheelSpeed, kMaxWheelSpeed, Led::kOff});
+      world.SetActuators(1, Actuators{kMaxWheelSpeed, kMaxWheelSpeed, Led::kOff});
+      world.Advance();
+      result.worst = std::max(result.worst, world.MaxOverlap());
+    }
+    result.pushing = std::max(result.pushing, world.MaxOverlap());
+    // They never pass through each other.
+    EXPECT_LT(world.position(0).x, world.position(1).x);
+  }
+  return result;
+}
+
+TEST(PhysicsTest, HeadOnOverlapIsBoundedBySubstepAndResolved) {
+  // Box2D 2.4 has no speculative contacts: a contact exists only once discs overlap, so the
+  // first sub-step of a contact can sink them by up to relative speed x sub-step (24 mm at
+  // k = 1, 12 mm at k = 2), corrected over the next sub-steps (docs/simulator.md).
+  const double closing = 2 * kMaxWheelSpeed;
+  for (int k : {1, 2}) {
+    const HeadOn h = WorstHeadOn(k);
+    EXPECT_LE(h.worst, closing * 0.1 / k + 0.0005) << k;
+    EXPECT_LT(h.pushing, 0.003) << k;
+  }
+  EXPECT_GT(WorstHeadOn(1).worst, WorstHeadOn(2).worst);
+}
+
 TEST(EpisodeTest, BadSettingsNameTheField) {
   SimulationSettings s;
   s.physics_substeps = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,13 +31,14 @@ struct RayTable {
     }
   }
 };
-const RayTable& Rays() {
-  static const RayTable table;
-  return table;
-}
+// Built once at start-up (a function-local static would cost a guard check per call).
+const RayTable kRays;
+const RayTable& Rays() { return kRays; }
 
 constexpr std::array<Vec2, kNumGround> kGroundSensors = {
     Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
+// Distance from the centre beyond which no ground sensor lies (sqrt(0.03^2 + 0.009^2) < 0.032).
+constexpr double kGroundSensorReach = 0.032;
 
 // Reach within which another robot's disc can cut a proximity ray (centre to centre).
 constexpr double kProximityReach = 2.0 * kRobotRadius + kProximityRange;
@@ -110,10 +112,28 @@ World::World(ArenaModel arena, const SimulationSettings& settings)
   wall_fixture.friction = 0.0f;
   wall_body->CreateFixture(&wall_fixture);
 
-  // Grid of cells at least as large as the camera range, so a 3 x 3 block of cells holds
-  // every robot a robot can see or touch.
+  base_floor_value_ = FloorValue(arena_.base_floor);
+  camera_range2_ = settings_.camera_range * settings_.camera_range;
+  const double wall_free = arena_.apothem - (kRobotRadius + kProximityRange);
+  wall_free_radius2_ = wall_free > 0.0 ? wall_free * wall_free : 0.0;
+
+  // Grid of cells as wide as the camera range (or the proximity reach if larger): a 3 x 3
+  // block of cells holds every robot a robot can see or touch. Half-range cells (a 5 x 5
+  // block, 30% less area) measured 8% more instructions: the cell loops cost more than the
+  // distance tests they save (docs/simulator.md). Two cells pair up if their nearest points
+  // are within reach.
   const double extent = arena_.CircumRadius() + kRobotRadius;
-  grid_cell_ = std::max(settings_.camera_range, kProximityReach);
+  const double reach = std::max(settings_.camera_range, kProximityReach);
+  grid_cell_ = reach;
+  const int span = static_cast<int>(std::ceil(reach / grid_cell_));
+  for (int dy = 0; dy <= span; ++dy) {
+    for (int dx = -span; dx <= span; ++dx) {
+      if (dy == 0 && dx <= 0) continue;  // the cell itself, and the backward half
+      const double gx = std::max(0, std::abs(dx) - 1) * grid_cell_;
+      const double gy = std::max(0, std::abs(dy) - 1) * grid_cell_;
+      if (gx * gx + gy * gy <= reach * reach) forward_cells_.push_back({dx, dy});
+    }
+  }
   grid_width_ = grid_height_ = std::max(1, static_cast<int>(std::ceil(2.0 * extent / grid_cell_)));
   grid_origin_x_ = grid_origin_y_ = -0.5 * grid_width_ * grid_cell_;
   cell_start_.assign(static_cast<std::size_t>(grid_width_) * grid_height_ + 1, 0);
@@ -153,6 +173,11 @@ int World::AddRobot(Role role, Vec2 position, double heading, std::uint64_t nois
   physics_->half_sin.push_back(0.0);
   cell_of_robot_.push_back(0);
   cell_items_.push_back(0);
+  positions_.push_back(position);
+  colours_.push_back(-1);
+  cameras_.emplace_back();
+  near_count_.push_back(0);
+  near_.resize(near_.size() + kMaxNear, 0);
   ReadPoses();
   return id;
 }
@@ -173,10 +198,10 @@ void World::ReadPoses() {
     const b2Transform& t = physics_->bodies[i]->GetTransform();
     Robot& r = robots_[i];
     r.position = {t.p.x / kUnitsPerMetre, t.p.y / kUnitsPerMetre};
+    positions_[i] = r.position;
     // Box2D's own cos/sin of the body angle (float): no trigonometry per step here.
-    const double norm = std::hypot(static_cast<double>(t.q.c), static_cast<double>(t.q.s));
-    r.cos_heading = t.q.c / norm;
-    r.sin_heading = t.q.s / norm;
+    r.cos_heading = t.q.c;
+    r.sin_heading = t.q.s;
   }
 }
 
@@ -204,7 +229,91 @@ void World::BuildGrid() {
 void World::Sense() {
   started_ = true;
   BuildGrid();
+  FindNeighbours();
   for (int i = 0; i < num_robots(); ++i) SenseRobot(i);
+}
+
+void World::VisitPair(int i, int j) {
+  const Vec2 d = positions_[j] - positions_[i];
+  const double d2 = d.SquaredLength();
+  if (d2 < kProximityReach * kProximityReach) {
+    // Fewer than kMaxNear discs fit within reach of one without large overlaps.
+    if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
+    if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
+  }
+  const int colour_i = colours_[i], colour_j = colours_[j];
+  if (d2 > camera_range2_ || (colour_i < 0 && colour_j < 0)) return;
+  const double dist = std::sqrt(d2);
+  const double dist_cm = 100.0 * dist;
+  const bool summed = dist_cm >= 6.0;
+  // (cos t, sin t) / (d_cm + 1) = offset / (d (d_cm + 1)), rotated into the viewer's frame.
+  const double weight = summed ? 1.0 / (dist * (dist_cm + 1.0)) : 0.0;
+  if (colour_j >= 0) {
+    const Robot& viewer = robots_[i];
+    ColorSignal& signal = cameras_[i][colour_j];
+    signal.seen = true;
+    if (summed) {
+      const double c = viewer.cos_heading, s = viewer.sin_heading;
+      signal.vector += weight * Vec2{c * d.x + s * d.y, -s * d.x + c * d.y};
+    }
+  }
+  if (colour_i >= 0) {
+    const Robot& viewer = robots_[j];
+    ColorSignal& signal = cameras_[j][colour_i];
+    signal.seen = true;
+    if (summed) {
+      const double c = viewer.cos_heading, s = viewer.sin_heading;
+      signal.vector += weight * Vec2{-(c * d.x + s * d.y), -(-s * d.x + c * d.y)};
+    }
+  }
+}
+
+void World::FindNeighbours() {
+  const int n = num_robots();
+  for (int i = 0; i < n; ++i) {
+    colours_[i] = static_cast<std::int8_t>(CameraIndex(robots_[i].led));
+    near_count_[i] = 0;
+    cameras_[i] = {};
+  }
+  // Each unordered pair of robots in cells that may be within range once: a cell with
+  // itself, then with its "forward" neighbours. The visiting order depends only on positions.
+  for (int cy = 0; cy < grid_height_; ++cy) {
+    for (int cx = 0; cx < grid_width_; ++cx) {
+      const int ci = cy * grid_width_ + cx;
+      const int begin = cell_start_[ci], end = cell_start_[ci + 1];
+      if (begin == end) continue;
+      for (int a = begin; a < end; ++a) {
+        for (int b = a + 1; b < end; ++b) VisitPair(cell_items_[a], cell_items_[b]);
+      }
+      for (const auto& [dx, dy] : forward_cells_) {
+        const int x = cx + dx, y = cy + dy;
+        if (x < 0 || x >= grid_width_ || y >= grid_height_) continue;
+        const int cj = y * grid_width_ + x;
+        for (int a = begin; a < end; ++a) {
+          for (int b = cell_start_[cj]; b < cell_start_[cj + 1]; ++b) {
+            VisitPair(cell_items_[a], cell_items_[b]);
+          }
+        }
+      }
+    }
+  }
+}
+
+double World::RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
+                         std::span<const int> near) const {
+  const RayTable& rays = Rays();
+  const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
+  const Vec2 o = p + kRobotRadius * u;
+  double t = std::numeric_limits<double>::infinity();
+  for (int w : wall_ids) {
+    const Wall& wall = walls_[w];
+    const double towards = Dot(wall.normal, u);
+    if (towards <= 0.0) continue;
+    // The arena is convex: the nearest wall line the ray crosses is the wall it hits.
+    t = std::min(t, std::max(0.0, (wall.offset - Dot(wall.normal, o)) / towards));
+  }
+  for (int j : near) t = std::min(t, RayDisc(o, u, robots_[j].position, kRobotRadius));
+  return t <= kProximityRange ? ProximityValue(t) : 0.0;
 }
 
 void World::SenseRobot(int id) {
@@ -212,49 +321,19 @@ void World::SenseRobot(int id) {
   Readings& out = self.readings;
   const Vec2 p = self.position;
   const double c = self.cos_heading, s = self.sin_heading;
-  const double range2 = settings_.camera_range * settings_.camera_range;
   const bool noise = settings_.noise;
 
-  // Neighbours: the camera's blobs, and the robots close enough to cut a proximity ray.
-  std::array<ColorSignal, kNumColors> camera{};
-  constexpr int kMaxNear = 32;
-  std::array<int, kMaxNear> near;
-  int num_near = 0;
-  const int cell = cell_of_robot_[id];
-  const int cx = cell % grid_width_, cy = cell / grid_width_;
-  for (int y = std::max(0, cy - 1); y <= std::min(grid_height_ - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(grid_width_ - 1, cx + 1); ++x) {
-      const int ci = y * grid_width_ + x;
-      for (int k = cell_start_[ci]; k < cell_start_[ci + 1]; ++k) {
-        const int j = cell_items_[k];
-        if (j == id) continue;
-        const Robot& other = robots_[j];
-        const Vec2 d = other.position - p;
-        const double d2 = d.SquaredLength();
-        if (d2 < kProximityReach * kProximityReach && num_near < kMaxNear) near[num_near++] = j;
-        if (d2 > range2) continue;
-        const int colour = CameraIndex(other.led);
-        if (colour < 0) continue;
-        ColorSignal& signal = camera[colour];
-        signal.seen = true;
-        const double dist = std::sqrt(d2);
-        const double dist_cm = 100.0 * dist;
-        if (dist_cm >= 6.0) {
-          // (cos t, sin t) / (d_cm + 1), with the offset rotated into the robot's frame.
-          const Vec2 local{c * d.x + s * d.y, -s * d.x + c * d.y};
-          signal.vector += local * (1.0 / (dist * (dist_cm + 1.0)));
-        }
-      }
-    }
-  }
-  // Sorting keeps the proximity result independent of the grid's cell order.
-  std::sort(near.begin(), near.begin() + num_near);
-  out.camera = camera;
+  // The camera's blobs and the robots close enough to cut a ray, from FindNeighbours. The
+  // nearest hit is a minimum, so the order of the near list does not matter.
+  out.camera = cameras_[id];
+  const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
+  const int num_near = near_count_[id];
 
-  // Walls within reach of a ray.
+  // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
   std::array<int, 8> wall_ids;
   int num_walls = 0;
-  for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
+  const int walls_to_check = p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
+  for (int w = 0; w < walls_to_check; ++w) {
     if (Dot(walls_[w].normal, p) > walls_[w].offset - (kRobotRadius + kProximityRange) &&
         num_walls < static_cast<int>(wall_ids.size())) {
       wall_ids[num_walls++] = w;
@@ -263,40 +342,41 @@ void World::SenseRobot(int id) {
 
   const RayTable& rays = Rays();
   Vec2 sum{};
+  const bool anything_in_reach = num_walls > 0 || num_near > 0;
   for (int k = 0; k < kNumProximity; ++k) {
-    const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
-    const Vec2 o = p + kRobotRadius * u;
-    double t = std::numeric_limits<double>::infinity();
-    for (int n = 0; n < num_walls; ++n) {
-      const Wall& wall = walls_[wall_ids[n]];
-      const double towards = Dot(wall.normal, u);
-      if (towards <= 0.0) continue;
-      t = std::min(t, std::max(0.0, (wall.offset - Dot(wall.normal, o)) / towards));
+    double value = 0.0;
+    if (anything_in_reach) {
+      value = RayReading(p, c, s, k, std::span<const int>(wall_ids.data(), num_walls), near);
     }
-    for (int n = 0; n < num_near; ++n) {
-      t = std::min(t, RayDisc(o, u, robots_[near[n]].position, kRobotRadius));
-    }
-    double value = t <= kProximityRange ? ProximityValue(t) : 0.0;
     if (noise) {
       value = std::clamp(value + self.noise.Uniform(-kProximityNoise, kProximityNoise), 0.0, 1.0);
     }
     out.proximity[k] = value;
     sum += value * Vec2{rays.cos[k], rays.sin[k]};
   }
-  const double length = sum.Length();
+  const double length = std::sqrt(sum.SquaredLength());
   out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;
 
   // Ground: this step's three samples into the 5-step history, then the majority filter.
+  // Far from every floor disc all three sensors see the base colour.
+  bool near_disc = false;
+  for (const FloorDisc& d : arena_.discs) {
+    const double reach = d.radius + kGroundSensorReach;
+    near_disc = near_disc || (p - d.centre).SquaredLength() <= reach * reach;
+  }
   for (int g = 0; g < kNumGround; ++g) {
-    const Vec2 local = kGroundSensors[g];
-    const Vec2 at = p + Vec2{c * local.x - s * local.y, s * local.x + c * local.y};
-    double value = FloorValue(arena_.FloorAt(at));
+    double value = base_floor_value_;
+    if (near_disc) {
+      const Vec2 local = kGroundSensors[g];
+      const Vec2 at = p + Vec2{c * local.x - s * local.y, s * local.x + c * local.y};
+      value = FloorValue(arena_.FloorAt(at));
+    }
     if (noise) {
       value = std::clamp(value + self.noise.Uniform(-kGroundNoise, kGroundNoise), 0.0, 1.0);
     }
     out.ground_samples[g] = value;
     self.ground_history[self.ground_cursor] = value;
-    self.ground_cursor = (self.ground_cursor + 1) % static_cast<int>(self.ground_history.size());
+    if (++self.ground_cursor == static_cast<int>(self.ground_history.size())) self.ground_cursor = 0;
   }
   int black = 0, white = 0;
   for (double v : self.ground_history) {
@@ -321,20 +401,25 @@ void World::Advance() {
   for (int i = 0; i < num_robots(); ++i) {
     Robot& r = robots_[i];
     double left = r.target_left, right = r.target_right;
-    if (settings_.noise) {
-      left *= 1.0 + r.noise.Normal(0.0, kWheelNoiseSd);
-      right *= 1.0 + r.noise.Normal(0.0, kWheelNoiseSd);
+    if (settings_.noise && (left != 0.0 || right != 0.0)) {
+      // Both wheels' N(0, 1) factors from one Box-Muller pair (one log, one sqrt, one
+      // sincos); wheels that stand draw nothing, since noise scales the target.
+      const double radius = std::sqrt(-2.0 * std::log(1.0 - r.noise.Uniform()));
+      const double angle = 2.0 * std::numbers::pi * r.noise.Uniform();
+      left *= 1.0 + kWheelNoiseSd * radius * std::cos(angle);
+      right *= 1.0 + kWheelNoiseSd * radius * std::sin(angle);
     }
     ph.speed[i] = 0.5 * (left + right);
     ph.turn_rate[i] = (right - left) / kWheelDistance;
     // Driving along the chord of each sub-step's arc (the heading half a turn ahead) makes
     // Box2D's straight-line position update land exactly on the differential-drive arc.
     const double half_turn = 0.5 * ph.turn_rate[i] * h;
-    ph.half_cos[i] = std::cos(half_turn);
-    ph.half_sin[i] = std::sin(half_turn);
+    ph.half_cos[i] = 1.0;
+    ph.half_sin[i] = 0.0;
     if (half_turn != 0.0) {
-      const double chord = std::sin(half_turn) / half_turn;
-      ph.speed[i] *= chord;
+      ph.half_cos[i] = std::cos(half_turn);
+      ph.half_sin[i] = std::sin(half_turn);
+      ph.speed[i] *= ph.half_sin[i] / half_turn;  // chord / arc length
     }
   }
   for (int step = 0; step < substeps; ++step) {
@@ -373,4 +458,25 @@ double World::MaxOverlap() const {
   return worst;
 }
 
+bool Box2dTimerDisabled() {
+  b2Timer timer;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2)) {
+  }
+  return timer.GetMilliseconds() == 0.0f;
+}
+
 }  // namespace shepherd::sim
+
+// Box2D 2.4.1 times every part of every b2World::Step for b2World::GetProfile(), which the
+// simulator never reads: about 70 gettimeofday calls a Step at 15 robots, measured at 19% of
+// an episode (+5% in b2Timer itself; docs/simulator.md). Debian ships Box2D as a shared
+// library whose calls to b2Timer go through the PLT, so these definitions, linked into the
+// executable, take their place (ELF symbol interposition, as malloc replacements work) and
+// make the profiling timer free. They live in this file because it is always linked with the
+// simulator. Box2dTimerDisabled() (world.h) lets a test check that the override is active;
+// with a static Box2D the duplicate definitions would fail the link instead of silently
+// doing nothing.
+b2Timer::b2Timer() {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }

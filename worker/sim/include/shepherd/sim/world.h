@@ -37,6 +37,9 @@ std::span<const double> ProximityAngles();
 // The proximity reading for an obstacle at distance d (m) along a ray, before noise.
 double ProximityValue(double d);
 
+// Whether Box2D's per-step profiling timer is switched off (see world.cc); for tests.
+bool Box2dTimerDisabled();
+
 class World {
  public:
   World(ArenaModel arena, const SimulationSettings& settings);
@@ -94,11 +97,19 @@ class World {
 
   void ReadPoses();
   void BuildGrid();
+  void FindNeighbours();
+  void VisitPair(int i, int j);
   void SenseRobot(int id);
+  // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
+  // and robots.
+  double RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
+                    std::span<const int> near) const;
 
   ArenaModel arena_;
   SimulationSettings settings_;
   std::vector<Wall> walls_;
+  double wall_free_radius2_ = 0.0;  // inside this radius (squared) no ray reaches a wall
+  double base_floor_value_ = 0.5;
   std::vector<Robot> robots_;
   std::unique_ptr<Physics> physics_;
   bool started_ = false;
@@ -109,6 +120,16 @@ class World {
   std::vector<int> cell_of_robot_;
   std::vector<int> cell_start_;  // size cells + 1
   std::vector<int> cell_items_;  // robot ids sorted by cell
+  std::vector<std::array<int, 2>> forward_cells_;  // (dx, dy) of the cells a cell pairs with
+
+  // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
+  static constexpr int kMaxNear = 24;
+  double camera_range2_ = 0.0;
+  std::vector<Vec2> positions_;
+  std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
+  std::vector<std::array<ColorSignal, kNumColors>> cameras_;
+  std::vector<int> near_count_;
+  std::vector<int> near_;  // kMaxNear slots a robot: robots that may cut its rays
 };
 
 }  // namespace shepherd::sim

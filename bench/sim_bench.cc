@@ -1,0 +1,87 @@
+// Simulator benchmarks: full episodes (SPEC 9, issue 2). See docs/performance.md.
+//   build-sim/bench/sim_bench --benchmark_repetitions=5
+// Each iteration is one whole 120 s episode (placement, 1200 control steps with sensing,
+// controllers and physics, scoring) with a fresh seed.
+#include <sys/resource.h>
+
+#include <cstdint>
+
+#include "benchmark/benchmark.h"
+#include "shepherd/control/sheep.h"
+#include "shepherd/control/simple_shepherds.h"
+#include "shepherd/sim/episode.h"
+#include "shepherd/sim/scenes.h"
+
+namespace shepherd::sim {
+namespace {
+
+double PeakRssMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;  // ru_maxrss is in kilobytes on Linux
+}
+
+void RunEpisodes(benchmark::State& state, const Scenario& scenario, const EpisodeLayout& layout,
+                 const SimulationSettings& settings) {
+  const ControllerFactory shepherds = *control::BuiltinShepherdFactory("rwalk");
+  const ControllerFactory sheep = control::SheepFactory(scenario.sheep);
+  std::uint64_t seed = 1;
+  double score = 0.0;
+  for (auto _ : state) {
+    auto result = RunEpisode(scenario, layout, settings, seed++, shepherds, sheep);
+    if (!result.ok()) {
+      state.SkipWithError(std::string(result.status().message()).c_str());
+      return;
+    }
+    score += result->score;
+    benchmark::DoNotOptimize(score);
+  }
+  state.counters["robots"] = settings.shepherds + settings.sheep;
+  state.counters["peak_rss_MB"] = PeakRssMegabytes();
+  state.counters["mean_score"] = score / static_cast<double>(state.iterations());
+}
+
+const Scenario kHerdingC2{Mission::kHerding, SheepKind::kRepulsion};
+
+// The issue's reference episode: 5 R-Walk shepherds, 10 C2 sheep, herding arena, k = 2.
+void BM_HerdingEpisode(benchmark::State& state) {
+  RunEpisodes(state, kHerdingC2, MissionLayout(Mission::kHerding), SimulationSettings{});
+}
+BENCHMARK(BM_HerdingEpisode)->Unit(benchmark::kMillisecond);
+
+// The same with k = 1, 2, 3, 4 physics sub-steps per control step.
+void BM_HerdingEpisodeSubsteps(benchmark::State& state) {
+  SimulationSettings settings;
+  settings.physics_substeps = static_cast<int>(state.range(0));
+  RunEpisodes(state, kHerdingC2, MissionLayout(Mission::kHerding), settings);
+}
+BENCHMARK(BM_HerdingEpisodeSubsteps)->DenseRange(1, 4)->Unit(benchmark::kMillisecond);
+
+// Sleeping off, to measure what sleeping standing sheep saves.
+void BM_HerdingEpisodeNoSleep(benchmark::State& state) {
+  SimulationSettings settings;
+  settings.sleeping = false;
+  RunEpisodes(state, kHerdingC2, MissionLayout(Mission::kHerding), settings);
+}
+BENCHMARK(BM_HerdingEpisodeNoSleep)->Unit(benchmark::kMillisecond);
+
+// Larger swarms at the paper's density: 15, 30, 60, 120 robots (a third shepherds).
+void BM_ScaledHerdingEpisode(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  RunEpisodes(state, kHerdingC2, ScaledLayout(Mission::kHerding, robots), ScaledSettings(robots));
+}
+BENCHMARK(BM_ScaledHerdingEpisode)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
+
+// The same for aggregation, whose start disc is the whole arena (robots spread out, unlike
+// herding's crowded centre): the per-robot cost should stay flat.
+void BM_ScaledAggregationEpisode(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  RunEpisodes(state, {Mission::kAggregation, SheepKind::kRepulsion},
+              ScaledLayout(Mission::kAggregation, robots), ScaledSettings(robots));
+}
+BENCHMARK(BM_ScaledAggregationEpisode)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace shepherd::sim
+
+BENCHMARK_MAIN();
