@@ -1,6 +1,10 @@
 #include "shepherd/service/job_spec.h"
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "gtest/gtest.h"
+#include "shepherd/service/engine_factory.h"
 #include "shepherd/common/seeds.h"
 
 namespace shepherd::service {
@@ -77,6 +81,27 @@ TEST(JobSpecTest, MissingFileIsNamed) {
   auto spec = LoadJobSpecFile("/no/such/job.txtpb");
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(std::string(spec.status().message()).find("/no/such/job.txtpb"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shepherd::service
+
+namespace shepherd::service {
+namespace {
+
+TEST(JobSpecTest, ShippedJobFilesAreValidForTheirEngines) {
+  const char* source = std::getenv("SHEPHERD_SOURCE_DIR");
+  const std::filesystem::path dir = std::filesystem::path(source ? source : ".") / "configs/jobs";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".txtpb") continue;
+    ++files;
+    auto spec = LoadJobSpecFile(entry.path().string());
+    ASSERT_TRUE(spec.ok()) << spec.status();
+    auto engine = DefaultEngineFactory().create(EngineConfigForJob(*spec));
+    EXPECT_TRUE(engine.ok()) << entry.path() << ": " << engine.status();
+  }
+  EXPECT_GE(files, 2);
 }
 
 }  // namespace

@@ -1,0 +1,242 @@
+// Benchmarks of the design service (docs/service.md), as processes on loopback:
+//   master_bench throughput [--workers K] [--budget N] [--engine synthetic|evocmy]
+//       master throughput with zero-cost workers (shepherd-worker --zero-cost)
+//   master_bench scaling [--budget N]
+//       real simulations: evaluations/s with K = 1 and 2 single-thread workers
+//   master_bench overhead [--budget N]
+//       real simulations, one single-thread worker: the share of wall time that is not
+//       simulation (protocol, ZeroMQ, journal, engine), and the same evaluations run directly
+// The shepherd-master and shepherd-worker binaries are taken from this build tree.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "shepherd/engine/engine.h"
+#include "shepherd/eval/evaluate.h"
+#include "shepherd/service/client.h"
+#include "shepherd/service/job_spec.h"
+#include "shepherd/service/job_store.h"
+#include "shepherd/sim/scenario.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace shepherd;
+
+fs::path BuildDir() { return fs::read_symlink("/proc/self/exe").parent_path().parent_path(); }
+
+pid_t Spawn(std::vector<std::string> args, const std::string& log) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+    std::fprintf(stderr, "cannot start %s\n", argv[0]);
+    std::exit(1);
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+void Stop(std::vector<pid_t>& pids) {
+  for (pid_t p : pids) kill(p, SIGTERM);
+  for (pid_t p : pids) waitpid(p, nullptr, 0);
+  pids.clear();
+}
+
+struct Service {
+  std::string dir;
+  std::string listen;
+  std::vector<pid_t> pids;
+};
+
+Service StartService(const std::string& name, bool synthetic_engine, int workers, int threads,
+                     bool zero_cost) {
+  Service s;
+  s.dir = (fs::temp_directory_path() / ("shepherd-bench-" + name + "-" + std::to_string(getpid())))
+              .string();
+  fs::remove_all(s.dir);
+  fs::create_directories(s.dir);
+  std::vector<std::string> args = {(BuildDir() / "master/shepherd-master").string(),
+                                   "--listen", "tcp://127.0.0.1:*", "--status",
+                                   "tcp://127.0.0.1:*", "--state-dir", s.dir, "--log-level",
+                                   "warn"};
+  if (synthetic_engine) args.push_back("--synthetic-engine");
+  s.pids.push_back(Spawn(args, s.dir + "/master.log"));
+  for (int i = 0; i < 500 && s.listen.empty(); ++i) {
+    std::ifstream in(s.dir + "/master.endpoints");
+    in >> s.listen;
+    if (s.listen.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (int w = 0; w < workers; ++w) {
+    std::vector<std::string> wargs = {(BuildDir() / "worker/shepherd-worker").string(),
+                                      "--master", s.listen, "--threads", std::to_string(threads),
+                                      "--log-level", "warn"};
+    if (zero_cost) wargs.push_back("--zero-cost");
+    s.pids.push_back(Spawn(wargs, s.dir + "/worker" + std::to_string(w) + ".log"));
+  }
+  // Let the workers connect, so that the timed part is the job only.
+  service::Client client(s.listen, 3000);
+  for (int i = 0; i < 500; ++i) {
+    proto::Envelope req;
+    req.mutable_list_workers();
+    auto reply = client.Call(req);
+    if (reply.ok() && reply->list_workers_reply().workers_size() == workers) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return s;
+}
+
+struct JobRun {
+  double seconds = 0;
+  std::int64_t results = 0;
+  std::uint64_t job = 0;
+};
+
+JobRun RunJob(const Service& s, const proto::JobSpec& spec) {
+  service::Client client(s.listen, 10000);
+  proto::Envelope submit;
+  *submit.mutable_submit_job()->mutable_spec() = spec;
+  const auto start = std::chrono::steady_clock::now();
+  auto reply = client.Call(submit);
+  if (!reply.ok()) {
+    std::fprintf(stderr, "submit: %s\n", std::string(reply.status().message()).c_str());
+    std::exit(1);
+  }
+  JobRun run;
+  run.job = reply->submit_job_reply().job_id();
+  for (;;) {
+    proto::Envelope req;
+    req.mutable_get_job_status()->set_job_id(run.job);
+    auto st = client.Call(req);
+    if (st.ok() && (st->job_status().state() == proto::JOB_DONE ||
+                    st->job_status().state() == proto::JOB_FAILED)) {
+      run.results = st->job_status().results();
+      if (st->job_status().state() == proto::JOB_FAILED) {
+        std::fprintf(stderr, "job failed: %s\n", st->job_status().error().c_str());
+        std::exit(1);
+      }
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+proto::JobSpec EvoJob(std::int64_t budget, int population, int seeds) {
+  proto::JobSpec spec;
+  spec.set_name("bench");
+  spec.set_method(proto::METHOD_EVOCMY);
+  spec.set_scenario("herding-c2");
+  spec.set_budget(budget);
+  spec.set_seed(1);
+  spec.mutable_engine()->mutable_evolution()->set_population(population);
+  spec.mutable_engine()->mutable_evolution()->set_elites(std::max(1, population / 5));
+  spec.mutable_engine()->mutable_evolution()->set_seeds_per_generation(seeds);
+  return spec;
+}
+
+void Throughput(int workers, std::int64_t budget, const std::string& engine) {
+  const bool synthetic = engine == "synthetic";
+  Service s = StartService("throughput", synthetic, workers, 1, true);
+  // Generations of 100 x 10 evaluations (EvoCMY's shape) for both engines.
+  const proto::JobSpec spec = EvoJob(budget, 100, 10);
+  JobRun run = RunJob(s, spec);
+  std::printf("throughput engine=%s zero-cost workers=%d evaluations=%lld seconds=%.3f "
+              "evaluations/s=%.0f\n",
+              engine.c_str(), workers, static_cast<long long>(run.results), run.seconds,
+              static_cast<double>(run.results) / run.seconds);
+  Stop(s.pids);
+}
+
+double Scaling(int workers, std::int64_t budget) {
+  Service s = StartService("scaling", false, workers, 1, false);
+  JobRun run = RunJob(s, EvoJob(budget, 50, 4));
+  const double rate = static_cast<double>(run.results) / run.seconds;
+  std::printf("scaling workers=%d (1 thread each) evaluations=%lld seconds=%.3f "
+              "evaluations/s=%.2f\n",
+              workers, static_cast<long long>(run.results), run.seconds, rate);
+  Stop(s.pids);
+  return rate;
+}
+
+void Overhead(std::int64_t budget) {
+  Service s = StartService("overhead", false, 1, 1, false);
+  const proto::JobSpec spec = EvoJob(budget, 50, 4);
+  JobRun run = RunJob(s, spec);
+  Stop(s.pids);
+  auto store = service::JobStore::Open(s.dir + "/jobs.db");
+  auto records = (*store)->LoadEvaluations(run.job);
+  double simulated = 0;
+  for (const auto& r : *records) simulated += r.wall_seconds;
+  // The same evaluations, run directly on this thread (no service at all).
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& r : *records) {
+    eval::EvaluationRequest req;
+    req.controller = r.controller;
+    req.scenario = *sim::ParseScenario(r.instance);
+    req.seed = r.seed;
+    auto out = eval::Evaluate(req);
+    if (!out.ok() || out->cost != r.cost) {
+      std::fprintf(stderr, "direct evaluation differs from the service's\n");
+      std::exit(1);
+    }
+  }
+  const double direct =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double n = static_cast<double>(records->size());
+  std::printf("overhead evaluations=%.0f service_wall=%.3fs (%.3f ms/evaluation) "
+              "simulation_in_worker=%.3fs direct=%.3fs (%.3f ms/evaluation)\n",
+              n, run.seconds, 1000 * run.seconds / n, simulated, direct, 1000 * direct / n);
+  std::printf("overhead service_wall/simulation_in_worker - 1 = %.2f%%; service_wall/direct - 1 = "
+              "%.2f%%\n",
+              100 * (run.seconds / simulated - 1), 100 * (run.seconds / direct - 1));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string what = argc > 1 ? argv[1] : "all";
+  int workers = 1;
+  std::int64_t budget = 0;
+  std::string engine = "synthetic";
+  for (int i = 2; i + 1 < argc; i += 2) {
+    std::string flag = argv[i];
+    if (flag == "--workers") workers = std::stoi(argv[i + 1]);
+    else if (flag == "--budget") budget = std::stoll(argv[i + 1]);
+    else if (flag == "--engine") engine = argv[i + 1];
+    else {
+      std::fprintf(stderr, "master_bench: unknown flag %s\n", flag.c_str());
+      return 1;
+    }
+  }
+  signal(SIGPIPE, SIG_IGN);
+  if (what == "throughput" || what == "all") {
+    Throughput(workers, budget > 0 ? budget : 1000000, engine);
+  }
+  if (what == "scaling" || what == "all") {
+    const std::int64_t b = budget > 0 ? budget : 800;
+    const double one = Scaling(1, b);
+    const double two = Scaling(2, b);
+    std::printf("scaling efficiency K=2: %.1f%% of 2 x one worker\n", 100 * two / (2 * one));
+  }
+  if (what == "overhead" || what == "all") Overhead(budget > 0 ? budget : 400);
+  return 0;
+}
