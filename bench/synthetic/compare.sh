@@ -1,18 +1,19 @@
 #!/bin/bash
 # Compares `shepherd tune` with irace 3.5 on the synthetic problems at equal budgets.
-# Usage: bench/synthetic/compare.sh BUILD_DIR METHOD [SEEDS] > results.tsv
+# Usage: bench/synthetic/compare.sh BUILD_DIR METHOD [SEEDS [PROBLEMS]] > results.tsv
 #   METHOD: irace | shepherd.  Prints: method problem budget seed quality best-commandline
 # (quality: the noise-free objective of the final design, 0 at the optimum; lower is better.)
 set -euo pipefail
 build=$(realpath "$1")
 method=$2
 seeds=${3:-"1 2 3 4 5 6 7 8 9 10"}
+problems=${4:-"sphere3:300 mixed8:500 cond20:1000"}
 here=$(cd "$(dirname "$0")" && pwd)
 target=$build/bench/synthetic_target
 irace=/usr/lib/R/site-library/irace/bin/irace
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for spec in sphere3:300 mixed8:500 cond20:1000; do
+for spec in $problems; do
   problem=${spec%%:*}
   budget=${spec##*:}
   for seed in $seeds; do
