@@ -79,6 +79,24 @@ absl::StatusOr<SeedRange> ParseSeedRange(std::string_view text) {
   return SeedRange{*first, *last};
 }
 
+// `text` as the inside of a JSON string (the --shepherd text may be a path or an FSM string).
+std::string JsonEscape(std::string_view text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 const char* RoleName(sim::Role r) { return r == sim::Role::kShepherd ? "shepherd" : "sheep"; }
 
 const char* LedName(sim::Led led) {
@@ -149,6 +167,7 @@ void RunSimulate(const SimulateOptions& opt) {
 
   const sim::SimulationSettings settings;
   const std::string name = sim::ScenarioName(*scenario);
+  const std::string shepherd_json = JsonEscape(opt.shepherd);
   for (std::uint64_t seed = range.first;; ++seed) {
     if (trace) trace->set_seed(seed);
     auto result = sim::RunEpisode(*scenario, settings, seed, *shepherds, sheep, trace.get());
@@ -158,7 +177,7 @@ void RunSimulate(const SimulateOptions& opt) {
           "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":\"%s\","
           "\"seed\":%" PRIu64 ",\"score\":%.17g,\"cost\":%.17g}\n",
           name.c_str(), std::string(sim::MissionName(scenario->mission)).c_str(),
-          std::string(sim::SheepKindName(scenario->sheep)).c_str(), opt.shepherd.c_str(), seed,
+          std::string(sim::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
           result->score, result->cost);
     } else {
       std::printf("%s seed %" PRIu64 ": score %.17g cost %.17g\n", name.c_str(), seed,
