@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# End-to-end test of deploy/slurm for real: a throw-away Slurm cluster on this machine (munged,
+# slurmctld and two slurmd as virtual nodes on 127.0.0.1), the batch script submitted through
+# deploy/slurm/submit.sh with a small design job, its result checked, every daemon stopped.
+# Needs root, slurm-wlm and munge (scripts/install-deps.sh --with-extras). Without them it is
+# skipped (exit 77), except under CI=true, where it fails.
+# Usage: slurm_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "${1:?build dir}" && pwd)
+src=$(cd "${2:?source dir}" && pwd)
+
+missing=""
+for tool in slurmctld slurmd munged sbatch; do command -v "$tool" > /dev/null || missing+=" $tool"; done
+[[ $(id -u) -eq 0 ]] || missing+=" root"
+if [[ -n "$missing" ]]; then
+  echo "slurm_test: cannot run here (missing:$missing)"
+  [[ "${CI:-}" == "true" ]] && exit 1
+  exit 77
+fi
+
+work=$(mktemp -d /tmp/shepherd-slurm-test.XXXXXX)
+chmod 755 "$work"
+cluster="$work/cluster"
+cleanup() {
+  "$src/deploy/slurm/testing/local-cluster.sh" stop "$cluster" || true
+  # Anything the job left behind (it should have stopped its master and workers itself).
+  pkill -f "shepherd-(master|worker).*$work" 2>/dev/null || true
+  if [[ "${KEEP:-0}" != 1 ]]; then rm -rf "$work"; else echo "slurm_test: kept $work"; fi
+}
+trap cleanup EXIT
+
+"$src/deploy/slurm/testing/local-cluster.sh" start "$cluster" 2 2
+eval "$("$src/deploy/slurm/testing/local-cluster.sh" env "$cluster")"
+
+# The virtual nodes' names do not resolve; every node is this machine.
+export SHEPHERD_MASTER_HOST=127.0.0.1
+port=$(( 30000 + RANDOM % 20000 ))
+cat > "$work/job.txtpb" <<JOB
+name: "slurm-test"
+method: METHOD_PISTACCHIO
+scenario: "aggregation-c1"
+budget: 1100
+seed: 7
+JOB
+
+mkdir -p "$work/bin"
+ln -s "$build/cli/shepherd" "$work/bin/shepherd"
+ln -s "$build/master/shepherd-master" "$work/bin/shepherd-master"
+ln -s "$build/worker/shepherd-worker" "$work/bin/shepherd-worker"
+
+start=$(date +%s)
+set +e
+result=$(timeout 600 "$src/deploy/slurm/submit.sh" --nodes 1 --threads 2 --time 00:10:00 \
+  --state-dir "$work/state" --bin-dir "$work/bin" --port "$port" --wait "$work/job.txtpb")
+rc=$?
+set -e
+echo "slurm_test: submit.sh exit $rc after $(( $(date +%s) - start )) s"
+echo "$result"
+if [[ $rc -ne 0 ]]; then
+  echo "--- slurm job output"; cat "$work"/state/slurm-*.out 2>/dev/null || true
+  echo "--- master log"; cat "$work"/state/logs/*/master.log 2>/dev/null | tail -20 || true
+  echo "--- workers log"; cat "$work"/state/logs/*/workers.log 2>/dev/null | tail -20 || true
+  exit 1
+fi
+# The result names a Pistacchio design (an FSM string) and its cost.
+grep -q -- '--nstates' <<< "$result" || { echo "slurm_test: no FSM string in the result"; exit 1; }
+grep -qi '"cost"\|estimated' <<< "$result" || { echo "slurm_test: no cost in the result"; exit 1; }
+# Logs per job, the master's address on the state dir, and nothing left running.
+ls "$work"/state/logs/*/master.log "$work"/state/logs/*/workers.log > /dev/null
+[[ -s "$work/state/master.addr" ]]
+sleep 1
+if pgrep -f "shepherd-(master|worker).*$work" > /dev/null; then
+  echo "slurm_test: master or workers still running after the job ended"; exit 1
+fi
+echo "slurm_test: passed"
