@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -52,6 +54,22 @@ pid_t Spawn(std::vector<std::string> args, const std::string& log) {
   }
   posix_spawn_file_actions_destroy(&actions);
   return pid;
+}
+
+// CPU seconds (user + system) a live process has used so far.
+double CpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t close = text.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream fields(text.substr(close + 2));
+  std::string f;
+  double utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i) {
+    if (i == 14) utime = std::stod(f);
+    if (i == 15) stime = std::stod(f);
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 void Stop(std::vector<pid_t>& pids) {
@@ -107,6 +125,7 @@ struct JobRun {
   double seconds = 0;
   std::int64_t results = 0;
   std::uint64_t job = 0;
+  double master_seconds = 0;
 };
 
 JobRun RunJob(const Service& s, const proto::JobSpec& spec) {
@@ -128,15 +147,20 @@ JobRun RunJob(const Service& s, const proto::JobSpec& spec) {
     if (st.ok() && (st->job_status().state() == proto::JOB_DONE ||
                     st->job_status().state() == proto::JOB_FAILED)) {
       run.results = st->job_status().results();
+      // The master's own clock: submission to the last result (not this loop's polling).
+      run.master_seconds = static_cast<double>(st->job_status().finished_unix_ms() -
+                                               st->job_status().created_unix_ms()) / 1000.0;
       if (st->job_status().state() == proto::JOB_FAILED) {
         std::fprintf(stderr, "job failed: %s\n", st->job_status().error().c_str());
         std::exit(1);
       }
       break;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.seconds = run.master_seconds > 0
+                    ? run.master_seconds
+                    : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
@@ -180,8 +204,19 @@ double Scaling(int workers, std::int64_t budget) {
 void Overhead(std::int64_t budget) {
   Service s = StartService("overhead", false, 1, 1, false);
   const proto::JobSpec spec = EvoJob(budget, 50, 4);
+  // CPU used by the job only (not start-up): the difference over the job.
+  const double master_cpu0 = CpuSeconds(s.pids[0]);
+  const double worker_cpu0 = CpuSeconds(s.pids[1]);
   JobRun run = RunJob(s, spec);
+  const double master_cpu = CpuSeconds(s.pids[0]) - master_cpu0;
+  const double worker_cpu = CpuSeconds(s.pids[1]) - worker_cpu0;
   Stop(s.pids);
+  // The worker's protocol work alone: the same job with the zero-cost evaluator.
+  Service z = StartService("overhead-zero", false, 1, 1, true);
+  const double zero_worker_cpu0 = CpuSeconds(z.pids[1]);
+  JobRun zero = RunJob(z, spec);
+  const double zero_worker_cpu = CpuSeconds(z.pids[1]) - zero_worker_cpu0;
+  Stop(z.pids);
   auto store = service::JobStore::Open(s.dir + "/jobs.db");
   auto records = (*store)->LoadEvaluations(run.job);
   double simulated = 0;
@@ -208,6 +243,42 @@ void Overhead(std::int64_t budget) {
   std::printf("overhead service_wall/simulation_in_worker - 1 = %.2f%%; service_wall/direct - 1 = "
               "%.2f%%\n",
               100 * (run.seconds / simulated - 1), 100 * (run.seconds / direct - 1));
+  const double worker_protocol = zero_worker_cpu / static_cast<double>(zero.results);
+  const double simulation_cpu = worker_cpu / n - worker_protocol;
+  const double master_per_eval = master_cpu / n;
+  std::printf("overhead cpu: master %.1f us/evaluation, worker protocol %.1f us/evaluation, "
+              "simulation %.3f ms/evaluation -> service overhead %.3f%% of an evaluation\n",
+              1e6 * master_per_eval, 1e6 * worker_protocol, 1e3 * simulation_cpu,
+              100 * (master_per_eval + worker_protocol) / simulation_cpu);
+}
+
+// The journal alone: one transaction per result (what a lone result batch costs the master).
+void Store() {
+  const std::string dir = (fs::temp_directory_path() / ("shepherd-bench-store-" + std::to_string(getpid()))).string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto store = service::JobStore::Open(dir + "/jobs.db");
+  const std::string genome(4000, '1');  // the size of an EvoCMY genome line
+  for (int batch : {1, 16, 256}) {
+    const int n = 4096;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<service::EvaluationRecord> records(batch);
+    for (int i = 0; i < n; i += batch) {
+      for (int k = 0; k < batch; ++k) {
+        service::EvaluationRecord& r = records[k];
+        r.job_id = static_cast<std::uint64_t>(batch);
+        r.evaluation_id = static_cast<std::uint64_t>(i + k);
+        r.candidate = r.evaluation_id / 10;
+        r.instance = "herding-c2";
+        r.controller = genome;
+        r.worker = "bench";
+      }
+      if (!(*store)->AppendEvaluations(records).ok()) std::exit(1);
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("store results_per_transaction=%d %.1f us/result\n", batch, 1e6 * s / n);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
@@ -237,6 +308,7 @@ int main(int argc, char** argv) {
     const double two = Scaling(2, b);
     std::printf("scaling efficiency K=2: %.1f%% of 2 x one worker\n", 100 * two / (2 * one));
   }
-  if (what == "overhead" || what == "all") Overhead(budget > 0 ? budget : 400);
+  if (what == "overhead" || what == "all") Overhead(budget > 0 ? budget : 1000);
+  if (what == "store" || what == "all") Store();
   return 0;
 }

@@ -255,16 +255,19 @@ absl::Status JobStore::AppendEvaluations(std::span<const EvaluationRecord> recor
   if (records.empty()) return absl::OkStatus();
   if (absl::Status st = Exec("BEGIN IMMEDIATE"); !st.ok()) return st;
   for (const EvaluationRecord& r : records) {
-    sqlite3_stmt* c = insert_candidate_;
-    sqlite3_reset(c);
-    sqlite3_bind_int64(c, 1, ToSql(r.job_id));
-    sqlite3_bind_int64(c, 2, ToSql(r.candidate));
-    sqlite3_bind_text(c, 3, r.controller.data(), static_cast<int>(r.controller.size()),
-                      SQLITE_STATIC);
-    if (sqlite3_step(c) != SQLITE_DONE) {
-      absl::Status err = Error("insert candidate");
-      Exec("ROLLBACK").IgnoreError();
-      return err;
+    // An empty controller: the candidate's controller was stored with an earlier evaluation.
+    if (!r.controller.empty()) {
+      sqlite3_stmt* c = insert_candidate_;
+      sqlite3_reset(c);
+      sqlite3_bind_int64(c, 1, ToSql(r.job_id));
+      sqlite3_bind_int64(c, 2, ToSql(r.candidate));
+      sqlite3_bind_text(c, 3, r.controller.data(), static_cast<int>(r.controller.size()),
+                        SQLITE_STATIC);
+      if (sqlite3_step(c) != SQLITE_DONE) {
+        absl::Status err = Error("insert candidate");
+        Exec("ROLLBACK").IgnoreError();
+        return err;
+      }
     }
     sqlite3_stmt* e = insert_evaluation_;
     sqlite3_reset(e);

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -77,6 +78,7 @@ class Master::Impl {
     // Results journaled before a restart that the restored engine has not seen yet.
     std::unordered_map<std::uint64_t, EvaluationRecord> stored;
     std::int64_t dispatched = 0;
+    std::unordered_set<std::uint64_t> candidates_journaled;  // controller text already stored
     std::int64_t last_checkpoint_ms = 0;
     std::int64_t results_at_checkpoint = -1;
     std::int64_t last_progress_ms = 0;
@@ -91,6 +93,7 @@ class Master::Impl {
     std::int64_t last_seen_ms = 0;
     std::int64_t last_sent_ms = 0;
     std::set<std::pair<std::uint64_t, std::uint64_t>> in_flight;  // (job, evaluation)
+    proto::ResultAck pending_ack;  // journaled results not yet acknowledged to the worker
   };
 
   absl::Status RestoreJobs();
@@ -117,6 +120,7 @@ class Master::Impl {
   void FailJob(Job& job, const std::string& why);
   void Dispatch();
   void DispatchTo(Worker& w);
+  void FlushAcks();
   void Timers(std::int64_t now);
   void Checkpoint(Job& job);
   void RefreshStatus(Job& job);
@@ -247,6 +251,7 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
         if (!fatal_.ok()) break;
       }
       Dispatch();
+      FlushAcks();
     }
     Timers(SteadyMs());
   }
@@ -462,7 +467,8 @@ void Master::Impl::OnResults(Worker& w, const proto::ResultBatch& batch) {
     rec.instance_index = t.instance_index;
     rec.instance = t.instance;
     rec.seed = t.seed;
-    rec.controller = t.controller;
+    // The controller is stored once per candidate (the store ignores repeats anyway).
+    if (job.candidates_journaled.insert(t.candidate).second) rec.controller = t.controller;
     rec.cost = r.cost();
     rec.score = r.score();
     rec.worker = w.info.worker_id();
@@ -502,12 +508,11 @@ void Master::Impl::OnResults(Worker& w, const proto::ResultBatch& batch) {
     PullTasks(job);
     MaybeFinish(job);
   }
-  proto::Envelope ack = NewEnvelope();
+  // Acknowledged with the next batch sent to this worker, or alone after this round (FlushAcks).
   for (const proto::EvaluationResult& r : batch.results()) {
-    ack.mutable_result_ack()->add_job_ids(r.job_id());
-    ack.mutable_result_ack()->add_evaluation_ids(r.evaluation_id());
+    w.pending_ack.add_job_ids(r.job_id());
+    w.pending_ack.add_evaluation_ids(r.evaluation_id());
   }
-  if (batch.results_size() > 0) SendToWorker(w, ack);
   w.credit = std::clamp<std::int64_t>(w.credit + batch.slots(), 0, kMaxCredit);
 }
 
@@ -588,6 +593,15 @@ void Master::Impl::FailJob(Job& job, const std::string& why) {
   PublishJob(job, "state");
 }
 
+void Master::Impl::FlushAcks() {
+  for (auto& [id, w] : workers_) {
+    if (w.pending_ack.job_ids_size() == 0) continue;
+    proto::Envelope ack = NewEnvelope();
+    ack.mutable_result_ack()->Swap(&w.pending_ack);
+    SendToWorker(w, ack);
+  }
+}
+
 void Master::Impl::Dispatch() {
   if (workers_.empty()) return;
   // Start from a rotating worker so that no worker is always served first.
@@ -645,6 +659,7 @@ void Master::Impl::DispatchTo(Worker& w) {
     job.in_flight += n;
     job.dispatched += n;
     w.credit -= n;
+    if (w.pending_ack.job_ids_size() > 0) batch->mutable_ack()->Swap(&w.pending_ack);
     SendToWorker(w, e);
   }
 }
@@ -795,7 +810,6 @@ proto::Envelope Master::Impl::OnListJobs(std::uint64_t rid) {
     if (live != jobs_.end()) {
       RefreshStatus(live->second);
       row = live->second.status;
-      row.set_created_unix_ms(row.created_unix_ms());
     }
     row.clear_spec();
     *reply.mutable_list_jobs_reply()->add_jobs() = std::move(row);

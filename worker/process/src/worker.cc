@@ -288,9 +288,14 @@ void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
       spdlog::info("worker {}: connected to {} ({} threads, {} slots)", worker_id_,
                    options_.master_endpoint, options_.threads, capacity_);
       return;
-    case proto::Envelope::kEvaluationBatch:
+    case proto::Envelope::kEvaluationBatch: {
+      const auto& ack = e.evaluation_batch().ack();
+      for (int i = 0; i < ack.job_ids_size() && i < ack.evaluation_ids_size(); ++i) {
+        unacked_.erase({ack.job_ids(i), ack.evaluation_ids(i)});
+      }
       QueueBatch(e.evaluation_batch());
       return;
+    }
     case proto::Envelope::kResultAck: {
       const auto& ack = e.result_ack();
       for (int i = 0; i < ack.job_ids_size() && i < ack.evaluation_ids_size(); ++i) {

@@ -33,7 +33,7 @@ struct EvaluationRecord {
   int instance_index = 0;
   std::string instance;
   std::uint64_t seed = 0;
-  std::string controller;  // stored once per (job, candidate)
+  std::string controller;  // stored once per (job, candidate); empty: stored already
   double cost = 0.0;
   double score = 0.0;
   std::string worker;

@@ -26,7 +26,7 @@ struct MasterOptions {
   std::string state_dir;                                 // job store, CSV exports
   int heartbeat_interval_ms = 1000;
   int liveness = 3;                 // silent intervals before a worker is declared dead
-  int checkpoint_interval_ms = 1000;
+  int checkpoint_interval_ms = 5000;  // the journal, not the checkpoint, keeps results safe
   int progress_interval_ms = 250;   // status events per running job at most this often
   int max_batch = 256;              // evaluations per EvaluationBatch message
   EngineFactory engines = DefaultEngineFactory();
