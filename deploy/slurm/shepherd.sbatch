@@ -50,12 +50,14 @@ stop_all() {
 }
 trap stop_all EXIT
 
-# Wait for the master to answer.
-for _ in $(seq 1 100); do
-  if "${bin}shepherd" workers --master "$master_addr" > /dev/null 2>&1; then break; fi
+# Wait for the master to answer (up to a minute: a requeued master first reloads its state).
+up=0
+for _ in $(seq 1 300); do
+  if "${bin}shepherd" workers --master "$master_addr" --timeout-ms 1000 > /dev/null 2>&1; then up=1; break; fi
   kill -0 "$master_pid" 2>/dev/null || { log "master exited; see $log_dir/master.log"; exit 1; }
   sleep 0.2
 done
+[[ $up -eq 1 ]] || { log "master does not answer at $master_addr; see $log_dir/master.log"; exit 1; }
 echo "$master_addr" > "$state_dir/master.addr"
 echo "$status_addr" > "$state_dir/status.addr"
 log "master is up"
