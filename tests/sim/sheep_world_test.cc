@@ -90,5 +90,20 @@ TEST(SheepWorldTest, StandingSheepSleepsAndATouchWakesItAndItMovesAway) {
   EXPECT_LT(world->MaxOverlap(), 0.003);
 }
 
+TEST(SheepWorldTest, SleepingSheepWakesWhenItsControllerDrivesIt) {
+  // An unlit shepherd stands 0.3 m away; after 1 s the C1 sheep sleeps. Then the shepherd
+  // lights up magenta and the sheep, woken by its own wheels, walks to it.
+  auto world = MakeScene(ArenaModel{}, std::vector<ScenePlacement>{
+                                           {Role::kSheep, {0.0, 0.0}, 0.0, Led::kYellow},
+                                           {Role::kShepherd, {0.3, 0.0}, 0.0, Led::kOff}});
+  Sheep sheep(SheepKind::kAttraction);
+  RunSheep(*world, sheep, 10);
+  ASSERT_TRUE(world->IsAsleep(0));
+  world->SetActuators(1, Actuators{0.0, 0.0, Led::kMagenta});
+  RunSheep(*world, sheep, 15);
+  EXPECT_FALSE(world->IsAsleep(0));
+  EXPECT_GT(world->position(0).x, 0.1);
+}
+
 }  // namespace
 }  // namespace shepherd::sim
