@@ -11,6 +11,7 @@
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/service/wire.h"
+#include "shepherd/worker/worker.h"
 #include "zmq.hpp"
 
 namespace shepherd::e2e {
@@ -226,6 +227,60 @@ TEST_F(ServiceE2eTest, KilledMasterResumesOnItsStateDirectory) {
   EXPECT_EQ(w2->Wait(), 0);
   EXPECT_EQ(again->Wait(), 0);
   ExpectReference(s, dir, job);
+}
+
+// Iterated F-race (Pistacchio) with its smallest budget and shorter missions: the race's
+// statistics see results in whatever order three workers return them.
+TEST(PistacchioE2eTest, ThreeWorkersGiveTheInProcessRace) {
+  proto::JobSpec spec;
+  spec.set_name("e2e-pistacchio");
+  spec.set_method(proto::METHOD_PISTACCHIO);
+  spec.set_scenario("herding-c2");
+  spec.set_budget(1008);
+  spec.set_seed(4);
+  spec.mutable_simulation()->set_control_steps(200);
+  // In process: shepherd_local's runner with the worker's own simulator call (same settings).
+  auto engine = engine::CreateEngine(service::EngineConfigForJob(spec));
+  ASSERT_TRUE(engine.ok()) << engine.status();
+  worker::EvaluateFn simulate = worker::SimulatorEvaluator();
+  std::mutex mu;
+  std::vector<Row> expected;
+  auto evaluator = [&](const engine::EvaluationTask& t) -> absl::StatusOr<engine::EvaluationResult> {
+    proto::Evaluation e;
+    e.set_evaluation_id(t.id);
+    e.set_controller(t.controller);
+    e.set_instance(t.instance);
+    e.set_seed(t.seed);
+    auto out = simulate(e, spec.simulation());
+    if (!out.ok()) return out.status();
+    std::lock_guard<std::mutex> lock(mu);
+    expected.push_back({t.id, t.candidate, t.seed, out->cost});
+    return engine::EvaluationResult{t.id, out->cost, out->score};
+  };
+  auto best = local::RunEngine(**engine, evaluator, 2);
+  ASSERT_TRUE(best.ok()) << best.status();
+  std::sort(expected.begin(), expected.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
+
+  const std::string dir = TempDir("pistacchio");
+  MasterEndpoints ep;
+  auto master = StartMaster(dir, "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep);
+  std::vector<std::unique_ptr<Process>> workers;
+  for (int i = 0; i < 3; ++i) {
+    workers.push_back(StartWorker(ep.listen, 1, dir + "/worker" + std::to_string(i) + ".log"));
+  }
+  service::Client client(ep.listen, 3000);
+  const std::uint64_t job = Submit(client, spec);
+  proto::JobStatus s = WaitDone(client, job, 600s);
+  for (auto& w : workers) w->Kill(SIGTERM);
+  master->Kill(SIGTERM);
+  for (auto& w : workers) EXPECT_EQ(w->Wait(), 0);
+  EXPECT_EQ(master->Wait(), 0);
+  EXPECT_EQ(s.state(), proto::JOB_DONE) << s.error();
+  EXPECT_EQ(s.best().controller(), best->controller);
+  EXPECT_EQ(s.best().estimated_cost(), best->estimated_cost);
+  std::vector<Row> rows = Stored(dir, job);
+  EXPECT_EQ(rows.size(), expected.size());
+  EXPECT_TRUE(rows == expected) << "stored evaluations differ from the in-process race";
 }
 
 // Raw bytes on a TCP port: not even ZeroMQ's handshake.
