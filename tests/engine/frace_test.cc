@@ -132,6 +132,48 @@ TEST(FRaceTest, FirstTestEliminatesTheClearlyWorseAndKeepsTheBest) {
   for (auto e : snap.elites) EXPECT_LT(value[e], worst);
 }
 
+// Noisier: cost = index + N(0, 2). The first test (after 5 instances) must drop the clearly
+// worse levels and keep the best one; with one minimum survivor the race goes on, so the
+// snapshot shows the first test's outcome.
+TEST(FRaceTest, FirstTestDropsClearlyWorseUnderNoise) {
+  std::string values;
+  for (int i = 0; i < 20; ++i) values += (i ? ", v" : "v") + std::to_string(i);
+  const std::string text = "level \"--level \" c (" + values + ")\n";
+  const ParameterSpace space = Parse(text.c_str());
+  for (std::uint64_t seed : {31, 32, 33}) {
+    proto::EngineConfig c = ConfigA(300, seed);
+    c.set_parameter_space(text);
+    c.mutable_frace()->set_min_survivors(1);
+    auto engine = std::move(*CreateEngine(c));
+    std::map<std::uint64_t, double> value;
+    for (int step = 1; step <= 5; ++step) {
+      const auto tasks = engine->TakeReadyTasks();
+      ASSERT_EQ(tasks.size(), 25u);
+      for (const auto& t : tasks) {
+        value[t.candidate] = (*space.FromCommandLine(t.controller))[0];
+        ASSERT_TRUE(engine->AddResult({t.id, value[t.candidate] + Noise(t, 2.0), 0}).ok());
+      }
+    }
+    const auto snap = *InspectRace(*engine);
+    ASSERT_EQ(snap.iteration, 1);
+    ASSERT_EQ(snap.step, 6);
+    double best = 1e9;
+    for (auto [id, v] : value) best = std::min(best, v);
+    int alive = 0;
+    for (size_t m = 0; m < snap.members.size(); ++m) {
+      const double v = value[snap.members[m]];
+      if (v == best) {
+        EXPECT_TRUE(snap.alive[m]) << "best level " << v << " dropped, seed " << seed;
+      }
+      if (v >= best + 10) {
+        EXPECT_FALSE(snap.alive[m]) << "level " << v << " kept, seed " << seed;
+      }
+      alive += snap.alive[m];
+    }
+    EXPECT_LT(alive, 25);
+  }
+}
+
 TEST(FRaceTest, ElitesAreNotEliminatedBeforeTheyAreSafe) {
   // Configurations of the first race cost about 10, every later one about 0: in the second
   // race the elites are the worst on every row, yet must survive until the race has passed
