@@ -773,6 +773,11 @@ absl::StatusOr<ParameterSpace> ParameterSpace::ParseIrace(std::string_view text,
       if (values.empty()) return error("domain of '" + p.name + "' is empty");
       std::set<std::string> seen;
       for (const auto& v : values) {
+        // A quote inside a value (`a"b"`, an unclosed `"a`) cannot be written back by ToIrace
+        // (found by fuzz/parameter_space_fuzzer): refuse it rather than misread it.
+        if (v.find('"') != std::string::npos) {
+          return error("value " + v + " of parameter '" + p.name + "' has a stray double quote");
+        }
         if (!seen.insert(v).second) {
           return error("duplicated value \"" + v + "\" for parameter '" + p.name + "'");
         }

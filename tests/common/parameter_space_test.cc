@@ -283,5 +283,24 @@ TEST(ParameterSpaceTest, ErrorsNameTheLine) {
   }
 }
 
+// Found by fuzz/parameter_space_fuzzer (fuzz/regressions/parameter_space/): a value with a quote
+// inside was accepted and written back by ToIrace as text that reads as different values.
+TEST(ParameterSpaceTest, RejectsStrayQuotesInValues) {
+  for (const char* text : {"m \"--m=\" o (none, H\"v-ery high\", all)\n",
+                           "m \"--m=\" c (a, \"b)\n", "m \"--m=\" c (a\"b\")\n"}) {
+    auto r = ParameterSpace::ParseIrace(text);
+    ASSERT_FALSE(r.ok()) << text;
+    EXPECT_THAT(r.status().message(), HasSubstr("of parameter 'm' has a stray double quote"))
+        << text;
+  }
+  // Quoted values still read as before, and round-trip.
+  auto space = ParameterSpace::ParseIrace("m \"--m=\" o (\"very low\", low, \"a,b\")\n");
+  ASSERT_TRUE(space.ok()) << space.status();
+  EXPECT_THAT(space->parameters()[0].values, ::testing::ElementsAre("very low", "low", "a,b"));
+  auto again = ParameterSpace::ParseIrace(space->ToIrace());
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ(again->parameters()[0].values, space->parameters()[0].values);
+}
+
 }  // namespace
 }  // namespace shepherd
