@@ -18,6 +18,17 @@ option(SHEPHERD_BUILD_TESTS "Build the test suite" ON)
 option(SHEPHERD_BUILD_BENCH "Build the benchmarks" ON)
 option(SHEPHERD_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
 
+# Fuzzing (fuzz/, docs/fuzzing.md): every library is instrumented for coverage and sanitizers;
+# the harnesses add libFuzzer's main when they link.
+if(SHEPHERD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHEPHERD_FUZZ needs clang: configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShepherdTargets)
 
@@ -40,6 +51,9 @@ if(SHEPHERD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED CONFIG)
   add_subdirectory(tests)
+endif()
+if(SHEPHERD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(SHEPHERD_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)

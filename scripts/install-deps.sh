@@ -15,7 +15,7 @@ packages=(
   libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-extras=(r-cran-irace slurm-wlm munge)
+extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium)
 if [[ "${1:-}" == "--with-extras" ]]; then
   packages+=("${extras[@]}")
 fi

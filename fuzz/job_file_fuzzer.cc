@@ -1,0 +1,48 @@
+// libFuzzer harness of the job-file parser (master/service/job_spec.h: protobuf text format).
+// Checks: no crash or sanitizer report; a rejection is InvalidArgument naming the source;
+// for a parsed spec, ValidateJobSpec and EngineConfigForJob do not crash, and a valid spec
+// survives a text-format round trip (printed text parses to an equal, still valid spec).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "absl/strings/match.h"
+#include "fuzz_check.h"
+#include "google/protobuf/text_format.h"
+#include "google/protobuf/util/message_differencer.h"
+#include "shepherd/service/job_spec.h"
+
+namespace ss = shepherd::service;
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // Protobuf's text parser logs every error through its log handler: keep the run quiet.
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view text(reinterpret_cast<const char*>(data), size);
+  auto spec = ss::ParseJobSpec(text, "fuzz.txtpb");
+  if (!spec.ok()) {
+    FUZZ_CHECK(absl::IsInvalidArgument(spec.status()), "%s", spec.status().ToString().c_str());
+    FUZZ_CHECK(absl::StrContains(spec.status().message(), "fuzz.txtpb"), "%s",
+               spec.status().ToString().c_str());
+    return 0;
+  }
+  const absl::Status valid = ss::ValidateJobSpec(*spec);
+  (void)ss::EngineConfigForJob(*spec);
+  if (!valid.ok()) {
+    FUZZ_CHECK(absl::IsInvalidArgument(valid), "%s", valid.ToString().c_str());
+    return 0;
+  }
+  std::string printed;
+  FUZZ_CHECK(google::protobuf::TextFormat::PrintToString(*spec, &printed), "print failed");
+  auto again = ss::ParseJobSpec(printed, "printed.txtpb");
+  FUZZ_CHECK(again.ok(), "printed spec rejected: %s\n%s", again.status().ToString().c_str(),
+             printed.c_str());
+  FUZZ_CHECK(google::protobuf::util::MessageDifferencer::Equals(*again, *spec),
+             "printed spec reads back differently:\n%s", printed.c_str());
+  FUZZ_CHECK(ss::ValidateJobSpec(*again).ok(), "printed spec no longer valid");
+  return 0;
+}

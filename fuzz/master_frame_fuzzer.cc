@@ -1,0 +1,161 @@
+// libFuzzer harness of the master's handling of one incoming message.
+//
+// Two layers per input:
+//  1. wire.h's Decode (the pure check every peer applies to a frame): no crash; a rejection
+//     carries an ErrorCode other than UNSPECIFIED; an accepted envelope has the current version
+//     and a body, and re-encodes to a frame that decodes to the same bytes again.
+//  2. A real Master (master.h) on a thread of this process, with a state directory in /tmp and
+//     the production engine factory, receives the input as one message from a DEALER socket
+//     over loopback TCP, then a GetMasterInfo probe; the master must answer the probe within
+//     10 s (so it neither crashed, hung nor stopped serving) and its Run() must not return.
+//     The first input byte chooses the message's shape: one frame, a REQ-style [empty][frame],
+//     or two frames (which the master must refuse), so all of HandleFrame is reached.
+// The DEALER keeps its identity for the whole run, so a fuzzed Hello makes it a worker and later
+// inputs act on that worker's state (work requests, result batches, goodbye).
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "fuzz_check.h"
+#include "shepherd/service/master.h"
+#include "shepherd/service/wire.h"
+#include "spdlog/spdlog.h"
+#include "zmq.hpp"
+
+namespace ss = shepherd::service;
+namespace sp = shepherd::proto;
+
+namespace {
+
+struct Harness {
+  std::unique_ptr<ss::Master> master;
+  std::atomic<bool> stop{false};
+  std::atomic<bool> returned{false};
+  std::thread thread;
+  zmq::context_t context;
+  std::unique_ptr<zmq::socket_t> dealer;
+  std::uint64_t next_probe = 1u << 30;
+  bool strict_replies = false;
+};
+
+Harness* harness = nullptr;
+
+void CheckDecode(std::string_view frame) {
+  sp::ErrorCode code = sp::ERROR_INVALID_ARGUMENT;
+  auto e = ss::Decode(frame, &code);
+  if (!e.ok()) {
+    FUZZ_CHECK(code != sp::ERROR_UNSPECIFIED, "rejected without a code: %s",
+               e.status().ToString().c_str());
+    return;
+  }
+  FUZZ_CHECK(e->version() == ss::kProtocolVersion, "accepted version %u", e->version());
+  FUZZ_CHECK(e->body_case() != sp::Envelope::BODY_NOT_SET, "accepted an envelope without body");
+  const std::string encoded = ss::Encode(*e);
+  auto again = ss::Decode(encoded, &code);
+  FUZZ_CHECK(again.ok(), "re-encoded envelope rejected: %s", again.status().ToString().c_str());
+  FUZZ_CHECK(ss::Encode(*again) == encoded, "re-encoding is not stable");
+}
+
+// Waits for the reply to probe `id`, dropping everything else the master sends (welcomes,
+// evaluation batches, error replies).
+void AwaitProbe(std::uint64_t id) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline) {
+    FUZZ_CHECK(!harness->returned.load(), "the master's Run() returned");
+    zmq::pollitem_t item{harness->dealer->handle(), 0, ZMQ_POLLIN, 0};
+    zmq::poll(&item, 1, std::chrono::milliseconds(100));
+    if (!(item.revents & ZMQ_POLLIN)) continue;
+    std::vector<zmq::message_t> parts;
+    while (true) {
+      zmq::message_t part;
+      (void)harness->dealer->recv(part, zmq::recv_flags::none);
+      bool more = part.more();
+      parts.push_back(std::move(part));
+      if (!more) break;
+    }
+    sp::ErrorCode code;
+    auto e = ss::Decode(parts.back().to_string_view(), &code);
+    if (!e.ok() && code == sp::ERROR_MALFORMED && !harness->strict_replies) {
+      // Known (docs/fuzzing.md): ListJobs / ListWorkers with nothing to list get an envelope
+      // without a body, which Decode (and so the client) refuses. Fatal with
+      // SHEPHERD_FUZZ_STRICT_REPLIES=1 once the master is fixed.
+      sp::Envelope raw;
+      if (raw.ParseFromString(parts.back().to_string()) &&
+          raw.body_case() == sp::Envelope::BODY_NOT_SET) {
+        continue;
+      }
+    }
+    FUZZ_CHECK(e.ok(), "the master sent a frame it would refuse: %s",
+               e.status().ToString().c_str());
+    if (e->request_id() == id && e->has_master_info()) return;
+  }
+  FUZZ_CHECK(false, "the master did not answer probe %llu within 10 s",
+             static_cast<unsigned long long>(id));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  spdlog::set_level(spdlog::level::off);  // the master logs every refused frame
+  harness = new Harness;  // never freed: the master thread runs until the process exits
+  const char* strict = std::getenv("SHEPHERD_FUZZ_STRICT_REPLIES");
+  harness->strict_replies = strict != nullptr && std::string_view(strict) == "1";
+  ss::MasterOptions options;
+  options.listen_endpoint = "tcp://127.0.0.1:*";
+  options.status_endpoint = "tcp://127.0.0.1:*";
+  options.state_dir = (std::filesystem::temp_directory_path() /
+                       ("shepherd-master-fuzz-" + std::to_string(getpid())))
+                          .string();
+  std::filesystem::remove_all(options.state_dir);
+  auto master = ss::Master::Create(options);
+  FUZZ_CHECK(master.ok(), "%s", master.status().ToString().c_str());
+  harness->master = std::move(*master);
+  harness->thread = std::thread([] {
+    absl::Status st = harness->master->Run(harness->stop);
+    std::fprintf(stderr, "master Run() returned: %s\n", st.ToString().c_str());
+    harness->returned = true;
+  });
+  harness->thread.detach();
+  harness->dealer = std::make_unique<zmq::socket_t>(harness->context, zmq::socket_type::dealer);
+  harness->dealer->set(zmq::sockopt::linger, 0);
+  harness->dealer->connect(harness->master->listen_endpoint());
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const int shape = data[0] % 3;
+  std::string_view frame(reinterpret_cast<const char*>(data + 1), size - 1);
+  CheckDecode(frame);
+  zmq::socket_t& dealer = *harness->dealer;
+  switch (shape) {
+    case 0:
+      dealer.send(zmq::buffer(frame), zmq::send_flags::none);
+      break;
+    case 1:
+      dealer.send(zmq::message_t(), zmq::send_flags::sndmore);
+      dealer.send(zmq::buffer(frame), zmq::send_flags::none);
+      break;
+    default: {
+      std::size_t half = frame.size() / 2;
+      dealer.send(zmq::buffer(frame.substr(0, half)), zmq::send_flags::sndmore);
+      dealer.send(zmq::buffer(frame.substr(half)), zmq::send_flags::none);
+      break;
+    }
+  }
+  sp::Envelope probe = ss::NewEnvelope(++harness->next_probe);
+  probe.mutable_get_master_info();
+  dealer.send(zmq::buffer(ss::Encode(probe)), zmq::send_flags::none);
+  AwaitProbe(harness->next_probe);
+  return 0;
+}
