@@ -22,5 +22,6 @@ void AddTuneCommand(CLI::App& app);
 void AddDesignCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 
 }  // namespace shepherd::cli

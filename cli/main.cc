@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   shepherd::cli::AddDesignCommand(app);
   shepherd::cli::AddReplayCommand(app);
   shepherd::cli::AddExperimentCommand(app);
+  shepherd::cli::AddReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,7 +3,7 @@
 # the episode replay viewer. Rendering lives here, never in the simulator.
 shepherd_library(shepherd_experiment
   SOURCES src/svg.cc src/trace.cc src/replay.cc src/spec.cc src/results.cc src/runner.cc
-          src/master_client.cc
+          src/master_client.cc src/report.cc
   PUBLIC_LIBS shepherd_sim shepherd_control shepherd_engine shepherd_eval shepherd_local
               shepherd_proto shepherd_common absl::status absl::statusor
   PRIVATE_LIBS absl::strings absl::str_format)

@@ -1,0 +1,41 @@
+// shepherd report: rebuilds every figure and the summary of a results folder from its CSVs.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "shepherd/experiment/report.h"
+
+namespace shepherd::cli {
+namespace {
+
+struct ReportOptions {
+  std::string results;
+  std::string out;
+  double confidence = 0.95;
+};
+
+void RunReport(const ReportOptions& opt) {
+  if (!(opt.confidence > 0 && opt.confidence < 1)) ExitWithError("--confidence must be in (0, 1)");
+  const std::string out = opt.out.empty() ? opt.results + "/report" : opt.out;
+  auto summary = experiment::WriteReport(opt.results, out, opt.confidence);
+  if (!summary.ok()) ExitWithError(summary.status());
+  std::fputs(summary->c_str(), stdout);
+  std::printf("\nreport: %s/report.html (boxplots.svg, friedman.svg, convergence.svg, summary.txt)\n",
+              out.c_str());
+}
+
+}  // namespace
+
+void AddReportCommand(CLI::App& app) {
+  auto opt = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Rebuild an experiment's figures, HTML page and summary table from its CSVs");
+  cmd->add_option("RESULTS_DIR", opt->results, "results folder of `shepherd experiment`")->required();
+  cmd->add_option("--out", opt->out, "where to write the report (default RESULTS_DIR/report)");
+  cmd->add_option("--confidence", opt->confidence, "of the Friedman intervals")->capture_default_str();
+  cmd->callback([opt] { RunReport(*opt); });
+}
+
+}  // namespace shepherd::cli

@@ -1,0 +1,11 @@
+# The experiment protocol, its results folder, the report and the replay viewer.
+find_package(ZLIB REQUIRED)
+set(SHEPHERD_EXPERIMENT_TEST_LIBS shepherd_experiment shepherd_eval shepherd_control shepherd_sim)
+shepherd_test(experiment_statistics_test SOURCES statistics_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+shepherd_test(experiment_report_test SOURCES report_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+shepherd_test(experiment_replay_test SOURCES replay_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+shepherd_test(experiment_resume_test SOURCES resume_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+shepherd_test(experiment_protocol_test SOURCES protocol_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS}
+  LABELS slow TIMEOUT 900)
+shepherd_test(experiment_browser_test SOURCES browser_test.cc
+  LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS} ZLIB::ZLIB LABELS slow TIMEOUT 300)
