@@ -1,0 +1,110 @@
+// `shepherd experiment --master`: the design runs go to a real master (shepherd-master) with a
+// real worker (shepherd-worker), on loopback; the results folder must be byte-identical to a
+// --local run of the same experiment (the run seed is the job seed). Label: slow, e2e.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "gtest/gtest.h"
+#include "shepherd/experiment/runner.h"
+#include "shepherd/experiment/spec.h"
+#include "test_util.h"
+
+namespace shepherd::experiment {
+namespace {
+
+constexpr const char* kSpec = R"(
+name: "tiny"
+seed: 5
+scenarios: ["herding-c1"]
+methods: ["evocmy", "pistacchio", "manual"]
+runs: 1
+budget: 130
+frace { iterations: 2 }
+evolution { population: 4 elites: 1 seeds_per_generation: 2 }
+simulation { control_steps: 300 }
+)";
+
+// Starts `argv` as a child process with its output in `log`; returns its pid.
+pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+void Stop(pid_t pid) {
+  if (pid <= 0) return;
+  kill(pid, SIGTERM);
+  for (int i = 0; i < 50; ++i) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+}
+
+TEST(Master, SameResultsAsLocal) {
+  const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
+  if (bin == nullptr) GTEST_SKIP() << "SHEPHERD_BINARY_DIR is not set (run through ctest)";
+  const std::string master_bin = std::string(bin) + "/master/shepherd-master";
+  const std::string worker_bin = std::string(bin) + "/worker/shepherd-worker";
+  if (!std::filesystem::exists(master_bin) || !std::filesystem::exists(worker_bin)) {
+    GTEST_SKIP() << "build shepherd-master and shepherd-worker first";
+  }
+  auto e = ParseExperiment(kSpec, "tiny.txtpb");
+  ASSERT_TRUE(e.ok()) << e.status();
+  const auto dir = testing::TempFolder("master");
+  const int port = 21000 + static_cast<int>(getpid() % 20000);
+  const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(port);
+  const pid_t master = Spawn({master_bin, "--listen", endpoint, "--status",
+                              "tcp://127.0.0.1:" + std::to_string(port + 1), "--state-dir",
+                              (dir / "state").string()},
+                             dir / "master.log");
+  const pid_t worker = Spawn({worker_bin, "--master", endpoint, "--threads", "2"}, dir / "worker.log");
+  RunOptions remote;
+  remote.master = endpoint;
+  remote.master_timeout_ms = 5000;
+  auto on_master = RunExperiment(*e, (dir / "master").string(), remote);
+  Stop(worker);
+  Stop(master);
+  ASSERT_TRUE(on_master.ok()) << on_master.status() << "\n" << testing::ReadFile(dir / "master.log");
+  EXPECT_EQ(on_master->done_now, 3);
+  RunOptions local;
+  auto here = RunExperiment(*e, (dir / "local").string(), local);
+  ASSERT_TRUE(here.ok()) << here.status();
+  for (const char* name : {"designs.csv", "evaluations.csv", "assessment.csv"}) {
+    EXPECT_EQ(testing::ReadFile(dir / "master" / name), testing::ReadFile(dir / "local" / name)) << name;
+  }
+  EXPECT_GT(testing::ReadFile(dir / "master" / "evaluations.csv").size(), 1000u);
+}
+
+TEST(Master, NoMasterIsAClearError) {
+  auto e = ParseExperiment(kSpec, "tiny.txtpb");
+  ASSERT_TRUE(e.ok());
+  RunOptions remote;
+  remote.master = "tcp://127.0.0.1:9";  // nothing listens on the discard port
+  remote.master_timeout_ms = 300;
+  auto result = RunExperiment(*e, testing::TempFolder("nomaster").string(), remote);
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(std::string(result.status().message()).find("tcp://127.0.0.1:9"), std::string::npos)
+      << result.status();
+}
+
+}  // namespace
+}  // namespace shepherd::experiment
