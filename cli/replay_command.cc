@@ -9,6 +9,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "controller_arg.h"
+#include "shepherd/control/manual_designs.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/experiment/replay.h"
 #include "shepherd/experiment/trace.h"
@@ -44,9 +45,12 @@ void RunReplay(const ReplayOptions& opt) {
   }
   auto shepherds = ResolveShepherdController(opt.shepherd, *scenario);
   if (!shepherds.ok()) ExitWithError(shepherds.status());
-  auto label = ControllerText(opt.shepherd);
+  // The page shows the controller without the design file's comment lines (and the file name).
+  auto text = ControllerText(opt.shepherd);
+  std::string label = text.ok() ? control::StripCommentLines(*text) : opt.shepherd;
+  if (text.ok() && *text != opt.shepherd) label = opt.shepherd + ": " + label;
   auto trace = experiment::RecordEpisode(*scenario, sim::SimulationSettings{}, seed, *shepherds,
-                                         label.ok() ? *label : opt.shepherd);
+                                         label);
   if (!trace.ok()) ExitWithError(trace.status());
   const std::string page =
       html ? experiment::RenderReplayHtml(*trace) : experiment::RenderReplaySvg(*trace);

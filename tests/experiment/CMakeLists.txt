@@ -14,3 +14,7 @@ shepherd_test(experiment_master_test SOURCES master_test.cc LIBS ${SHEPHERD_EXPE
 if(TARGET shepherd-master AND TARGET shepherd-worker)
   add_dependencies(experiment_master_test shepherd-master shepherd-worker)
 endif()
+shepherd_test(experiment_cli_test SOURCES cli_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+if(TARGET shepherd)
+  add_dependencies(experiment_cli_test shepherd)
+endif()

@@ -1,0 +1,88 @@
+// The three subcommands through the real `shepherd` binary: they work, and bad input gets one
+// clear line on stderr and a non-zero exit.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <unistd.h>
+#include <filesystem>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "test_util.h"
+
+namespace shepherd::experiment {
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun Shepherd(const std::string& args) {
+  const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
+  const auto dir = std::filesystem::temp_directory_path() / ("shepherd-cli-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string command = std::string(bin) + "/cli/shepherd " + args + " > " + (dir / "out").string() +
+                              " 2> " + (dir / "err").string();
+  const int status = std::system(command.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = testing::ReadFile(dir / "out");
+  r.err = testing::ReadFile(dir / "err");
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
+    if (bin == nullptr || !std::filesystem::exists(std::string(bin) + "/cli/shepherd")) {
+      GTEST_SKIP() << "no shepherd binary (run through ctest)";
+    }
+  }
+};
+
+TEST_F(Cli, ReportPrintsTheSummaryAndWritesThePage) {
+  const auto out = testing::TempFolder("cli-report");
+  const CliRun r = Shepherd("report " + testing::SourceDir() + "/tests/experiment/data/small --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Friedman test across 3 scenarios"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / "report.html"));
+  const CliRun missing = Shepherd("report /nonexistent");
+  EXPECT_NE(missing.code, 0);
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent"), std::string::npos);
+}
+
+TEST_F(Cli, ReplayWritesHtmlAndSvgAndNamesBadInput) {
+  const auto out = testing::TempFolder("cli-replay");
+  const CliRun html = Shepherd("replay --scenario dispersion-c2 --shepherd rwalk --seed 3 --out " +
+                            (out / "r.html").string());
+  ASSERT_EQ(html.code, 0) << html.err;
+  EXPECT_NE(testing::ReadFile(out / "r.html").find("<svg"), std::string::npos);
+  const CliRun svg = Shepherd("replay --scenario dispersion-c2 --shepherd manual --seed 3 --out " +
+                           (out / "r.svg").string());
+  ASSERT_EQ(svg.code, 0) << svg.err;
+  const CliRun bad_out = Shepherd("replay --scenario dispersion-c2 --out " + (out / "r.png").string());
+  EXPECT_NE(bad_out.code, 0);
+  EXPECT_NE(bad_out.err.find("--out"), std::string::npos);
+  const CliRun bad_fsm = Shepherd("replay --scenario herding-c1 --shepherd '--nstates 7' --out " +
+                               (out / "r.svg").string());
+  EXPECT_NE(bad_fsm.code, 0);
+  EXPECT_NE(bad_fsm.err.find("--nstates"), std::string::npos);
+  EXPECT_EQ(std::count(bad_fsm.err.begin(), bad_fsm.err.end(), '\n'), 1) << bad_fsm.err;
+}
+
+TEST_F(Cli, ExperimentNamesABadFile) {
+  const auto dir = testing::TempFolder("cli-experiment");
+  std::ofstream(dir / "bad.txtpb") << "runs: 3\nmethods: [\"human\"]\n";
+  const CliRun r = Shepherd("experiment " + (dir / "bad.txtpb").string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("bad.txtpb: methods:"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
+}  // namespace
+}  // namespace shepherd::experiment
