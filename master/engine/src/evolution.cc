@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -172,7 +173,12 @@ class EvolutionEngine : public Engine {
     EvaluationTask t;
     t.id = task.id();
     t.candidate = ind.id();
-    t.controller = GenomeLine({ind.weights().begin(), ind.weights().end()});
+    // Each individual is evaluated on every seed of the generation: format its genome once.
+    auto cached = genome_cache_.find(ind.id());
+    if (cached == genome_cache_.end()) {
+      cached = genome_cache_.emplace(ind.id(), GenomeLine({ind.weights().begin(), ind.weights().end()})).first;
+    }
+    t.controller = cached->second;
     t.instance_index = task.slot();
     t.instance = config_.instances(task.slot() % config_.instances_size());
     t.seed = state_.seeds(task.slot());
@@ -180,6 +186,7 @@ class EvolutionEngine : public Engine {
   }
 
   void StartGeneration() {
+    genome_cache_.clear();
     Rng rng = LoadRng();
     state_.set_generation(state_.generation() + 1);
     state_.clear_seeds();
@@ -273,6 +280,8 @@ class EvolutionEngine : public Engine {
   proto::EngineConfig config_;
   int population_size_ = 100, elites_ = 20, seeds_per_generation_ = 10;
   proto::EvolutionState state_;
+  // Genome lines of the current population by individual id; derived from state_, not saved.
+  mutable std::unordered_map<std::uint64_t, std::string> genome_cache_;
 };
 
 }  // namespace
