@@ -81,8 +81,11 @@ std::string FormatNumberR(double x) {
   std::snprintf(buf, sizeof buf, "%.*e", precision - 1, x);
   const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
   const int decimals = std::max(0, precision - 1 - exponent);
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, target);
-  std::string s = buf;
+  // Fixed notation of a double takes up to 309 digits before the point and about 325 after
+  // (found by fuzz/parameter_space_fuzzer: a 64-byte buffer cut 1e63 and up short).
+  char fixed[400];
+  std::snprintf(fixed, sizeof fixed, "%.*f", decimals, target);
+  std::string s = fixed;
   if (s.find('.') != std::string::npos) {
     while (!s.empty() && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();

@@ -1,6 +1,7 @@
 #include "shepherd/common/parameter_space.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "gmock/gmock.h"
@@ -300,6 +301,28 @@ TEST(ParameterSpaceTest, RejectsStrayQuotesInValues) {
   auto again = ParameterSpace::ParseIrace(space->ToIrace());
   ASSERT_TRUE(again.ok()) << again.status();
   EXPECT_EQ(again->parameters()[0].values, space->parameters()[0].values);
+}
+
+// Found by fuzz/parameter_space_fuzzer: numbers of 1e63 and more were cut short when written
+// (a fixed 64-byte buffer), so ToIrace and command lines gave another number.
+TEST(ParameterSpaceTest, WritesHugeNumbersInFull) {
+  auto space = ParameterSpace::ParseIrace(
+      "n \"--n \" i (2999, 093310e00133)\n"
+      "x \"--x \" r (0, 1e300)\n");
+  ASSERT_TRUE(space.ok()) << space.status();
+  EXPECT_EQ(space->parameters()[0].upper, 9.331e137);
+  const std::string written = space->ToIrace();
+  auto again = ParameterSpace::ParseIrace(written);
+  ASSERT_TRUE(again.ok()) << again.status() << "\n" << written;
+  EXPECT_EQ(again->parameters()[0].upper, 9.331e137) << written;
+  EXPECT_EQ(again->parameters()[1].upper, 1e300) << written;
+  EXPECT_EQ(again->ToIrace(), written);
+  // Fixed notation with every digit of the double (as R's sprintf-based format prints it).
+  const std::string line = space->ToCommandLine({3, 1e300});
+  ASSERT_EQ(line.rfind("--n 3 --x ", 0), 0u) << line;
+  const std::string digits = line.substr(10);
+  EXPECT_EQ(digits.size(), 301u) << line;
+  EXPECT_EQ(std::strtod(digits.c_str(), nullptr), 1e300) << line;
 }
 
 }  // namespace
