@@ -422,7 +422,23 @@ class ExpressionParser {
 
   using Result = absl::StatusOr<std::unique_ptr<Condition>>;
 
+  // Parentheses, calls and unary operators recurse: without a limit, "((((..." or "!!!!..."
+  // overflows the stack (found by fuzz/parameter_space_fuzzer). Far beyond any real file.
+  static constexpr int kMaxNesting = 200;
+  class Nesting {
+   public:
+    explicit Nesting(ExpressionParser* parser) : parser_(parser) { ++parser_->depth_; }
+    ~Nesting() { --parser_->depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+
+   private:
+    ExpressionParser* parser_;
+  };
+
   Result ParseOr() {
+    Nesting nesting(this);
+    if (depth_ > kMaxNesting) return Error("expression nested too deeply");
     auto left = ParseAnd();
     if (!left.ok()) return left;
     while (IsOp("|") || IsOp("||")) {
@@ -448,6 +464,8 @@ class ExpressionParser {
 
   Result ParseNot() {
     if (IsOp("!")) {
+      Nesting nesting(this);
+      if (depth_ > kMaxNesting) return Error("expression nested too deeply");
       if (auto s = Advance(); !s.ok()) return s;
       auto operand = ParseNot();
       if (!operand.ok()) return operand;
@@ -522,6 +540,8 @@ class ExpressionParser {
   Result ParseUnary() {
     if (IsOp("-") || IsOp("+")) {
       const bool negate = IsOp("-");
+      Nesting nesting(this);
+      if (depth_ > kMaxNesting) return Error("expression nested too deeply");
       if (auto s = Advance(); !s.ok()) return s;
       auto operand = ParseUnary();
       if (!operand.ok() || !negate) return operand;
@@ -606,6 +626,7 @@ class ExpressionParser {
   std::string_view text_;
   size_t pos_ = 0;
   Token token_;
+  int depth_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------

@@ -325,5 +325,27 @@ TEST(ParameterSpaceTest, WritesHugeNumbersInFull) {
   EXPECT_EQ(std::strtod(digits.c_str(), nullptr), 1e300) << line;
 }
 
+// Found by fuzz/parameter_space_fuzzer: thousands of nested parentheses in a domain or a
+// condition overflowed the stack of the recursive expression parser.
+TEST(ParameterSpaceTest, RefusesExpressionsNestedTooDeeply) {
+  for (const std::string& deep :
+       {std::string(5000, '(') + "1" + std::string(5000, ')'), std::string(5000, '!') + "TRUE",
+        std::string(5000, '-') + "1", "max(" + std::string(5000, '(') + "1"}) {
+    auto bound = ParameterSpace::ParseIrace("n \"--n \" i (0, 4)\nk \"--k \" i (0, " + deep +
+                                            ")\n");
+    ASSERT_FALSE(bound.ok());
+    EXPECT_THAT(bound.status().message(), HasSubstr("nested too deeply"));
+    auto condition =
+        ParameterSpace::ParseIrace("n \"--n \" i (0, 4)\nk \"--k \" i (0, 1) | " + deep + "\n");
+    ASSERT_FALSE(condition.ok());
+    EXPECT_THAT(condition.status().message(), HasSubstr("nested too deeply"));
+  }
+  // Reasonable nesting still parses.
+  auto ok = ParameterSpace::ParseIrace("n \"--n \" i (0, 4)\nk \"--k \" i (0, " +
+                                       std::string(50, '(') + "n + 1" + std::string(50, ')') +
+                                       ") | !!(n > 1)\n");
+  EXPECT_TRUE(ok.ok()) << ok.status();
+}
+
 }  // namespace
 }  // namespace shepherd
