@@ -12,6 +12,7 @@
 //     or two frames (which the master must refuse), so all of HandleFrame is reached.
 // The DEALER keeps its identity for the whole run, so a fuzzed Hello makes it a worker and later
 // inputs act on that worker's state (work requests, result batches, goodbye).
+#include <errno.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -50,6 +51,24 @@ struct Harness {
 
 Harness* harness = nullptr;
 
+// libFuzzer's timers (SIGALRM for -timeout) interrupt blocking calls: cppzmq throws EINTR.
+// Returns false if `call` was interrupted (the caller retries), rethrows anything else.
+template <typename Call>
+bool Retry(Call&& call) {
+  try {
+    call();
+    return true;
+  } catch (const zmq::error_t& e) {
+    if (e.num() != EINTR) throw;
+    return false;
+  }
+}
+
+void Send(zmq::const_buffer data, zmq::send_flags flags) {
+  while (!Retry([&] { (void)harness->dealer->send(data, flags); })) {
+  }
+}
+
 void CheckDecode(std::string_view frame) {
   sp::ErrorCode code = sp::ERROR_INVALID_ARGUMENT;
   auto e = ss::Decode(frame, &code);
@@ -73,12 +92,13 @@ void AwaitProbe(std::uint64_t id) {
   while (std::chrono::steady_clock::now() < deadline) {
     FUZZ_CHECK(!harness->returned.load(), "the master's Run() returned");
     zmq::pollitem_t item{harness->dealer->handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, std::chrono::milliseconds(100));
+    if (!Retry([&] { zmq::poll(&item, 1, std::chrono::milliseconds(100)); })) continue;
     if (!(item.revents & ZMQ_POLLIN)) continue;
     std::vector<zmq::message_t> parts;
     while (true) {
       zmq::message_t part;
-      (void)harness->dealer->recv(part, zmq::recv_flags::none);
+      while (!Retry([&] { (void)harness->dealer->recv(part, zmq::recv_flags::none); })) {
+      }
       bool more = part.more();
       parts.push_back(std::move(part));
       if (!more) break;
@@ -137,25 +157,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int shape = data[0] % 3;
   std::string_view frame(reinterpret_cast<const char*>(data + 1), size - 1);
   CheckDecode(frame);
-  zmq::socket_t& dealer = *harness->dealer;
   switch (shape) {
     case 0:
-      dealer.send(zmq::buffer(frame), zmq::send_flags::none);
+      Send(zmq::buffer(frame), zmq::send_flags::none);
       break;
     case 1:
-      dealer.send(zmq::message_t(), zmq::send_flags::sndmore);
-      dealer.send(zmq::buffer(frame), zmq::send_flags::none);
+      Send(zmq::const_buffer(nullptr, 0), zmq::send_flags::sndmore);
+      Send(zmq::buffer(frame), zmq::send_flags::none);
       break;
     default: {
       std::size_t half = frame.size() / 2;
-      dealer.send(zmq::buffer(frame.substr(0, half)), zmq::send_flags::sndmore);
-      dealer.send(zmq::buffer(frame.substr(half)), zmq::send_flags::none);
+      Send(zmq::buffer(frame.substr(0, half)), zmq::send_flags::sndmore);
+      Send(zmq::buffer(frame.substr(half)), zmq::send_flags::none);
       break;
     }
   }
   sp::Envelope probe = ss::NewEnvelope(++harness->next_probe);
   probe.mutable_get_master_info();
-  dealer.send(zmq::buffer(ss::Encode(probe)), zmq::send_flags::none);
+  const std::string probe_frame = ss::Encode(probe);
+  Send(zmq::buffer(probe_frame), zmq::send_flags::none);
   AwaitProbe(harness->next_probe);
   return 0;
 }
