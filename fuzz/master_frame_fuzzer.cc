@@ -47,6 +47,7 @@ struct Harness {
   std::unique_ptr<zmq::socket_t> dealer;
   std::uint64_t next_probe = 1u << 30;
   bool strict_replies = false;
+  std::string state_dir;
 };
 
 Harness* harness = nullptr;
@@ -137,6 +138,12 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
                        ("shepherd-master-fuzz-" + std::to_string(getpid())))
                           .string();
   std::filesystem::remove_all(options.state_dir);
+  harness->state_dir = options.state_dir;
+  // libFuzzer ends a run with exit(): remove the fuzzed jobs' store then (not after a crash).
+  std::atexit([] {
+    std::error_code ignored;
+    std::filesystem::remove_all(harness->state_dir, ignored);
+  });
   auto master = ss::Master::Create(options);
   FUZZ_CHECK(master.ok(), "%s", master.status().ToString().c_str());
   harness->master = std::move(*master);
