@@ -355,11 +355,23 @@ absl::StatusOr<RunSummary> Runner::Run() {
     ++summary_.done_now;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const int remaining = summary_.planned - summary_.already_done - summary_.done_now;
+    // Time left, from this call's pace: the remaining design runs' budgets plus one assessment
+    // per remaining run, at the simulations per second seen so far.
+    std::int64_t simulations_left = 0;
+    for (size_t later = position; later < plan.size(); ++later) {
+      const Key k = KeyOf(plan[later]);
+      if (assessed.count(k) && designs.count(k)) continue;
+      simulations_left += 1 + (IsAutomatic(plan[later].method) && !designs.count(k) ? e_.budget : 0);
+    }
+    const std::string eta =
+        summary_.simulations > 0 && elapsed > 0
+            ? ", about " + FormatSeconds(simulations_left * elapsed / summary_.simulations) + " left"
+            : "";
     Say(absl::StrFormat(
-        "[%d/%d] %s: done in %s, assessment score %.4g (seed %d); %d runs left, %s elapsed",
+        "[%d/%d] %s: done in %s, assessment score %.4g (seed %d); %d runs left, %s elapsed%s",
         position, summary_.planned, name,
         FormatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count()),
-        assessment->score, run.assessment_seed, remaining, FormatSeconds(elapsed)));
+        assessment->score, run.assessment_seed, remaining, FormatSeconds(elapsed), eta));
   }
   if (!summary_.stopped) Say(absl::StrFormat("experiment %s: complete", e_.spec.name()));
   return summary_;
