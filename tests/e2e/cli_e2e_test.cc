@@ -43,6 +43,22 @@ budget: 3000
 seed: 5
 )";
 
+TEST(CliE2eTest, EmptyListsAreAnswersNotErrors) {
+  // A fresh master has no jobs and no workers: `jobs` and `workers` must still succeed
+  // (an empty reply once came back as "envelope without a message body").
+  const std::string dir = TempDir("empty");
+  MasterEndpoints ep;
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
+                            {"--synthetic-engine"});
+  const std::string m = " --master " + ep.listen;
+  CommandResult jobs = RunCli("jobs" + m);
+  EXPECT_EQ(jobs.exit_code, 0) << jobs.output;
+  CommandResult workers = RunCli("workers" + m);
+  EXPECT_EQ(workers.exit_code, 0) << workers.output;
+  CommandResult workers_json = RunCli("workers --json" + m);
+  EXPECT_EQ(workers_json.exit_code, 0) << workers_json.output;
+}
+
 TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   const std::string dir = TempDir("live");
   MasterEndpoints ep;

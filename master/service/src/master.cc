@@ -805,6 +805,7 @@ proto::Envelope Master::Impl::OnListJobs(std::uint64_t rid) {
   auto rows = store_->ListJobs();
   if (!rows.ok()) return MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
   proto::Envelope reply = NewEnvelope(rid);
+  reply.mutable_list_jobs_reply();  // set even when there are no jobs: an empty list is a reply
   for (proto::JobStatus& row : *rows) {
     auto live = jobs_.find(row.job_id());
     if (live != jobs_.end()) {
@@ -877,6 +878,7 @@ proto::Envelope Master::Impl::OnCancel(std::uint64_t job_id, std::uint64_t rid) 
 
 proto::Envelope Master::Impl::OnListWorkers(std::uint64_t rid) {
   proto::Envelope reply = NewEnvelope(rid);
+  reply.mutable_list_workers_reply();  // set even when there are no workers
   for (auto& [id, w] : workers_) {
     *reply.mutable_list_workers_reply()->add_workers() = WorkerInfoOf(w);
   }
