@@ -46,7 +46,6 @@ struct Harness {
   zmq::context_t context;
   std::unique_ptr<zmq::socket_t> dealer;
   std::uint64_t next_probe = 1u << 30;
-  bool strict_replies = false;
   std::string state_dir;
 };
 
@@ -106,16 +105,6 @@ void AwaitProbe(std::uint64_t id) {
     }
     sp::ErrorCode code;
     auto e = ss::Decode(parts.back().to_string_view(), &code);
-    if (!e.ok() && code == sp::ERROR_MALFORMED && !harness->strict_replies) {
-      // Known (docs/fuzzing.md): ListJobs / ListWorkers with nothing to list get an envelope
-      // without a body, which Decode (and so the client) refuses. Fatal with
-      // SHEPHERD_FUZZ_STRICT_REPLIES=1 once the master is fixed.
-      sp::Envelope raw;
-      if (raw.ParseFromString(parts.back().to_string()) &&
-          raw.body_case() == sp::Envelope::BODY_NOT_SET) {
-        continue;
-      }
-    }
     FUZZ_CHECK(e.ok(), "the master sent a frame it would refuse: %s",
                e.status().ToString().c_str());
     if (e->request_id() == id && e->has_master_info()) return;
@@ -129,8 +118,6 @@ void AwaitProbe(std::uint64_t id) {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   spdlog::set_level(spdlog::level::off);  // the master logs every refused frame
   harness = new Harness;  // never freed: the master thread runs until the process exits
-  const char* strict = std::getenv("SHEPHERD_FUZZ_STRICT_REPLIES");
-  harness->strict_replies = strict != nullptr && std::string_view(strict) == "1";
   ss::MasterOptions options;
   options.listen_endpoint = "tcp://127.0.0.1:*";
   options.status_endpoint = "tcp://127.0.0.1:*";
