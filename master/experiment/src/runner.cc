@@ -209,24 +209,14 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   std::map<std::uint64_t, EvaluationRow> recorded;  // by task id: the table is in task order
   const std::string method(MethodName(run.method));
   const std::string scenario = sim::ScenarioName(run.scenario);
+  const local::TaskEvaluator simulate = local::SimulatorEvaluator(e_.settings);
   local::TaskEvaluator evaluator =
       [&](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
     if (StopRequested()) return absl::CancelledError("stopped");
-    auto s = sim::ParseScenario(task.instance);
-    if (!s.ok()) return s.status();
-    eval::EvaluationRequest request;
-    request.controller = task.controller;
-    request.scenario = *s;
-    request.seed = task.seed;
-    request.settings = e_.settings;
-    auto outcome = eval::Evaluate(request);
-    if (!outcome.ok()) return outcome.status();
-    engine::EvaluationResult result;
-    result.task_id = task.id;
-    result.cost = outcome->cost;
-    result.score = outcome->score;
+    auto result = simulate(task);
+    if (!result.ok()) return result.status();
     EvaluationRow row{method,      scenario,      run.run,       task.id,      task.candidate,
-                      task.instance_index, task.seed, outcome->cost, outcome->score};
+                      task.instance_index, task.seed, result->cost, result->score};
     std::lock_guard lock(mu);
     recorded[task.id] = std::move(row);
     return result;

@@ -8,15 +8,16 @@
 
 namespace shepherd::local {
 
-TaskEvaluator SimulatorEvaluator() {
+TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
 #ifdef SHEPHERD_HAVE_EVAL
-  return [](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
+  return [settings](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
     auto scenario = sim::ParseScenario(task.instance);
     if (!scenario.ok()) return scenario.status();
     eval::EvaluationRequest request;
     request.controller = task.controller;
     request.scenario = *scenario;
     request.seed = task.seed;
+    request.settings = settings;
     auto outcome = eval::Evaluate(request);
     if (!outcome.ok()) return outcome.status();
     engine::EvaluationResult r;
@@ -26,6 +27,7 @@ TaskEvaluator SimulatorEvaluator() {
     return r;
   };
 #else
+  (void)settings;
   return [](const engine::EvaluationTask&) -> absl::StatusOr<engine::EvaluationResult> {
     return absl::UnimplementedError("this build has no simulator (shepherd_eval)");
   };

@@ -12,6 +12,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/sim/episode.h"
 
 namespace shepherd::local {
 
@@ -32,8 +33,9 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
 // an error quoting the command's output. Score = -cost.
 TaskEvaluator TargetRunnerEvaluator(std::string command);
 
-// The simulator: eval::Evaluate(controller, ParseScenario(instance), seed). Unavailable
-// (returns an evaluator that fails with Unimplemented) when built without shepherd_eval.
-TaskEvaluator SimulatorEvaluator();
+// The simulator: eval::Evaluate(controller, ParseScenario(instance), seed, settings).
+// Unavailable (returns an evaluator that fails with Unimplemented) when built without
+// shepherd_eval.
+TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings = {});
 
 }  // namespace shepherd::local
