@@ -57,19 +57,18 @@ pid_t Spawn(std::vector<std::string> args, const std::string& log) {
 }
 
 // CPU seconds (user + system) a live process has used so far.
+// CPU time of every thread of `pid` (the ZeroMQ I/O threads included), in nanoseconds from
+// /proc/PID/task/*/schedstat: clock ticks (10 ms) are too coarse for a master that uses a
+// fraction of a second over a whole job.
 double CpuSeconds(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t close = text.rfind(')');
-  if (close == std::string::npos) return 0;
-  std::istringstream fields(text.substr(close + 2));
-  std::string f;
-  double utime = 0, stime = 0;
-  for (int i = 3; i <= 15 && fields >> f; ++i) {
-    if (i == 14) utime = std::stod(f);
-    if (i == 15) stime = std::stod(f);
+  double total_ns = 0;
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::ifstream in(task.path() / "schedstat");
+    double on_cpu_ns = 0;
+    if (in >> on_cpu_ns) total_ns += on_cpu_ns;
   }
-  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+  return total_ns / 1e9;
 }
 
 void Stop(std::vector<pid_t>& pids) {
@@ -107,6 +106,11 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
                                       "--master", s.listen, "--threads", std::to_string(threads),
                                       "--log-level", "warn"};
     if (zero_cost) wargs.push_back("--zero-cost");
+    // Extra worker flags for experiments, e.g. SHEPHERD_BENCH_WORKER_ARGS="--prefetch 2".
+    if (const char* extra = std::getenv("SHEPHERD_BENCH_WORKER_ARGS")) {
+      std::istringstream words(extra);
+      for (std::string w; words >> w;) wargs.push_back(w);
+    }
     s.pids.push_back(Spawn(wargs, s.dir + "/worker" + std::to_string(w) + ".log"));
   }
   // Let the workers connect, so that the timed part is the job only.
@@ -214,8 +218,10 @@ void Overhead(std::int64_t budget) {
   // The worker's protocol work alone: the same job with the zero-cost evaluator.
   Service z = StartService("overhead-zero", false, 1, 1, true);
   const double zero_worker_cpu0 = CpuSeconds(z.pids[1]);
+  const double zero_master_cpu0 = CpuSeconds(z.pids[0]);
   JobRun zero = RunJob(z, spec);
   const double zero_worker_cpu = CpuSeconds(z.pids[1]) - zero_worker_cpu0;
+  const double zero_master_cpu = CpuSeconds(z.pids[0]) - zero_master_cpu0;
   Stop(z.pids);
   auto store = service::JobStore::Open(s.dir + "/jobs.db");
   auto records = (*store)->LoadEvaluations(run.job);
@@ -250,6 +256,12 @@ void Overhead(std::int64_t budget) {
               "simulation %.3f ms/evaluation -> service overhead %.3f%% of an evaluation\n",
               1e6 * master_per_eval, 1e6 * worker_protocol, 1e3 * simulation_cpu,
               100 * (master_per_eval + worker_protocol) / simulation_cpu);
+  // The same job against a zero-cost worker (hundreds of results a message): what the master
+  // spends per evaluation itself (engine, journal rows, encoding); the rest of the figure above
+  // is per message (wake-ups, one transaction a result message).
+  std::printf("overhead cpu: master %.1f us/evaluation when results come in large batches "
+              "(zero-cost worker)\n",
+              1e6 * zero_master_cpu / static_cast<double>(zero.results));
 }
 
 // The journal alone: one transaction per result (what a lone result batch costs the master).

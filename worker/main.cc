@@ -28,13 +28,18 @@ int main(int argc, char** argv) {
   app.add_flag("--zero-cost", options.zero_cost,
                "answer with the synthetic evaluator, instantly (benchmarks of the service)");
   app.add_option("--prefetch", prefetch,
-                 "evaluations held per thread (default 2; 512 with --zero-cost)")
+                 "evaluations held per thread (default 8; 512 with --zero-cost)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--result-linger-ms", options.result_linger_ms,
+                 "hold finished results up to this long to send them together, while every "
+                 "thread still has queued work (0: send each at once)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--id", options.worker_id, "worker id (default host:pid:random)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 2);
+  options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 8);
   if (absl::Status st = shepherd::InitLogging(log_level, "shepherd-worker"); !st.ok()) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";
     return EXIT_FAILURE;

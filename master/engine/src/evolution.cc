@@ -12,6 +12,8 @@
 #include "engine_internal.h"
 #include "shepherd/common/rng.h"
 
+#include "shepherd/common/exact_double.h"
+
 namespace shepherd::engine {
 namespace {
 
@@ -23,10 +25,10 @@ constexpr int kTailStart = kGenomeSize - kGenomeSize / 5;
 
 std::string GenomeLine(const std::vector<double>& weights) {
   std::string line = "evocmy";
-  char buffer[40];
+  line.reserve(8 + 24 * weights.size());
   for (double w : weights) {
-    std::snprintf(buffer, sizeof(buffer), " %.17g", w);
-    line += buffer;
+    line += ' ';
+    AppendExactDouble(w, &line);
   }
   return line;
 }

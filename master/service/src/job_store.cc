@@ -149,12 +149,20 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
       "INSERT OR IGNORE INTO candidates (job_id, candidate, controller) VALUES (?,?,?)");
   if (!cand.ok()) return cand.status();
   store->insert_candidate_ = *cand;
+  auto begin = store->Prepare("BEGIN IMMEDIATE");
+  if (!begin.ok()) return begin.status();
+  store->begin_ = *begin;
+  auto commit = store->Prepare("COMMIT");
+  if (!commit.ok()) return commit.status();
+  store->commit_ = *commit;
   return store;
 }
 
 JobStore::~JobStore() {
   sqlite3_finalize(insert_evaluation_);
   sqlite3_finalize(insert_candidate_);
+  sqlite3_finalize(begin_);
+  sqlite3_finalize(commit_);
   sqlite3_close(db_);
 }
 
@@ -170,6 +178,13 @@ absl::Status JobStore::Exec(const char* sql) {
     return absl::InternalError(absl::StrCat("job store: ", msg));
   }
   return absl::OkStatus();
+}
+
+absl::Status JobStore::Step(sqlite3_stmt* statement, absl::string_view what) {
+  const int rc = sqlite3_step(statement);
+  absl::Status st = rc == SQLITE_DONE ? absl::OkStatus() : Error(what);
+  sqlite3_reset(statement);
+  return st;
 }
 
 absl::StatusOr<sqlite3_stmt*> JobStore::Prepare(const char* sql) {
@@ -253,7 +268,7 @@ absl::StatusOr<proto::JobStatus> JobStore::GetJob(std::uint64_t job_id) {
 
 absl::Status JobStore::AppendEvaluations(std::span<const EvaluationRecord> records) {
   if (records.empty()) return absl::OkStatus();
-  if (absl::Status st = Exec("BEGIN IMMEDIATE"); !st.ok()) return st;
+  if (absl::Status st = Step(begin_, "begin"); !st.ok()) return st;
   for (const EvaluationRecord& r : records) {
     // An empty controller: the candidate's controller was stored with an earlier evaluation.
     if (!r.controller.empty()) {
@@ -291,7 +306,11 @@ absl::Status JobStore::AppendEvaluations(std::span<const EvaluationRecord> recor
   }
   sqlite3_reset(insert_candidate_);
   sqlite3_reset(insert_evaluation_);
-  return Exec("COMMIT");
+  if (absl::Status st = Step(commit_, "commit"); !st.ok()) {
+    Exec("ROLLBACK").IgnoreError();
+    return st;
+  }
+  return absl::OkStatus();
 }
 
 absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluations(std::uint64_t job_id) {

@@ -119,7 +119,8 @@ class Master::Impl {
   void MaybeFinish(Job& job);
   void FailJob(Job& job, const std::string& why);
   void Dispatch();
-  void DispatchTo(Worker& w);
+  // The first evaluation of the job's queue still waiting for a worker (stale ids dropped).
+  Outstanding* NextQueued(Job& job);
   void FlushAcks();
   void Timers(std::int64_t now);
   void Checkpoint(Job& job);
@@ -604,64 +605,90 @@ void Master::Impl::FlushAcks() {
 
 void Master::Impl::Dispatch() {
   if (workers_.empty()) return;
-  // Start from a rotating worker so that no worker is always served first.
-  std::vector<Worker*> order;
-  for (auto& [id, w] : workers_) order.push_back(&w);
-  const std::size_t start = dispatch_cursor_++ % order.size();
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    Worker& w = *order[(start + k) % order.size()];
-    if (w.credit > 0) DispatchTo(w);
+  // The running jobs with queued evaluations (stale ids at the front dropped).
+  std::vector<Job*> ready;
+  for (auto& [id, job] : jobs_) {
+    if (job.status.state() != proto::JOB_RUNNING) continue;
+    if (NextQueued(job) != nullptr) ready.push_back(&job);
   }
+  if (ready.empty()) return;
+  // Start from a rotating worker so that ties do not always favour the same one.
+  std::vector<Worker*> order;
+  for (auto& [id, w] : workers_) {
+    if (w.credit > 0) order.push_back(&w);
+  }
+  if (order.empty()) return;
+  std::rotate(order.begin(), order.begin() + (dispatch_cursor_++ % order.size()), order.end());
+  // One evaluation at a time to the least loaded worker (evaluations held per thread), from the
+  // job with the fewest in flight: a race step smaller than the workers' credit is spread over
+  // every thread instead of filling the first worker's prefetch, and jobs share fairly.
+  std::map<std::pair<Worker*, Job*>, proto::Envelope> batches;
+  auto send = [&](Worker& w, proto::Envelope& e) {
+    if (w.pending_ack.job_ids_size() > 0) e.mutable_evaluation_batch()->mutable_ack()->Swap(&w.pending_ack);
+    SendToWorker(w, e);
+  };
+  for (;;) {
+    Worker* w = nullptr;
+    for (Worker* c : order) {
+      if (c->credit <= 0) continue;
+      // c less loaded than w: in_flight/threads compared without division.
+      const auto threads = [](const Worker* x) {
+        return std::max<std::int64_t>(1, x->info.threads());
+      };
+      if (w == nullptr || static_cast<std::int64_t>(c->in_flight.size()) * threads(w) <
+                              static_cast<std::int64_t>(w->in_flight.size()) * threads(c)) {
+        w = c;
+      }
+    }
+    if (w == nullptr) break;
+    Job* job = nullptr;
+    Outstanding* next = nullptr;
+    for (Job* j : ready) {
+      if (job != nullptr && j->in_flight >= job->in_flight) continue;
+      if (Outstanding* o = NextQueued(*j)) {
+        job = j;
+        next = o;
+      }
+    }
+    if (job == nullptr) break;
+    job->queue.pop_front();
+    proto::Envelope& e = batches[{w, job}];
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    if (batch->evaluations_size() == 0) {
+      e = NewEnvelope();
+      batch = e.mutable_evaluation_batch();
+      batch->set_job_id(job->status.job_id());
+      batch->set_batch_id(next_batch_id_++);
+      *batch->mutable_simulation() = job->spec.simulation();
+    }
+    next->worker = w->identity;
+    const engine::EvaluationTask& t = next->task;
+    proto::Evaluation* ev = batch->add_evaluations();
+    ev->set_evaluation_id(t.id);
+    ev->set_candidate(t.candidate);
+    ev->set_controller(t.controller);
+    ev->set_instance_index(t.instance_index);
+    ev->set_instance(t.instance);
+    ev->set_seed(t.seed);
+    w->in_flight.insert({job->status.job_id(), t.id});
+    ++job->in_flight;
+    ++job->dispatched;
+    --w->credit;
+    if (batch->evaluations_size() >= options_.max_batch) {
+      send(*w, e);
+      batches.erase({w, job});
+    }
+  }
+  for (auto& [key, e] : batches) send(*key.first, e);
 }
 
-void Master::Impl::DispatchTo(Worker& w) {
-  while (w.credit > 0) {
-    // Fair share: the running job with the fewest evaluations in flight goes first.
-    std::vector<Job*> ready;
-    for (auto& [id, job] : jobs_) {
-      if (job.status.state() != proto::JOB_RUNNING) continue;
-      while (!job.queue.empty()) {
-        auto o = job.outstanding.find(job.queue.front());
-        if (o != job.outstanding.end() && o->second.worker.empty()) break;
-        job.queue.pop_front();  // stale: finished or already running elsewhere
-      }
-      if (!job.queue.empty()) ready.push_back(&job);
-    }
-    if (ready.empty()) return;
-    Job& job = **std::min_element(ready.begin(), ready.end(), [](Job* a, Job* b) {
-      return a->in_flight < b->in_flight;
-    });
-    std::int64_t chunk = std::min<std::int64_t>(w.credit, options_.max_batch);
-    if (ready.size() > 1) chunk = std::max<std::int64_t>(1, chunk / static_cast<std::int64_t>(ready.size()));
-    proto::Envelope e = NewEnvelope();
-    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
-    batch->set_job_id(job.status.job_id());
-    batch->set_batch_id(next_batch_id_++);
-    *batch->mutable_simulation() = job.spec.simulation();
-    while (batch->evaluations_size() < chunk && !job.queue.empty()) {
-      const std::uint64_t id = job.queue.front();
-      job.queue.pop_front();
-      auto o = job.outstanding.find(id);
-      if (o == job.outstanding.end() || !o->second.worker.empty()) continue;
-      o->second.worker = w.identity;
-      const engine::EvaluationTask& t = o->second.task;
-      proto::Evaluation* ev = batch->add_evaluations();
-      ev->set_evaluation_id(t.id);
-      ev->set_candidate(t.candidate);
-      ev->set_controller(t.controller);
-      ev->set_instance_index(t.instance_index);
-      ev->set_instance(t.instance);
-      ev->set_seed(t.seed);
-      w.in_flight.insert({job.status.job_id(), t.id});
-    }
-    const std::int64_t n = batch->evaluations_size();
-    if (n == 0) continue;
-    job.in_flight += n;
-    job.dispatched += n;
-    w.credit -= n;
-    if (w.pending_ack.job_ids_size() > 0) batch->mutable_ack()->Swap(&w.pending_ack);
-    SendToWorker(w, e);
+Master::Impl::Outstanding* Master::Impl::NextQueued(Job& job) {
+  while (!job.queue.empty()) {
+    auto o = job.outstanding.find(job.queue.front());
+    if (o != job.outstanding.end() && o->second.worker.empty()) return &o->second;
+    job.queue.pop_front();  // stale: finished or already running elsewhere
   }
+  return nullptr;
 }
 
 void Master::Impl::Timers(std::int64_t now) {

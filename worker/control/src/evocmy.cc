@@ -9,6 +9,8 @@
 
 #include "absl/strings/str_cat.h"
 
+#include "shepherd/common/exact_double.h"
+
 namespace shepherd::control {
 namespace {
 
@@ -83,10 +85,10 @@ absl::Status ValidateGenome(const EvoCmyGenome& genome) {
 
 std::string PrintGenome(const EvoCmyGenome& genome) {
   std::string out = "evocmy";
-  char buf[40];
+  out.reserve(8 + 24 * genome.size());
   for (double w : genome) {
-    std::snprintf(buf, sizeof buf, " %.17g", w);
-    out += buf;
+    out += ' ';
+    AppendExactDouble(w, &out);
   }
   return out;
 }

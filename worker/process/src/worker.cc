@@ -85,7 +85,11 @@ class Worker::Impl {
   void Send(const proto::Envelope& e);
   void HandleMessage(const proto::Envelope& e, std::int64_t now);
   void QueueBatch(const proto::EvaluationBatch& batch);
-  void SendFinished();
+  // Sends the finished results if it is time (see WorkerOptions::result_linger_ms); returns
+  // the milliseconds until held results must go (-1: none held).
+  int SendFinished(bool force);
+  // True when fewer evaluations are queued than there are threads. Requires mu_.
+  bool RunningLow() const { return queue_.size() < static_cast<std::size_t>(options_.threads); }
   void SendResults(std::vector<proto::EvaluationResult> results, int slots);
   proto::EvaluationResult RunOne(std::uint64_t job_id, const proto::Evaluation& ev,
                                  const proto::SimulationSettings& sim);
@@ -111,6 +115,7 @@ class Worker::Impl {
   std::condition_variable cv_;
   std::deque<Item> queue_;
   std::vector<Done> done_;
+  std::int64_t first_done_ms_ = 0;  // when the oldest held result finished
   bool stopping_ = false;
   std::atomic<std::uint64_t> session_{0};
   std::vector<std::thread> threads_;
@@ -145,27 +150,34 @@ void Worker::Impl::EvaluationThread(int index) {
   notify.set(zmq::sockopt::linger, 0);
   notify.connect(wakeup_endpoint_);
   for (;;) {
+    auto wake_loop = [&notify] {
+      try {
+        notify.send(zmq::message_t(), zmq::send_flags::dontwait);
+      } catch (const zmq::error_t&) {
+      }
+    };
     Item item;
+    bool running_low;
     {
       std::unique_lock<std::mutex> lock(mu_);
       cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
       if (stopping_) return;
       item = std::move(queue_.front());
       queue_.pop_front();
+      // Taking this item leaves too little queued work: held results must go now, so that the
+      // master's refill arrives while this evaluation runs.
+      running_low = !done_.empty() && RunningLow();
     }
+    if (running_low) wake_loop();
     proto::EvaluationResult r = RunOne(item.job_id, item.evaluation, *item.simulation);
-    bool was_empty;
+    bool wake;
     {
       std::lock_guard<std::mutex> lock(mu_);
-      was_empty = done_.empty();
+      if (done_.empty()) first_done_ms_ = NowMs();
+      wake = done_.empty() || RunningLow();  // start the linger clock, or flush now
       done_.push_back({item.session, std::move(r)});
     }
-    if (was_empty) {
-      try {
-        notify.send(zmq::message_t(), zmq::send_flags::dontwait);
-      } catch (const zmq::error_t&) {
-      }
-    }
+    if (wake) wake_loop();
     (void)index;
   }
 }
@@ -260,13 +272,18 @@ void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int
   Send(e);
 }
 
-void Worker::Impl::SendFinished() {
+int Worker::Impl::SendFinished(bool force) {
   std::vector<Done> done;
   {
     std::lock_guard<std::mutex> lock(mu_);
+    if (done_.empty()) return -1;
+    const std::int64_t wait = first_done_ms_ + options_.result_linger_ms - NowMs();
+    if (!force && wait > 0 && !RunningLow() &&
+        done_.size() < static_cast<std::size_t>(capacity_)) {
+      return static_cast<int>(wait);
+    }
     done.swap(done_);
   }
-  if (done.empty()) return;
   const std::uint64_t session = session_.load();
   int slots = 0;
   std::vector<proto::EvaluationResult> results;
@@ -277,6 +294,7 @@ void Worker::Impl::SendFinished() {
     results.push_back(std::move(d.result));
   }
   SendResults(std::move(results), slots);
+  return -1;
 }
 
 void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
@@ -335,6 +353,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
     }
   }
   int backoff = options_.initial_backoff_ms;
+  int linger_left_ms = -1;  // until held results must be sent
   while (!stop.load()) {
     if (!Connect()) return absl::InvalidArgumentError(
         absl::StrCat("cannot connect to ", options_.master_endpoint));
@@ -343,7 +362,9 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
       zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0},
                                  {wakeup_->handle(), 0, ZMQ_POLLIN, 0}};
       try {
-        zmq::poll(items, 2, std::chrono::milliseconds(std::min(50, interval_ms_)));
+        int timeout = std::min(50, interval_ms_);
+        if (linger_left_ms >= 0) timeout = std::min(timeout, linger_left_ms);
+        zmq::poll(items, 2, std::chrono::milliseconds(timeout));
       } catch (const zmq::error_t& e) {
         if (e.num() != EINTR) spdlog::warn("worker: poll: {}", e.what());
       }
@@ -377,7 +398,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
         while (wakeup_->recv(m, zmq::recv_flags::dontwait)) {
         }
       }
-      SendFinished();
+      linger_left_ms = SendFinished(/*force=*/false);
       now = NowMs();
       if (now - last_recv_ms_ > static_cast<std::int64_t>(interval_ms_) * liveness_) {
         spdlog::warn("worker {}: no word from the master at {} for {} ms; reconnecting in {} ms",
@@ -397,6 +418,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
     backoff = std::min(backoff * 2, options_.max_backoff_ms);
   }
   if (socket_) {
+    SendFinished(/*force=*/true);  // finished work is not thrown away
     proto::Envelope bye = NewEnvelope();
     bye.mutable_goodbye();
     Send(bye);
@@ -419,9 +441,11 @@ Worker::~Worker() = default;
 
 absl::Status Worker::Run(const std::atomic<bool>& stop) {
   if (options_.threads <= 0 || options_.prefetch <= 0 || options_.liveness <= 0 ||
-      options_.heartbeat_interval_ms <= 0 || options_.initial_backoff_ms <= 0) {
+      options_.heartbeat_interval_ms <= 0 || options_.initial_backoff_ms <= 0 ||
+      options_.result_linger_ms < 0) {
     return absl::InvalidArgumentError(
-        "threads, prefetch, liveness, heartbeat interval and backoff must be positive");
+        "threads, prefetch, liveness, heartbeat interval and backoff must be positive and the "
+        "result linger not negative");
   }
   Impl impl(this, options_);
   return impl.Run(stop);

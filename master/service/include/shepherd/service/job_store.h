@@ -81,6 +81,10 @@ class JobStore {
   sqlite3* db_;
   sqlite3_stmt* insert_evaluation_ = nullptr;
   sqlite3_stmt* insert_candidate_ = nullptr;
+  sqlite3_stmt* begin_ = nullptr;   // BEGIN IMMEDIATE / COMMIT, prepared once: one pair a
+  sqlite3_stmt* commit_ = nullptr;  // result message is the master's hottest SQL
+  // Runs a prepared statement that returns no rows (and resets it).
+  absl::Status Step(sqlite3_stmt* statement, absl::string_view what);
 };
 
 }  // namespace shepherd::service

@@ -46,8 +46,8 @@ void EvoCmyActuators(const EvoCmyOutputVector& o, sim::Actuators& out);
 // 192 finite weights in [-5, 5]; error names the weight's index.
 absl::Status ValidateGenome(const EvoCmyGenome& genome);
 
-// Genome text: one line "evocmy w0 w1 ... w191" (single spaces, %.17g so that it reads back
-// bit for bit). ParseGenome accepts any whitespace between words and a trailing newline, and
+// Genome text: one line "evocmy w0 w1 ... w191" (single spaces, each weight the shortest
+// decimal that reads back bit for bit, common/exact_double.h). ParseGenome accepts any whitespace between words and a trailing newline, and
 // rejects a missing "evocmy" tag, a wrong count, a non-number, or a weight out of bounds,
 // with InvalidArgument naming it.
 std::string PrintGenome(const EvoCmyGenome& genome);

@@ -38,7 +38,11 @@ struct WorkerOptions {
   std::string master_endpoint = "tcp://127.0.0.1:5555";
   std::string worker_id;      // empty: hostname:pid:random
   int threads = 1;
-  int prefetch = 2;           // evaluations held per thread (hides the round trip)
+  int prefetch = 8;           // evaluations held per thread (hides the round trip)
+  // Finished results are held and sent together while the worker still has enough queued work
+  // to keep every thread busy, for at most this long; they go at once when a thread would
+  // otherwise run dry. Fewer, larger messages: the master's cost per evaluation drops.
+  int result_linger_ms = 100;
   bool zero_cost = false;     // evaluate inline with ZeroCostEvaluator, no threads
   int heartbeat_interval_ms = 1000;  // until the master's Welcome says otherwise
   int liveness = 3;
