@@ -7,6 +7,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "fsm_dot.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/local/local_runner.h"
@@ -21,6 +22,7 @@ struct DesignOptions {
   std::uint64_t seed = 0;
   int threads = 0;
   bool json = false;
+  std::string dot_path;  // --dot: the FSM as a Graphviz file
 };
 
 std::string JsonString(const std::string& s) {
@@ -72,6 +74,10 @@ void RunDesign(const DesignOptions& o) {
   };
   auto design = local::RunEngine(**engine, local::SimulatorEvaluator(), threads, progress);
   if (!design.ok()) ExitWithError(design.status());
+  if (!o.dot_path.empty()) {
+    WriteFsmDotOrExit(design->controller, o.dot_path);
+    if (o.dot_path == "-") return;  // stdout holds the graph alone
+  }
   const std::int64_t used = (*engine)->GetProgress().budget_used;
   if (o.json) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
@@ -100,7 +106,14 @@ void AddDesignCommand(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "seed of the design run")->required();
   cmd->add_option("--threads", options->threads, "simulation threads (default: all cores)");
   cmd->add_flag("--json", options->json, "print the result as one JSON object");
-  cmd->callback([options] { RunDesign(*options); });
+  cmd->add_option("--dot", options->dot_path,
+                  "also write a Pistacchio design as a Graphviz graph to FILE ('-': stdout)");
+  cmd->callback([options] {
+    if (!options->dot_path.empty() && options->method != "pistacchio") {
+      ExitWithError("--dot: only a Pistacchio design is a finite-state machine");
+    }
+    RunDesign(*options);
+  });
 }
 
 }  // namespace shepherd::cli

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "fsm_dot.h"
 #include "service_cli.h"
 
 namespace shepherd::cli {
@@ -11,13 +12,23 @@ void AddResultCommand(CLI::App& app) {
       "result", "Print a job's best design, its cost and the CSV of every evaluation");
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
+  auto dot_path = std::make_shared<std::string>();
   cmd->add_option("JOB", *job, "job id")->required();
+  cmd->add_option("--dot", *dot_path,
+                  "also write the best design (Pistacchio) as a Graphviz graph to FILE ('-': "
+                  "stdout)");
   AddServiceOptions(cmd, options.get());
-  cmd->callback([options, job] {
+  cmd->callback([options, job, dot_path] {
     service::Client client(options->master, options->timeout_ms);
     proto::Envelope req;
     req.mutable_get_job_result()->set_job_id(*job);
-    PrintResult(CallOrExit(client, req).job_result(), options->json);
+    const proto::JobResult result = CallOrExit(client, req).job_result();
+    if (!dot_path->empty()) {
+      if (!result.has_best()) ExitWithError("--dot: job has no design yet");
+      WriteFsmDotOrExit(result.best().controller(), *dot_path);
+      if (*dot_path == "-") return;  // stdout holds the graph alone
+    }
+    PrintResult(result, options->json);
   });
 }
 

@@ -8,3 +8,6 @@ endif()
 shepherd_test(e2e_cli_test SOURCES cli_e2e_test.cc LIBS shepherd_service LABELS "e2e;slow"
               TIMEOUT 300)
 add_dependencies(e2e_cli_test shepherd-master shepherd-worker shepherd)
+shepherd_test(e2e_design_cli_test SOURCES design_cli_test.cc LIBS shepherd_control LABELS "e2e;slow"
+              TIMEOUT 300)
+add_dependencies(e2e_design_cli_test shepherd)

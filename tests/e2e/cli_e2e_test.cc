@@ -104,6 +104,11 @@ TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   const std::string csv = Trim(result.output.substr(at + marker.size()));
   EXPECT_EQ(CountLines(csv), 3001) << csv;
   EXPECT_NE(RunCli("result 1 --json" + m).output.find("\"evaluations_csv\""), std::string::npos);
+  // The synthetic engine's designs are not state machines: --dot says so in one line.
+  CommandResult dot = RunCli("result 1 --dot -" + m);
+  EXPECT_NE(dot.exit_code, 0);
+  EXPECT_NE(dot.output.find("--dot: the design is not a Pistacchio finite-state machine"),
+            std::string::npos) << dot.output;
 
   CommandResult workers = RunCli("workers" + m);
   EXPECT_EQ(workers.exit_code, 0);
