@@ -29,7 +29,8 @@ CREATE TABLE IF NOT EXISTS jobs (
   best_evaluations INTEGER,
   error TEXT NOT NULL DEFAULT '',
   created_unix_ms INTEGER NOT NULL,
-  finished_unix_ms INTEGER NOT NULL DEFAULT 0
+  finished_unix_ms INTEGER NOT NULL DEFAULT 0,
+  owner TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE IF NOT EXISTS candidates (
   job_id INTEGER NOT NULL,
@@ -97,7 +98,8 @@ struct Stmt {
 
 constexpr const char* kJobColumns =
     "id, name, state, spec, budget, budget_used, results, iteration, best_candidate, "
-    "best_controller, best_cost, best_evaluations, error, created_unix_ms, finished_unix_ms";
+    "best_controller, best_cost, best_evaluations, error, created_unix_ms, finished_unix_ms, "
+    "owner";
 
 proto::JobStatus JobFromRow(sqlite3_stmt* s) {
   proto::JobStatus j;
@@ -119,6 +121,7 @@ proto::JobStatus JobFromRow(sqlite3_stmt* s) {
   j.set_error(Text(s, 12));
   j.set_created_unix_ms(sqlite3_column_int64(s, 13));
   j.set_finished_unix_ms(sqlite3_column_int64(s, 14));
+  j.set_owner(Text(s, 15));
   return j;
 }
 
@@ -139,6 +142,7 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
     if (absl::Status st = store->Exec(pragma); !st.ok()) return st;
   }
   if (absl::Status st = store->Exec(kSchema); !st.ok()) return st;
+  if (absl::Status st = store->AddOwnerColumn(); !st.ok()) return st;
   auto ins = store->Prepare(
       "INSERT OR IGNORE INTO evaluations (job_id, evaluation_id, candidate, instance_index, "
       "instance, seed, cost, score, worker, wall_seconds, finished_unix_ms) "
@@ -178,11 +182,23 @@ absl::StatusOr<sqlite3_stmt*> JobStore::Prepare(const char* sql) {
   return s;
 }
 
+// A store written before jobs had an owner gets the column (its jobs belong to nobody).
+absl::Status JobStore::AddOwnerColumn() {
+  auto p = Prepare("SELECT 1 FROM pragma_table_info('jobs') WHERE name='owner'");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  const int rc = sqlite3_step(s.s);
+  if (rc == SQLITE_ROW) return absl::OkStatus();
+  if (rc != SQLITE_DONE) return Error("read the jobs table's columns");
+  return Exec("ALTER TABLE jobs ADD COLUMN owner TEXT NOT NULL DEFAULT '';");
+}
+
 absl::StatusOr<std::uint64_t> JobStore::InsertJob(const proto::JobSpec& spec,
-                                                  std::int64_t now_unix_ms) {
+                                                  std::int64_t now_unix_ms,
+                                                  const std::string& owner) {
   auto p = Prepare(
-      "INSERT INTO jobs (name, state, spec, spec_text, budget, created_unix_ms) "
-      "VALUES (?,?,?,?,?,?)");
+      "INSERT INTO jobs (name, state, spec, spec_text, budget, created_unix_ms, owner) "
+      "VALUES (?,?,?,?,?,?,?)");
   if (!p.ok()) return p.status();
   Stmt s{*p};
   std::string blob = spec.SerializeAsString();
@@ -194,6 +210,7 @@ absl::StatusOr<std::uint64_t> JobStore::InsertJob(const proto::JobSpec& spec,
   sqlite3_bind_text(s.s, 4, text.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_int64(s.s, 5, spec.budget() > 0 ? spec.budget() : spec.engine().budget());
   sqlite3_bind_int64(s.s, 6, now_unix_ms);
+  sqlite3_bind_text(s.s, 7, owner.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s.s) != SQLITE_DONE) return Error("insert job");
   return FromSql(sqlite3_last_insert_rowid(db_));
 }

@@ -49,8 +49,10 @@ class JobStore {
   JobStore(const JobStore&) = delete;
   JobStore& operator=(const JobStore&) = delete;
 
-  // A new job in state JOB_QUEUED; returns its id (1, 2, ...).
-  absl::StatusOr<std::uint64_t> InsertJob(const proto::JobSpec& spec, std::int64_t now_unix_ms);
+  // A new job in state JOB_QUEUED; returns its id (1, 2, ...). `owner`: who submitted it
+  // (JobStatus.owner), kept so that per-client limits survive a restart.
+  absl::StatusOr<std::uint64_t> InsertJob(const proto::JobSpec& spec, std::int64_t now_unix_ms,
+                                          const std::string& owner = "");
   // Writes the job's state, progress, best design and error (status.job_id names the row).
   absl::Status UpdateJob(const proto::JobStatus& status);
   absl::StatusOr<std::vector<proto::JobStatus>> ListJobs();
@@ -75,6 +77,7 @@ class JobStore {
  private:
   explicit JobStore(sqlite3* db) : db_(db) {}
   absl::Status Exec(const char* sql);
+  absl::Status AddOwnerColumn();
   absl::StatusOr<sqlite3_stmt*> Prepare(const char* sql);
   absl::Status Error(absl::string_view what) const;
 
