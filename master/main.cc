@@ -1,6 +1,8 @@
 // shepherd-master: the Shepherd design service's master.
 //   shepherd-master --listen tcp://HOST:PORT --status tcp://HOST:PORT --state-dir DIR
 //                   [--log-level L] [--heartbeat-ms N] [--liveness N] [--synthetic-engine]
+//                   [--max-open-jobs N] [--max-open-jobs-per-client N]
+//                   [--max-evaluations-per-job N]
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -38,6 +40,20 @@ int main(int argc, char** argv) {
   app.add_option("--max-batch", options.max_batch, "evaluations per dispatch message")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--max-open-jobs", options.max_open_jobs,
+                 "queued + running jobs of all clients together; more are refused (0: no limit)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-open-jobs-per-client", options.max_open_jobs_per_client,
+                 "queued + running jobs of one client (its CURVE key, else its IP address); "
+                 "more are refused (0: no limit)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-evaluations-per-job", options.max_evaluations_per_job,
+                 "evaluations one job may hold in the master; a job whose engine steps are "
+                 "larger is refused or fails (0: no limit)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--synthetic-engine", synthetic,
                "run every job with the synthetic test engine (benchmarks and tests)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
@@ -47,6 +49,65 @@ void SetDesign(const engine::Design& d, proto::DesignInfo* out) {
 }
 
 constexpr std::int64_t kMaxCredit = 1 << 20;
+
+// Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
+// Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
+// holds kRouterRcvHwm messages, so a flood costs the master at most that many messages per
+// connection. Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read
+// (pipe full) fails at once instead of queueing; replies to it are dropped and counted, and a
+// batch that cannot go to a worker stays in its job's queue. The PUB socket drops events for
+// a subscriber kPubSndHwm events behind (status events are advisory; docs/status-socket.md).
+constexpr int kRouterRcvHwm = 1000;
+constexpr int kRouterSndHwm = 1000;
+constexpr int kPubSndHwm = 10000;
+constexpr int kPubRcvHwm = 1000;
+// Subscriptions are short topics ("job.12."): a subscriber sending more is disconnected.
+constexpr std::int64_t kPubMaxMessageBytes = 4096;
+// One poll round handles at most this many messages and this much time before timers,
+// heartbeats and dispatch run again. ROUTER fair-queues its peers, so within a round a
+// flooding peer gets one turn per turn of every other peer with a message waiting.
+constexpr int kMaxMessagesPerRound = 4096;
+constexpr std::int64_t kMaxRoundMs = 20;
+
+// The property `name` of a received message, or "" when it has none (inproc, no ZAP).
+std::string MessageProperty(const zmq::message_t& frame, const char* name) {
+  // zmq_msg_gets reads the message's metadata only (cppzmq's gets() is not const).
+  const char* value = zmq_msg_gets(const_cast<zmq_msg_t*>(frame.handle()), name);
+  return value ? std::string(value) : std::string();
+}
+
+// Who sent `frame` (the routing-identity frame of a received message), for per-client limits:
+// the CURVE key name the ZAP handler set as User-Id; else the peer's IP address (a client
+// cannot choose it, unlike its routing identity); over ipc the connecting user ("localhost:UID:
+// GID", libzmq's address without the pid); over inproc the routing identity, in hex.
+std::string PeerName(const zmq::message_t& frame) {
+  std::string user = MessageProperty(frame, "User-Id");
+  if (!user.empty()) return user;
+  std::string address = MessageProperty(frame, "Peer-Address");
+  if (address.rfind("localhost:", 0) == 0 && std::count(address.begin(), address.end(), ':') == 3) {
+    address.resize(address.rfind(':'));  // ipc: "localhost:uid:gid:pid"
+  }
+  if (!address.empty()) return address;
+  return absl::StrCat("id:", absl::BytesToHexString(absl::string_view(
+                                 static_cast<const char*>(frame.data()), frame.size())));
+}
+
+// The most evaluations one step of the job's engine can hand out at once, as far as its
+// configuration tells (EvoCMY: a generation; F-race: the first race step at most), capped by
+// the budget. The master also checks every step it takes (PullTasks).
+std::int64_t EvaluationsPerStep(const proto::EngineConfig& config) {
+  std::int64_t step = 0;
+  if (config.method() == proto::METHOD_EVOCMY) {
+    const auto& ev = config.evolution();
+    step = std::int64_t{ev.population() > 0 ? ev.population() : 100} *
+           (ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : 10);
+  } else {
+    const auto& f = config.frace();
+    step = std::int64_t{f.max_configurations() > 0 ? f.max_configurations() : 1024} *
+           (f.first_test() > 0 ? f.first_test() : 5);
+  }
+  return std::min<std::int64_t>(step, std::max<std::int64_t>(config.budget(), 0));
+}
 
 }  // namespace
 
@@ -98,15 +159,22 @@ class Master::Impl {
 
   absl::Status RestoreJobs();
   void HandleFrame(std::vector<zmq::message_t>& parts);
-  void HandleEnvelope(const std::string& identity, bool req_style, proto::Envelope& e);
-  void Send(const std::string& identity, bool req_style, const proto::Envelope& e);
-  void SendToWorker(Worker& w, const proto::Envelope& e);
+  void HandleEnvelope(const std::string& identity, const std::string& peer, bool req_style,
+                      proto::Envelope& e);
+  // False if the message could not be queued (the peer is gone or does not read).
+  bool Send(const std::string& identity, bool req_style, const proto::Envelope& e);
+  bool SendToWorker(Worker& w, const proto::Envelope& e);
 
   void OnHello(const std::string& identity, const proto::Hello& hello);
   void OnResults(Worker& w, const proto::ResultBatch& batch);
   void RemoveWorker(const std::string& identity, const std::string& why);
 
-  proto::Envelope OnSubmit(const proto::SubmitJob& m, std::uint64_t request_id);
+  proto::Envelope OnSubmit(const proto::SubmitJob& m, const std::string& owner,
+                           std::uint64_t request_id);
+  // An ERROR_RESOURCE_EXHAUSTED reply if a job of `owner` would break a job limit.
+  std::optional<proto::Envelope> CheckJobLimits(const proto::JobSpec& spec,
+                                                const std::string& owner,
+                                                std::uint64_t request_id);
   proto::Envelope OnListJobs(std::uint64_t request_id);
   proto::Envelope OnJobStatus(std::uint64_t job_id, std::uint64_t request_id);
   proto::Envelope OnJobResult(std::uint64_t job_id, std::uint64_t request_id);
@@ -118,6 +186,8 @@ class Master::Impl {
   absl::Status FeedResult(Job& job, const EvaluationRecord& r);
   void MaybeFinish(Job& job);
   void FailJob(Job& job, const std::string& why);
+  // A finished job keeps only its status: the engine and the queues go.
+  void ReleaseJob(Job& job);
   void Dispatch();
   void DispatchTo(Worker& w);
   void FlushAcks();
@@ -139,6 +209,8 @@ class Master::Impl {
   std::int64_t last_beat_ms_ = 0;
   std::size_t dispatch_cursor_ = 0;
   std::int64_t dropped_frames_ = 0;
+  std::int64_t dropped_replies_ = 0;   // since the last beat: peers not reading (or gone)
+  std::int64_t refused_submits_ = 0;   // since the last beat: over a job limit
   absl::Status fatal_;
 };
 
@@ -156,8 +228,9 @@ absl::Status Master::Impl::Init() {
   try {
     router_.set(zmq::sockopt::linger, 0);
     router_.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
-    router_.set(zmq::sockopt::sndhwm, 100000);
-    router_.set(zmq::sockopt::rcvhwm, 100000);
+    router_.set(zmq::sockopt::sndhwm, kRouterSndHwm);
+    router_.set(zmq::sockopt::rcvhwm, kRouterRcvHwm);
+    router_.set(zmq::sockopt::router_mandatory, true);
     router_.bind(options_.listen_endpoint);
     listen_endpoint = router_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& e) {
@@ -166,7 +239,9 @@ absl::Status Master::Impl::Init() {
   }
   try {
     publisher_.set(zmq::sockopt::linger, 0);
-    publisher_.set(zmq::sockopt::sndhwm, 10000);
+    publisher_.set(zmq::sockopt::sndhwm, kPubSndHwm);
+    publisher_.set(zmq::sockopt::rcvhwm, kPubRcvHwm);
+    publisher_.set(zmq::sockopt::maxmsgsize, kPubMaxMessageBytes);
     publisher_.bind(options_.status_endpoint);
     status_endpoint = publisher_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& e) {
@@ -235,7 +310,9 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
     }
     if (items[0].revents & ZMQ_POLLIN) {
       // Drain what has arrived (bounded, so timers still run under load).
-      for (int n = 0; n < 4096; ++n) {
+      const std::int64_t round_start = SteadyMs();
+      for (int n = 0; n < kMaxMessagesPerRound; ++n) {
+        if (n > 0 && n % 64 == 0 && SteadyMs() - round_start >= kMaxRoundMs) break;
         parts.clear();
         zmq::recv_result_t got;
         try {
@@ -262,20 +339,31 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
   return fatal_;
 }
 
-void Master::Impl::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
+bool Master::Impl::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
   std::string payload = Encode(e);
   try {
-    router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    // ROUTER_MANDATORY: the identity frame is refused (EAGAIN, or EHOSTUNREACH for a peer that
+    // is gone) when the message cannot be queued; once it is accepted, the rest is too.
+    if (!router_.send(zmq::buffer(identity),
+                      zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {
+      ++dropped_replies_;
+      spdlog::debug("master: a peer does not read its messages; one dropped");
+      return false;
+    }
     if (req_style) router_.send(zmq::message_t(), zmq::send_flags::sndmore);
     router_.send(zmq::buffer(payload), zmq::send_flags::dontwait);
   } catch (const zmq::error_t& err) {
+    ++dropped_replies_;
     spdlog::debug("master: send failed: {}", err.what());
+    return false;
   }
+  return true;
 }
 
-void Master::Impl::SendToWorker(Worker& w, const proto::Envelope& e) {
-  Send(w.identity, false, e);
+bool Master::Impl::SendToWorker(Worker& w, const proto::Envelope& e) {
+  if (!Send(w.identity, false, e)) return false;
   w.last_sent_ms = SteadyMs();
+  return true;
 }
 
 void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
@@ -302,11 +390,11 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     Send(identity, req_style, MakeError(code, envelope.status().message()));
     return;
   }
-  HandleEnvelope(identity, req_style, *envelope);
+  HandleEnvelope(identity, PeerName(parts[0]), req_style, *envelope);
 }
 
-void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
-                                  proto::Envelope& e) {
+void Master::Impl::HandleEnvelope(const std::string& identity, const std::string& peer,
+                                  bool req_style, proto::Envelope& e) {
   const std::uint64_t rid = e.request_id();
   auto worker_it = workers_.find(identity);
   if (worker_it != workers_.end()) worker_it->second.last_seen_ms = SteadyMs();
@@ -339,7 +427,7 @@ void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
                    e.error().message());
       return;
     case proto::Envelope::kSubmitJob:
-      Send(identity, req_style, OnSubmit(e.submit_job(), rid));
+      Send(identity, req_style, OnSubmit(e.submit_job(), peer, rid));
       return;
     case proto::Envelope::kListJobs:
       Send(identity, req_style, OnListJobs(rid));
@@ -556,6 +644,15 @@ void Master::Impl::PullTasks(Job& job) {
       job.outstanding[id] = Outstanding{std::move(t), {}};
       job.queue.push_back(id);
     }
+    const std::int64_t held = static_cast<std::int64_t>(job.outstanding.size());
+    if (options_.max_evaluations_per_job > 0 && held > options_.max_evaluations_per_job) {
+      // The engine cannot take tasks back: failing the job is what frees them.
+      FailJob(job, absl::StrCat("its engine handed out ", held,
+                                " evaluations at once, more than a job may hold in the master "
+                                "(--max-evaluations-per-job ",
+                                options_.max_evaluations_per_job, ")"));
+      return;
+    }
     if (!fed) return;
   }
 }
@@ -572,6 +669,19 @@ void Master::Impl::MaybeFinish(Job& job) {
   spdlog::info("job {}: done, best cost {} ({} evaluations)", job.status.job_id(),
                job.status.best().estimated_cost(), job.status.results());
   PublishJob(job, "state");
+  ReleaseJob(job);
+}
+
+void Master::Impl::ReleaseJob(Job& job) {
+  // Assigning empty containers (not clear()) gives their memory back; the status stays for
+  // replies and the store has everything else.
+  job.engine.reset();
+  job.spec = proto::JobSpec();
+  job.outstanding = {};
+  job.queue = {};
+  job.stored = {};
+  job.candidates_journaled = {};
+  job.rate_samples = {};
 }
 
 void Master::Impl::FailJob(Job& job, const std::string& why) {
@@ -591,6 +701,7 @@ void Master::Impl::FailJob(Job& job, const std::string& why) {
     spdlog::error("job {}: cannot record the failure: {}", job.status.job_id(), st.message());
   }
   PublishJob(job, "state");
+  ReleaseJob(job);
 }
 
 void Master::Impl::FlushAcks() {
@@ -598,7 +709,7 @@ void Master::Impl::FlushAcks() {
     if (w.pending_ack.job_ids_size() == 0) continue;
     proto::Envelope ack = NewEnvelope();
     ack.mutable_result_ack()->Swap(&w.pending_ack);
-    SendToWorker(w, ack);
+    if (!SendToWorker(w, ack)) ack.mutable_result_ack()->Swap(&w.pending_ack);  // next time
   }
 }
 
@@ -656,11 +767,22 @@ void Master::Impl::DispatchTo(Worker& w) {
     }
     const std::int64_t n = batch->evaluations_size();
     if (n == 0) continue;
+    if (w.pending_ack.job_ids_size() > 0) batch->mutable_ack()->Swap(&w.pending_ack);
+    if (!SendToWorker(w, e)) {
+      // The worker's pipe is full (it does not read) or it is gone: the batch stays here, in
+      // its place at the front of the queue, and the acks wait for the next message.
+      batch->mutable_ack()->Swap(&w.pending_ack);
+      for (int i = batch->evaluations_size() - 1; i >= 0; --i) {
+        const std::uint64_t id = batch->evaluations(i).evaluation_id();
+        job.outstanding[id].worker.clear();
+        w.in_flight.erase({job.status.job_id(), id});
+        job.queue.push_front(id);
+      }
+      return;
+    }
     job.in_flight += n;
     job.dispatched += n;
     w.credit -= n;
-    if (w.pending_ack.job_ids_size() > 0) batch->mutable_ack()->Swap(&w.pending_ack);
-    SendToWorker(w, e);
   }
 }
 
@@ -698,6 +820,17 @@ void Master::Impl::Timers(std::int64_t now) {
   }
   if (now - last_beat_ms_ >= 1000) {
     last_beat_ms_ = now;
+    // Summaries, not a line per event: a flooding client must not flood the log too.
+    if (refused_submits_ > 0) {
+      spdlog::warn("master: refused {} submits over a job limit in the last second",
+                   refused_submits_);
+      refused_submits_ = 0;
+    }
+    if (dropped_replies_ > 0) {
+      spdlog::warn("master: dropped {} messages to peers that do not read them or are gone",
+                   dropped_replies_);
+      dropped_replies_ = 0;
+    }
     proto::StatusEvent event;
     int running = 0;
     for (auto& [id, job] : jobs_) running += job.status.state() == proto::JOB_RUNNING;
@@ -770,7 +903,45 @@ proto::WorkerInfo Master::Impl::WorkerInfoOf(const Worker& w) const {
   return info;
 }
 
-proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, std::uint64_t rid) {
+std::optional<proto::Envelope> Master::Impl::CheckJobLimits(const proto::JobSpec& spec,
+                                                            const std::string& owner,
+                                                            std::uint64_t rid) {
+  std::int64_t open = 0, open_of_owner = 0;
+  for (const auto& [id, job] : jobs_) {
+    if (Finished(job.status.state())) continue;
+    ++open;
+    open_of_owner += job.status.owner() == owner;
+  }
+  std::string why;
+  if (options_.max_open_jobs_per_client > 0 && open_of_owner >= options_.max_open_jobs_per_client) {
+    why = absl::StrCat("client ", owner, " has ", open_of_owner,
+                       " open jobs, the limit per client (--max-open-jobs-per-client ",
+                       options_.max_open_jobs_per_client,
+                       "); cancel one or wait for one to finish");
+  } else if (options_.max_open_jobs > 0 && open >= options_.max_open_jobs) {
+    why = absl::StrCat("the master has ", open, " open jobs, its limit (--max-open-jobs ",
+                       options_.max_open_jobs, "); try again when one has finished");
+  } else if (options_.max_evaluations_per_job > 0) {
+    const std::int64_t step = EvaluationsPerStep(EngineConfigForJob(spec));
+    if (step > options_.max_evaluations_per_job) {
+      why = absl::StrCat("one step of this job's engine holds up to ", step,
+                         " evaluations, more than a job may hold in the master "
+                         "(--max-evaluations-per-job ",
+                         options_.max_evaluations_per_job,
+                         "); use a smaller population, seeds_per_generation, "
+                         "max_configurations or first_test");
+    }
+  }
+  if (why.empty()) return std::nullopt;
+  ++refused_submits_;
+  spdlog::debug("master: refused a job from {}: {}", owner, why);
+  return MakeError(proto::ERROR_RESOURCE_EXHAUSTED, absl::StrCat("limit reached: ", why), rid);
+}
+
+proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, const std::string& owner,
+                                       std::uint64_t rid) {
+  // The limits first: refusing is cheap, so a flood of submits over a limit costs little.
+  if (auto refused = CheckJobLimits(m.spec(), owner, rid)) return *refused;
   if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
     return MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
   }
@@ -779,19 +950,20 @@ proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, std::uint64_t 
     return MakeError(proto::ERROR_INVALID_ARGUMENT,
                      absl::StrCat("engine: ", engine.status().message()), rid);
   }
-  auto id = store_->InsertJob(m.spec(), UnixMs());
+  auto id = store_->InsertJob(m.spec(), UnixMs(), owner);
   if (!id.ok()) return MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
   Job job;
   job.spec = m.spec();
   job.engine = std::move(*engine);
   job.status.set_job_id(*id);
   job.status.set_name(m.spec().name());
+  job.status.set_owner(owner);
   job.status.set_state(proto::JOB_RUNNING);
   job.status.set_created_unix_ms(UnixMs());
   Job& j = jobs_.emplace(*id, std::move(job)).first->second;
   Checkpoint(j);  // the job row says "running" from now on
-  spdlog::info("job {}: submitted ({}, {}, budget {})", *id, proto::Method_Name(m.spec().method()),
-               m.spec().scenario(), j.status.budget());
+  spdlog::info("job {}: submitted by {} ({}, {}, budget {})", *id, owner,
+               proto::Method_Name(m.spec().method()), m.spec().scenario(), j.status.budget());
   PullTasks(j);
   MaybeFinish(j);
   PublishJob(j, "state");
@@ -872,6 +1044,7 @@ proto::Envelope Master::Impl::OnCancel(std::uint64_t job_id, std::uint64_t rid) 
     }
     spdlog::info("job {}: cancelled", job_id);
     PublishJob(job, "state");
+    ReleaseJob(job);
   }
   return OnJobStatus(job_id, rid);
 }
@@ -890,6 +1063,12 @@ absl::StatusOr<std::unique_ptr<Master>> Master::Create(MasterOptions options) {
   if (options.heartbeat_interval_ms <= 0 || options.liveness <= 0 || options.max_batch <= 0) {
     return absl::InvalidArgumentError(
         "heartbeat_interval_ms, liveness and max_batch must be positive");
+  }
+  if (options.max_open_jobs < 0 || options.max_open_jobs_per_client < 0 ||
+      options.max_evaluations_per_job < 0) {
+    return absl::InvalidArgumentError(
+        "max_open_jobs, max_open_jobs_per_client and max_evaluations_per_job must be >= 0 "
+        "(0: no limit)");
   }
   auto impl = std::make_unique<Impl>(std::move(options));
   if (absl::Status st = impl->Init(); !st.ok()) return st;

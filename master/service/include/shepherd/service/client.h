@@ -19,7 +19,8 @@ class Client {
 
   // Sends `request` (its version and request id are set here) and waits for the reply.
   // Errors: Unavailable "no reply from the master at ADDR within N ms"; the master's Error
-  // reply as InvalidArgument / NotFound / FailedPrecondition / Internal with its message.
+  // reply as InvalidArgument / NotFound / FailedPrecondition / ResourceExhausted (a limit of
+  // the master) / Internal with its message.
   absl::StatusOr<proto::Envelope> Call(proto::Envelope request);
 
   const std::string& endpoint() const { return endpoint_; }

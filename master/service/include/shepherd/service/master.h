@@ -29,6 +29,14 @@ struct MasterOptions {
   int checkpoint_interval_ms = 5000;  // the journal, not the checkpoint, keeps results safe
   int progress_interval_ms = 250;   // status events per running job at most this often
   int max_batch = 256;              // evaluations per EvaluationBatch message
+  // Limits, so that one client cannot exhaust the master (docs/service.md "Limits"); 0 turns a
+  // limit off. A submit over a job limit is refused with ERROR_RESOURCE_EXHAUSTED naming it.
+  int max_open_jobs = 256;            // queued + running jobs of all clients together
+  int max_open_jobs_per_client = 16;  // queued + running jobs of one client (its CURVE key
+                                      // name, else its IP address)
+  // Evaluations one job may hold in the master (taken from its engine, not yet journaled). A
+  // job whose engine steps are larger is refused at submit, or fails when a step exceeds it.
+  int max_evaluations_per_job = 16384;
   EngineFactory engines = DefaultEngineFactory();
 };
 
