@@ -52,12 +52,17 @@ constexpr std::int64_t kMaxCredit = 1 << 20;
 
 // Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
 // Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
-// holds kRouterRcvHwm messages, so a flood costs the master at most that many messages per
-// connection. Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read
+// holds kRouterRcvHwm messages, so a flood costs the master at most kRouterRcvHwm x
+// kRouterMaxMessageBytes per connection (the peer's side keeps the rest). Workers buffer
+// their own results (their send queue is large), clients wait for each reply. Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read
 // (pipe full) fails at once instead of queueing; replies to it are dropped and counted, and a
 // batch that cannot go to a worker stays in its job's queue. The PUB socket drops events for
 // a subscriber kPubSndHwm events behind (status events are advisory; docs/status-socket.md).
-constexpr int kRouterRcvHwm = 1000;
+constexpr int kRouterRcvHwm = 100;
+// Messages a little over the protocol's cap are read and answered with ERROR_TOO_LARGE;
+// larger ones make libzmq drop the connection before it allocates them (wire.h).
+constexpr std::int64_t kRouterMaxMessageBytes =
+    static_cast<std::int64_t>(kMaxMessageBytes) + (1 << 20);
 constexpr int kRouterSndHwm = 1000;
 constexpr int kPubSndHwm = 10000;
 constexpr int kPubRcvHwm = 1000;
@@ -68,6 +73,7 @@ constexpr std::int64_t kPubMaxMessageBytes = 4096;
 // flooding peer gets one turn per turn of every other peer with a message waiting.
 constexpr int kMaxMessagesPerRound = 4096;
 constexpr std::int64_t kMaxRoundMs = 20;
+constexpr std::int64_t kPeerLogsPerSecond = 20;
 
 // The property `name` of a received message, or "" when it has none (inproc, no ZAP).
 std::string MessageProperty(const zmq::message_t& frame, const char* name) {
@@ -76,11 +82,12 @@ std::string MessageProperty(const zmq::message_t& frame, const char* name) {
   return value ? std::string(value) : std::string();
 }
 
-// Who sent `frame` (the routing-identity frame of a received message), for per-client limits:
-// the CURVE key name the ZAP handler set as User-Id; else the peer's IP address (a client
-// cannot choose it, unlike its routing identity); over ipc the connecting user ("localhost:UID:
-// GID", libzmq's address without the pid); over inproc the routing identity, in hex.
-std::string PeerName(const zmq::message_t& frame) {
+// Who sent `frame` (a received payload frame: libzmq 4.3 attaches no metadata to the
+// routing-identity frame of a message that zmq_poll prefetched), for per-client limits: the
+// CURVE key name the ZAP handler set as User-Id; else the peer's IP address (a client cannot
+// choose it, unlike its routing identity); over ipc the connecting user ("localhost:UID:GID",
+// libzmq's address without the pid); over inproc `routing_id`, in hex.
+std::string PeerName(const zmq::message_t& frame, const std::string& routing_id) {
   std::string user = MessageProperty(frame, "User-Id");
   if (!user.empty()) return user;
   std::string address = MessageProperty(frame, "Peer-Address");
@@ -88,8 +95,7 @@ std::string PeerName(const zmq::message_t& frame) {
     address.resize(address.rfind(':'));  // ipc: "localhost:uid:gid:pid"
   }
   if (!address.empty()) return address;
-  return absl::StrCat("id:", absl::BytesToHexString(absl::string_view(
-                                 static_cast<const char*>(frame.data()), frame.size())));
+  return absl::StrCat("id:", absl::BytesToHexString(routing_id));
 }
 
 // The most evaluations one step of the job's engine can hand out at once, as far as its
@@ -211,6 +217,14 @@ class Master::Impl {
   std::int64_t dropped_frames_ = 0;
   std::int64_t dropped_replies_ = 0;   // since the last beat: peers not reading (or gone)
   std::int64_t refused_submits_ = 0;   // since the last beat: over a job limit
+  // Log lines about bad messages: the first kPeerLogsPerSecond of every second, then a count.
+  bool PeerLogAllowed() {
+    if (++peer_logs_this_second_ <= kPeerLogsPerSecond) return true;
+    ++peer_logs_suppressed_;
+    return false;
+  }
+  std::int64_t peer_logs_this_second_ = 0;
+  std::int64_t peer_logs_suppressed_ = 0;
   absl::Status fatal_;
 };
 
@@ -227,7 +241,7 @@ absl::Status Master::Impl::Init() {
   store_ = std::move(*store);
   try {
     router_.set(zmq::sockopt::linger, 0);
-    router_.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
+    router_.set(zmq::sockopt::maxmsgsize, kRouterMaxMessageBytes);
     router_.set(zmq::sockopt::sndhwm, kRouterSndHwm);
     router_.set(zmq::sockopt::rcvhwm, kRouterRcvHwm);
     router_.set(zmq::sockopt::router_mandatory, true);
@@ -378,7 +392,9 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     payload = parts[2].to_string_view();
   } else {
     ++dropped_frames_;
-    spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
+    if (PeerLogAllowed()) {
+      spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
+    }
     Send(identity, false, MakeError(proto::ERROR_MALFORMED, "expected one frame per message"));
     return;
   }
@@ -386,11 +402,11 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
   auto envelope = Decode(payload, &code);
   if (!envelope.ok()) {
     ++dropped_frames_;
-    spdlog::warn("master: dropped a frame: {}", envelope.status().message());
+    if (PeerLogAllowed()) spdlog::warn("master: dropped a frame: {}", envelope.status().message());
     Send(identity, req_style, MakeError(code, envelope.status().message()));
     return;
   }
-  HandleEnvelope(identity, PeerName(parts[0]), req_style, *envelope);
+  HandleEnvelope(identity, PeerName(parts.back(), identity), req_style, *envelope);
 }
 
 void Master::Impl::HandleEnvelope(const std::string& identity, const std::string& peer,
@@ -423,8 +439,10 @@ void Master::Impl::HandleEnvelope(const std::string& identity, const std::string
       if (worker_it != workers_.end()) RemoveWorker(identity, "said goodbye");
       return;
     case proto::Envelope::kError:
-      spdlog::warn("master: peer reports error {}: {}", proto::ErrorCode_Name(e.error().code()),
-                   e.error().message());
+      if (PeerLogAllowed()) {
+        spdlog::warn("master: peer reports error {}: {}", proto::ErrorCode_Name(e.error().code()),
+                     e.error().message());
+      }
       return;
     case proto::Envelope::kSubmitJob:
       Send(identity, req_style, OnSubmit(e.submit_job(), peer, rid));
@@ -456,8 +474,10 @@ void Master::Impl::HandleEnvelope(const std::string& identity, const std::string
     }
     default:
       ++dropped_frames_;
-      spdlog::warn("master: dropped an unexpected message (field {})",
-                   static_cast<int>(e.body_case()));
+      if (PeerLogAllowed()) {
+        spdlog::warn("master: dropped an unexpected message (field {})",
+                     static_cast<int>(e.body_case()));
+      }
       Send(identity, req_style,
            MakeError(proto::ERROR_MALFORMED, "message type not accepted by the master", rid));
       return;
@@ -826,6 +846,12 @@ void Master::Impl::Timers(std::int64_t now) {
                    refused_submits_);
       refused_submits_ = 0;
     }
+    if (peer_logs_suppressed_ > 0) {
+      spdlog::warn("master: {} more bad messages in the last second (not logged one by one)",
+                   peer_logs_suppressed_);
+    }
+    peer_logs_this_second_ = 0;
+    peer_logs_suppressed_ = 0;
     if (dropped_replies_ > 0) {
       spdlog::warn("master: dropped {} messages to peers that do not read them or are gone",
                    dropped_replies_);

@@ -17,7 +17,9 @@ namespace shepherd::service {
 inline constexpr std::uint32_t kProtocolVersion = 1;
 // Messages over this size are refused with ERROR_TOO_LARGE (the payload is dropped unread).
 inline constexpr std::size_t kMaxMessageBytes = 16u << 20;
-// ZeroMQ's own cap (ZMQ_MAXMSGSIZE): a peer sending more is disconnected by libzmq.
+// ZeroMQ's own cap (ZMQ_MAXMSGSIZE) on workers' and clients' sockets: a peer sending more is
+// disconnected by libzmq. The master's socket has a lower one (kMaxMessageBytes + 1 MiB), so
+// that what a connection can make it buffer stays small (docs/service.md "Limits").
 inline constexpr std::int64_t kHardMaxMessageBytes = 64ll << 20;
 
 // An envelope with the current version and `request_id`.
