@@ -148,6 +148,27 @@ TEST(CliE2eTest, NoMasterGivesOneLineAndNonZeroExit) {
   }
 }
 
+TEST(CliE2eTest, ASubmitOverALimitGivesOneLineAndNonZeroExit) {
+  const std::string dir = TempDir("limit");
+  MasterEndpoints ep;
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
+                            {"--synthetic-engine", "--max-open-jobs-per-client", "1"});
+  const std::string m = " --master " + ep.listen;
+  const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
+  CommandResult first = RunCli("submit " + job_file + m);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  CommandResult second = RunCli("submit " + job_file + m);
+  EXPECT_NE(second.exit_code, 0) << second.output;
+  EXPECT_EQ(std::count(second.output.begin(), second.output.end(), '\n'), 1) << second.output;
+  EXPECT_EQ(second.output.find("shepherd: limit reached: client 127.0.0.1 has 1 open jobs"), 0u)
+      << second.output;
+  EXPECT_NE(second.output.find("--max-open-jobs-per-client 1"), std::string::npos)
+      << second.output;
+  // Cancelled, it no longer counts.
+  EXPECT_EQ(RunCli("cancel " + Trim(first.output) + m).exit_code, 0);
+  EXPECT_EQ(RunCli("submit " + job_file + m).exit_code, 0);
+}
+
 TEST(CliE2eTest, BadJobFileNamesLineAndColumn) {
   const std::string dir = TempDir("badjob");
   const std::string bad = WriteFile(dir + "/bad.txtpb",
