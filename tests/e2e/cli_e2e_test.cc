@@ -169,6 +169,25 @@ TEST(CliE2eTest, ASubmitOverALimitGivesOneLineAndNonZeroExit) {
   EXPECT_EQ(RunCli("submit " + job_file + m).exit_code, 0);
 }
 
+TEST(CliE2eTest, OverIpcTheLimitIsPerUserNotPerProcess) {
+  // libzmq names an ipc peer "localhost:UID:GID:PID"; two `shepherd` processes of one user
+  // are one client.
+  const std::string dir = TempDir("limit-ipc");
+  MasterEndpoints ep;
+  auto master = StartMaster(dir + "/state", "ipc://" + dir + "/master.sock",
+                            "ipc://" + dir + "/status.sock", &ep,
+                            {"--synthetic-engine", "--max-open-jobs-per-client", "1"});
+  const std::string m = " --master " + ep.listen;
+  const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
+  CommandResult first = RunCli("submit " + job_file + m);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  CommandResult second = RunCli("submit " + job_file + m);
+  EXPECT_NE(second.exit_code, 0) << second.output;
+  const std::string user = "client localhost:" + std::to_string(getuid()) + ":" +
+                           std::to_string(getgid()) + " has 1 open jobs";
+  EXPECT_NE(second.output.find(user), std::string::npos) << second.output;
+}
+
 TEST(CliE2eTest, BadJobFileNamesLineAndColumn) {
   const std::string dir = TempDir("badjob");
   const std::string bad = WriteFile(dir + "/bad.txtpb",
