@@ -78,11 +78,16 @@ std::int64_t ResidentBytes() {
   return resident * sysconf(_SC_PAGESIZE);
 }
 
-// A DEALER that sends raw frames and reads raw replies.
+// A DEALER that sends raw frames and reads raw replies. `small_queues`: its receive queue
+// holds 1 message and its TCP receive buffer 2 KiB, so that a peer not reading fills up soon.
 class RawPeer {
  public:
-  explicit RawPeer(const std::string& endpoint) {
+  explicit RawPeer(const std::string& endpoint, bool small_queues = false) {
     socket_.set(zmq::sockopt::linger, 0);
+    if (small_queues) {
+      socket_.set(zmq::sockopt::rcvhwm, 1);
+      socket_.set(zmq::sockopt::rcvbuf, 2048);
+    }
     socket_.connect(endpoint);
   }
   void Send(const std::string& frame) { socket_.send(zmq::buffer(frame), zmq::send_flags::none); }
@@ -142,10 +147,8 @@ TEST(LimitsTest, AFloodFromOneClientIsRefusedPastItsLimitAndOthersAreServed) {
   std::int64_t raw_sent = 0, raw_replies = 0;
   bool probe_answered = false;
   std::thread spammer([&] {
-    RawPeer spam(From("127.0.0.3", ep));
+    RawPeer spam(From("127.0.0.3", ep), /*small_queues=*/true);
     spam.socket().set(zmq::sockopt::sndtimeo, 5000);
-    spam.socket().set(zmq::sockopt::rcvhwm, 10);
-    spam.socket().set(zmq::sockopt::rcvbuf, 8192);
     const std::string list = ListJobsFrame(1);
     for (int i = 0; i < 10000; ++i) {
       if (!spam.socket().send(zmq::buffer(i % 2 ? list : std::string("\x01garbage")),
@@ -348,6 +351,100 @@ TEST(LimitsTest, AJobMayHoldOnlySoManyEvaluations) {
   ASSERT_TRUE(ok.ok()) << ok.status();
   test::WorkerThread worker(test::FastWorkerOptions(master.endpoint(), 2, 1));
   EXPECT_EQ(test::WaitForJob(client, *ok, 30s).state(), proto::JOB_DONE);
+}
+
+// The synthetic engine with every controller padded to 4 KiB (" #####..."), so that a few
+// thousand messages fill the kernel's socket buffers.
+class PaddedEngine final : public engine::Engine {
+ public:
+  explicit PaddedEngine(std::unique_ptr<engine::Engine> inner) : inner_(std::move(inner)) {}
+  std::vector<engine::EvaluationTask> TakeReadyTasks() override {
+    std::vector<engine::EvaluationTask> tasks = inner_->TakeReadyTasks();
+    for (engine::EvaluationTask& t : tasks) t.controller += " " + std::string(4096, '#');
+    return tasks;
+  }
+  absl::Status AddResult(const engine::EvaluationResult& r) override {
+    return inner_->AddResult(r);
+  }
+  bool Done() const override { return inner_->Done(); }
+  engine::Progress GetProgress() const override { return inner_->GetProgress(); }
+  std::optional<engine::Design> BestDesign() const override { return inner_->BestDesign(); }
+  proto::EngineState SaveState() const override { return inner_->SaveState(); }
+
+ private:
+  std::unique_ptr<engine::Engine> inner_;
+};
+
+EngineFactory PaddedEngineFactory() {
+  EngineFactory synthetic = SyntheticEngineFactory();
+  auto wrap = [](absl::StatusOr<std::unique_ptr<engine::Engine>> e)
+      -> absl::StatusOr<std::unique_ptr<engine::Engine>> {
+    if (!e.ok()) return e.status();
+    return std::unique_ptr<engine::Engine>(new PaddedEngine(std::move(*e)));
+  };
+  return {[synthetic, wrap](const proto::EngineConfig& c) { return wrap(synthetic.create(c)); },
+          [synthetic, wrap](const proto::EngineState& s) { return wrap(synthetic.restore(s)); }};
+}
+
+TEST(LimitsTest, AWorkerThatDoesNotReadKeepsOnlyWhatFitsInItsQueue) {
+  const std::string dir = test::TempDir("limits");
+  MasterOptions o = test::FastMasterOptions(dir);
+  o.engines = PaddedEngineFactory();
+  o.max_batch = 1;  // one message per evaluation, so that the worker's queue fills
+  test::MasterThread master(o);
+  Client client(master.endpoint(), 2000);
+  proto::JobSpec spec = test::SyntheticJob(16000, 4);
+  spec.mutable_engine()->mutable_evolution()->set_population(1000);
+  spec.mutable_engine()->mutable_evolution()->set_seeds_per_generation(16);
+  const std::uint64_t job = test::Submit(client, spec);
+  // A worker asking for a million evaluations that heartbeats but never reads.
+  std::atomic<bool> stop{false};
+  std::thread stuck([&] {
+    RawPeer peer(master.endpoint(), /*small_queues=*/true);
+    proto::Envelope hello = NewEnvelope();
+    hello.mutable_hello()->set_worker_id("stuck");
+    hello.mutable_hello()->set_threads(1);
+    hello.mutable_hello()->set_slots(1000000);
+    peer.Send(Encode(hello));
+    proto::Envelope beat = NewEnvelope();
+    beat.mutable_heartbeat();
+    while (!stop) {
+      peer.Send(Encode(beat));
+      std::this_thread::sleep_for(30ms);
+    }
+  });
+  std::this_thread::sleep_for(500ms);
+  worker::WorkerOptions wo = test::FastWorkerOptions(master.endpoint(), 2, 1);
+  wo.evaluate = [](const proto::Evaluation& e, const proto::SimulationSettings&)
+      -> absl::StatusOr<worker::EvaluationOutput> {
+    const std::string controller = e.controller().substr(0, e.controller().find(" #"));
+    auto out = worker::SyntheticEvaluate(controller, e.instance(), e.seed());
+    return worker::EvaluationOutput{out.cost, out.score, 0.0};
+  };
+  std::int64_t held_by_stuck = -1, ran = 0;
+  {
+    test::WorkerThread good(wo);
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < deadline && Status(client, job).results() < 5000) {
+      std::this_thread::sleep_for(20ms);
+    }
+    ran = good.evaluations_run();
+    proto::Envelope req;
+    req.mutable_list_workers();
+    auto workers = client.Call(req);
+    ASSERT_TRUE(workers.ok()) << workers.status();
+    for (const proto::WorkerInfo& w : workers->list_workers_reply().workers()) {
+      if (w.worker_id() == "stuck") held_by_stuck = w.in_flight();
+    }
+  }
+  stop = true;
+  stuck.join();
+  std::printf("the worker that did not read holds %lld evaluations; the other ran %lld\n",
+              static_cast<long long>(held_by_stuck), static_cast<long long>(ran));
+  // Batches that did not fit stayed in the job's queue and went to the worker that reads.
+  EXPECT_GT(held_by_stuck, 0);
+  EXPECT_LT(held_by_stuck, 11000);
+  EXPECT_GE(ran, 5000);
 }
 
 TEST(LimitsTest, NegativeLimitsAreRefused) {
