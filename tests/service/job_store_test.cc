@@ -1,5 +1,7 @@
 #include "shepherd/service/job_store.h"
 
+#include <sqlite3.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +26,39 @@ EvaluationRecord Record(std::uint64_t job, std::uint64_t id, double cost) {
   r.wall_seconds = 0.004;
   r.finished_unix_ms = 1000 + static_cast<std::int64_t>(id);
   return r;
+}
+
+TEST(JobStoreTest, OwnersAreStoredAndOlderStoresGetTheColumn) {
+  std::string dir = test::TempDir("store");
+  const std::string path = dir + "/jobs.db";
+  {
+    auto store = JobStore::Open(path);
+    ASSERT_TRUE(store.ok()) << store.status();
+    ASSERT_TRUE((*store)->InsertJob(test::SyntheticJob(100, 1), 111).ok());
+  }
+  // Make it a store of before owners existed.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "ALTER TABLE jobs DROP COLUMN owner", nullptr, nullptr, nullptr),
+            SQLITE_OK)
+      << sqlite3_errmsg(db);
+  sqlite3_close(db);
+  auto store = JobStore::Open(path);
+  ASSERT_TRUE(store.ok()) << store.status();
+  auto old = (*store)->GetJob(1);
+  ASSERT_TRUE(old.ok()) << old.status();
+  EXPECT_EQ(old->owner(), "");
+  auto id = (*store)->InsertJob(test::SyntheticJob(100, 2), 222, "10.0.0.7");
+  ASSERT_TRUE(id.ok()) << id.status();
+  auto jobs = (*store)->ListJobs();
+  ASSERT_TRUE(jobs.ok());
+  ASSERT_EQ(jobs->size(), 2u);
+  EXPECT_EQ((*jobs)[1].owner(), "10.0.0.7");
+  // Opening again leaves the column alone.
+  store->reset();
+  auto again = JobStore::Open(path);
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ((*again)->GetJob(*id)->owner(), "10.0.0.7");
 }
 
 TEST(JobStoreTest, JobsRoundTripAndUpdate) {
