@@ -54,8 +54,9 @@ constexpr std::int64_t kMaxCredit = 1 << 20;
 // Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
 // holds kRouterRcvHwm messages, so a flood costs the master at most kRouterRcvHwm x
 // kRouterMaxMessageBytes per connection (the peer's side keeps the rest). Workers buffer
-// their own results (their send queue is large), clients wait for each reply. Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read
-// (pipe full) fails at once instead of queueing; replies to it are dropped and counted, and a
+// their own results (their send queue is large), clients wait for each reply.
+// Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read (pipe
+// full) fails at once instead of queueing; replies to it are dropped and counted, and a
 // batch that cannot go to a worker stays in its job's queue. The PUB socket drops events for
 // a subscriber kPubSndHwm events behind (status events are advisory; docs/status-socket.md).
 constexpr int kRouterRcvHwm = 100;
