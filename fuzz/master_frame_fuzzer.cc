@@ -121,6 +121,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   ss::MasterOptions options;
   options.listen_endpoint = "tcp://127.0.0.1:*";
   options.status_endpoint = "tcp://127.0.0.1:*";
+  // Every input comes from one client and no job ever finishes: with the open-job limits, the
+  // submit path past the limit check would be closed after 16 jobs. The evaluations-per-job
+  // limit stays (it keeps fuzzed huge populations from exhausting the harness).
+  options.max_open_jobs = 0;
+  options.max_open_jobs_per_client = 0;
   options.state_dir = (std::filesystem::temp_directory_path() /
                        ("shepherd-master-fuzz-" + std::to_string(getpid())))
                           .string();
