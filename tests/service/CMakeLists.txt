@@ -9,3 +9,5 @@ shepherd_test(service_master_test SOURCES master_test.cc LIBS ${SHEPHERD_SERVICE
 shepherd_test(service_worker_results_test SOURCES worker_results_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_dispatch_test SOURCES dispatch_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
+shepherd_test(service_limits_test SOURCES limits_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
@@ -47,6 +49,72 @@ void SetDesign(const engine::Design& d, proto::DesignInfo* out) {
 }
 
 constexpr std::int64_t kMaxCredit = 1 << 20;
+
+// Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
+// Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
+// holds kRouterRcvHwm messages, so a flood costs the master at most kRouterRcvHwm x
+// kRouterMaxMessageBytes per connection (the peer's side keeps the rest). Workers buffer
+// their own results (their send queue is large), clients wait for each reply.
+// Outbound: the ROUTER is ROUTER_MANDATORY, so a send to a peer that does not read (pipe
+// full) fails at once instead of queueing; replies to it are dropped and counted, and a
+// batch that cannot go to a worker stays in its job's queue. The PUB socket drops events for
+// a subscriber kPubSndHwm events behind (status events are advisory; docs/status-socket.md).
+constexpr int kRouterRcvHwm = 100;
+// Messages a little over the protocol's cap are read and answered with ERROR_TOO_LARGE;
+// larger ones make libzmq drop the connection before it allocates them (wire.h).
+constexpr std::int64_t kRouterMaxMessageBytes =
+    static_cast<std::int64_t>(kMaxMessageBytes) + (1 << 20);
+constexpr int kRouterSndHwm = 1000;
+constexpr int kPubSndHwm = 10000;
+constexpr int kPubRcvHwm = 1000;
+// Subscriptions are short topics ("job.12."): a subscriber sending more is disconnected.
+constexpr std::int64_t kPubMaxMessageBytes = 4096;
+// One poll round handles at most this many messages and this much time before timers,
+// heartbeats and dispatch run again. ROUTER fair-queues its peers, so within a round a
+// flooding peer gets one turn per turn of every other peer with a message waiting.
+constexpr int kMaxMessagesPerRound = 4096;
+constexpr std::int64_t kMaxRoundMs = 20;
+constexpr std::int64_t kPeerLogsPerSecond = 20;
+
+// The property `name` of a received message, or "" when it has none (inproc, no ZAP).
+std::string MessageProperty(const zmq::message_t& frame, const char* name) {
+  // zmq_msg_gets reads the message's metadata only (cppzmq's gets() is not const).
+  const char* value = zmq_msg_gets(const_cast<zmq_msg_t*>(frame.handle()), name);
+  return value ? std::string(value) : std::string();
+}
+
+// Who sent `frame` (a received payload frame: libzmq 4.3 attaches no metadata to the
+// routing-identity frame of a message that zmq_poll prefetched), for per-client limits: the
+// CURVE key name the ZAP handler set as User-Id; else the peer's IP address (a client cannot
+// choose it, unlike its routing identity); over ipc the connecting user ("localhost:UID:GID",
+// libzmq's address without the pid); over inproc `routing_id`, in hex.
+std::string PeerName(const zmq::message_t& frame, const std::string& routing_id) {
+  std::string user = MessageProperty(frame, "User-Id");
+  if (!user.empty()) return user;
+  std::string address = MessageProperty(frame, "Peer-Address");
+  if (address.rfind("localhost:", 0) == 0 && std::count(address.begin(), address.end(), ':') == 3) {
+    address.resize(address.rfind(':'));  // ipc: "localhost:uid:gid:pid"
+  }
+  if (!address.empty()) return address;
+  return absl::StrCat("id:", absl::BytesToHexString(routing_id));
+}
+
+// The most evaluations one step of the job's engine can hand out at once, as far as its
+// configuration tells (EvoCMY: a generation; F-race: the first race step at most), capped by
+// the budget. The master also checks every step it takes (PullTasks).
+std::int64_t EvaluationsPerStep(const proto::EngineConfig& config) {
+  std::int64_t step = 0;
+  if (config.method() == proto::METHOD_EVOCMY) {
+    const auto& ev = config.evolution();
+    step = std::int64_t{ev.population() > 0 ? ev.population() : 100} *
+           (ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : 10);
+  } else {
+    const auto& f = config.frace();
+    step = std::int64_t{f.max_configurations() > 0 ? f.max_configurations() : 1024} *
+           (f.first_test() > 0 ? f.first_test() : 5);
+  }
+  return std::min<std::int64_t>(step, std::max<std::int64_t>(config.budget(), 0));
+}
 
 }  // namespace
 
@@ -98,15 +166,22 @@ class Master::Impl {
 
   absl::Status RestoreJobs();
   void HandleFrame(std::vector<zmq::message_t>& parts);
-  void HandleEnvelope(const std::string& identity, bool req_style, proto::Envelope& e);
-  void Send(const std::string& identity, bool req_style, const proto::Envelope& e);
-  void SendToWorker(Worker& w, const proto::Envelope& e);
+  void HandleEnvelope(const std::string& identity, const std::string& peer, bool req_style,
+                      proto::Envelope& e);
+  // False if the message could not be queued (the peer is gone or does not read).
+  bool Send(const std::string& identity, bool req_style, const proto::Envelope& e);
+  bool SendToWorker(Worker& w, const proto::Envelope& e);
 
   void OnHello(const std::string& identity, const proto::Hello& hello);
   void OnResults(Worker& w, const proto::ResultBatch& batch);
   void RemoveWorker(const std::string& identity, const std::string& why);
 
-  proto::Envelope OnSubmit(const proto::SubmitJob& m, std::uint64_t request_id);
+  proto::Envelope OnSubmit(const proto::SubmitJob& m, const std::string& owner,
+                           std::uint64_t request_id);
+  // An ERROR_RESOURCE_EXHAUSTED reply if a job of `owner` would break a job limit.
+  std::optional<proto::Envelope> CheckJobLimits(const proto::JobSpec& spec,
+                                                const std::string& owner,
+                                                std::uint64_t request_id);
   proto::Envelope OnListJobs(std::uint64_t request_id);
   proto::Envelope OnJobStatus(std::uint64_t job_id, std::uint64_t request_id);
   proto::Envelope OnJobResult(std::uint64_t job_id, std::uint64_t request_id);
@@ -118,6 +193,8 @@ class Master::Impl {
   absl::Status FeedResult(Job& job, const EvaluationRecord& r);
   void MaybeFinish(Job& job);
   void FailJob(Job& job, const std::string& why);
+  // A finished job keeps only its status: the engine and the queues go.
+  void ReleaseJob(Job& job);
   void Dispatch();
   // The first evaluation of the job's queue still waiting for a worker (stale ids dropped).
   Outstanding* NextQueued(Job& job);
@@ -140,6 +217,16 @@ class Master::Impl {
   std::int64_t last_beat_ms_ = 0;
   std::size_t dispatch_cursor_ = 0;
   std::int64_t dropped_frames_ = 0;
+  std::int64_t dropped_replies_ = 0;   // since the last beat: peers not reading (or gone)
+  std::int64_t refused_submits_ = 0;   // since the last beat: over a job limit
+  // Log lines about bad messages: the first kPeerLogsPerSecond of every second, then a count.
+  bool PeerLogAllowed() {
+    if (++peer_logs_this_second_ <= kPeerLogsPerSecond) return true;
+    ++peer_logs_suppressed_;
+    return false;
+  }
+  std::int64_t peer_logs_this_second_ = 0;
+  std::int64_t peer_logs_suppressed_ = 0;
   absl::Status fatal_;
 };
 
@@ -156,9 +243,10 @@ absl::Status Master::Impl::Init() {
   store_ = std::move(*store);
   try {
     router_.set(zmq::sockopt::linger, 0);
-    router_.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
-    router_.set(zmq::sockopt::sndhwm, 100000);
-    router_.set(zmq::sockopt::rcvhwm, 100000);
+    router_.set(zmq::sockopt::maxmsgsize, kRouterMaxMessageBytes);
+    router_.set(zmq::sockopt::sndhwm, kRouterSndHwm);
+    router_.set(zmq::sockopt::rcvhwm, kRouterRcvHwm);
+    router_.set(zmq::sockopt::router_mandatory, true);
     router_.bind(options_.listen_endpoint);
     listen_endpoint = router_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& e) {
@@ -167,7 +255,9 @@ absl::Status Master::Impl::Init() {
   }
   try {
     publisher_.set(zmq::sockopt::linger, 0);
-    publisher_.set(zmq::sockopt::sndhwm, 10000);
+    publisher_.set(zmq::sockopt::sndhwm, kPubSndHwm);
+    publisher_.set(zmq::sockopt::rcvhwm, kPubRcvHwm);
+    publisher_.set(zmq::sockopt::maxmsgsize, kPubMaxMessageBytes);
     publisher_.bind(options_.status_endpoint);
     status_endpoint = publisher_.get(zmq::sockopt::last_endpoint);
   } catch (const zmq::error_t& e) {
@@ -236,7 +326,9 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
     }
     if (items[0].revents & ZMQ_POLLIN) {
       // Drain what has arrived (bounded, so timers still run under load).
-      for (int n = 0; n < 4096; ++n) {
+      const std::int64_t round_start = SteadyMs();
+      for (int n = 0; n < kMaxMessagesPerRound; ++n) {
+        if (n > 0 && n % 64 == 0 && SteadyMs() - round_start >= kMaxRoundMs) break;
         parts.clear();
         zmq::recv_result_t got;
         try {
@@ -263,20 +355,31 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
   return fatal_;
 }
 
-void Master::Impl::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
+bool Master::Impl::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
   std::string payload = Encode(e);
   try {
-    router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+    // ROUTER_MANDATORY: the identity frame is refused (EAGAIN, or EHOSTUNREACH for a peer that
+    // is gone) when the message cannot be queued; once it is accepted, the rest is too.
+    if (!router_.send(zmq::buffer(identity),
+                      zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {
+      ++dropped_replies_;
+      spdlog::debug("master: a peer does not read its messages; one dropped");
+      return false;
+    }
     if (req_style) router_.send(zmq::message_t(), zmq::send_flags::sndmore);
     router_.send(zmq::buffer(payload), zmq::send_flags::dontwait);
   } catch (const zmq::error_t& err) {
+    ++dropped_replies_;
     spdlog::debug("master: send failed: {}", err.what());
+    return false;
   }
+  return true;
 }
 
-void Master::Impl::SendToWorker(Worker& w, const proto::Envelope& e) {
-  Send(w.identity, false, e);
+bool Master::Impl::SendToWorker(Worker& w, const proto::Envelope& e) {
+  if (!Send(w.identity, false, e)) return false;
   w.last_sent_ms = SteadyMs();
+  return true;
 }
 
 void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
@@ -291,7 +394,9 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     payload = parts[2].to_string_view();
   } else {
     ++dropped_frames_;
-    spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
+    if (PeerLogAllowed()) {
+      spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
+    }
     Send(identity, false, MakeError(proto::ERROR_MALFORMED, "expected one frame per message"));
     return;
   }
@@ -299,15 +404,15 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
   auto envelope = Decode(payload, &code);
   if (!envelope.ok()) {
     ++dropped_frames_;
-    spdlog::warn("master: dropped a frame: {}", envelope.status().message());
+    if (PeerLogAllowed()) spdlog::warn("master: dropped a frame: {}", envelope.status().message());
     Send(identity, req_style, MakeError(code, envelope.status().message()));
     return;
   }
-  HandleEnvelope(identity, req_style, *envelope);
+  HandleEnvelope(identity, PeerName(parts.back(), identity), req_style, *envelope);
 }
 
-void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
-                                  proto::Envelope& e) {
+void Master::Impl::HandleEnvelope(const std::string& identity, const std::string& peer,
+                                  bool req_style, proto::Envelope& e) {
   const std::uint64_t rid = e.request_id();
   auto worker_it = workers_.find(identity);
   if (worker_it != workers_.end()) worker_it->second.last_seen_ms = SteadyMs();
@@ -336,11 +441,13 @@ void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
       if (worker_it != workers_.end()) RemoveWorker(identity, "said goodbye");
       return;
     case proto::Envelope::kError:
-      spdlog::warn("master: peer reports error {}: {}", proto::ErrorCode_Name(e.error().code()),
-                   e.error().message());
+      if (PeerLogAllowed()) {
+        spdlog::warn("master: peer reports error {}: {}", proto::ErrorCode_Name(e.error().code()),
+                     e.error().message());
+      }
       return;
     case proto::Envelope::kSubmitJob:
-      Send(identity, req_style, OnSubmit(e.submit_job(), rid));
+      Send(identity, req_style, OnSubmit(e.submit_job(), peer, rid));
       return;
     case proto::Envelope::kListJobs:
       Send(identity, req_style, OnListJobs(rid));
@@ -369,8 +476,10 @@ void Master::Impl::HandleEnvelope(const std::string& identity, bool req_style,
     }
     default:
       ++dropped_frames_;
-      spdlog::warn("master: dropped an unexpected message (field {})",
-                   static_cast<int>(e.body_case()));
+      if (PeerLogAllowed()) {
+        spdlog::warn("master: dropped an unexpected message (field {})",
+                     static_cast<int>(e.body_case()));
+      }
       Send(identity, req_style,
            MakeError(proto::ERROR_MALFORMED, "message type not accepted by the master", rid));
       return;
@@ -557,6 +666,15 @@ void Master::Impl::PullTasks(Job& job) {
       job.outstanding[id] = Outstanding{std::move(t), {}};
       job.queue.push_back(id);
     }
+    const std::int64_t held = static_cast<std::int64_t>(job.outstanding.size());
+    if (options_.max_evaluations_per_job > 0 && held > options_.max_evaluations_per_job) {
+      // The engine cannot take tasks back: failing the job is what frees them.
+      FailJob(job, absl::StrCat("its engine handed out ", held,
+                                " evaluations at once, more than a job may hold in the master "
+                                "(--max-evaluations-per-job ",
+                                options_.max_evaluations_per_job, ")"));
+      return;
+    }
     if (!fed) return;
   }
 }
@@ -573,6 +691,19 @@ void Master::Impl::MaybeFinish(Job& job) {
   spdlog::info("job {}: done, best cost {} ({} evaluations)", job.status.job_id(),
                job.status.best().estimated_cost(), job.status.results());
   PublishJob(job, "state");
+  ReleaseJob(job);
+}
+
+void Master::Impl::ReleaseJob(Job& job) {
+  // Assigning empty containers (not clear()) gives their memory back; the status stays for
+  // replies and the store has everything else.
+  job.engine.reset();
+  job.spec = proto::JobSpec();
+  job.outstanding = {};
+  job.queue = {};
+  job.stored = {};
+  job.candidates_journaled = {};
+  job.rate_samples = {};
 }
 
 void Master::Impl::FailJob(Job& job, const std::string& why) {
@@ -592,6 +723,7 @@ void Master::Impl::FailJob(Job& job, const std::string& why) {
     spdlog::error("job {}: cannot record the failure: {}", job.status.job_id(), st.message());
   }
   PublishJob(job, "state");
+  ReleaseJob(job);
 }
 
 void Master::Impl::FlushAcks() {
@@ -599,7 +731,7 @@ void Master::Impl::FlushAcks() {
     if (w.pending_ack.job_ids_size() == 0) continue;
     proto::Envelope ack = NewEnvelope();
     ack.mutable_result_ack()->Swap(&w.pending_ack);
-    SendToWorker(w, ack);
+    if (!SendToWorker(w, ack)) ack.mutable_result_ack()->Swap(&w.pending_ack);  // next time
   }
 }
 
@@ -623,14 +755,40 @@ void Master::Impl::Dispatch() {
   // job with the fewest in flight: a race step smaller than the workers' credit is spread over
   // every thread instead of filling the first worker's prefetch, and jobs share fairly.
   std::map<std::pair<Worker*, Job*>, proto::Envelope> batches;
-  auto send = [&](Worker& w, proto::Envelope& e) {
-    if (w.pending_ack.job_ids_size() > 0) e.mutable_evaluation_batch()->mutable_ack()->Swap(&w.pending_ack);
-    SendToWorker(w, e);
+  std::set<Worker*> blocked;  // a send failed: nothing more for it this round
+  // Gives the batch's evaluations back: in their place at the front of the job's queue.
+  auto take_back = [&](Worker& w, Job& job, proto::Envelope& e) {
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    for (int i = batch->evaluations_size() - 1; i >= 0; --i) {
+      const std::uint64_t id = batch->evaluations(i).evaluation_id();
+      job.outstanding[id].worker.clear();
+      w.in_flight.erase({job.status.job_id(), id});
+      job.queue.push_front(id);
+    }
+    const std::int64_t n = batch->evaluations_size();
+    job.in_flight -= n;
+    job.dispatched -= n;
+    w.credit += n;
+  };
+  auto send = [&](Worker& w, Job& job, proto::Envelope& e) {
+    if (blocked.count(&w)) {
+      take_back(w, job, e);
+      return;
+    }
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    if (w.pending_ack.job_ids_size() > 0) batch->mutable_ack()->Swap(&w.pending_ack);
+    if (!SendToWorker(w, e)) {
+      // The worker's pipe is full (it does not read) or it is gone: the batch stays here and
+      // the acks wait for the next message.
+      batch->mutable_ack()->Swap(&w.pending_ack);
+      take_back(w, job, e);
+      blocked.insert(&w);
+    }
   };
   for (;;) {
     Worker* w = nullptr;
     for (Worker* c : order) {
-      if (c->credit <= 0) continue;
+      if (c->credit <= 0 || blocked.count(c)) continue;
       // c less loaded than w: in_flight/threads compared without division.
       const auto threads = [](const Worker* x) {
         return std::max<std::int64_t>(1, x->info.threads());
@@ -675,11 +833,11 @@ void Master::Impl::Dispatch() {
     ++job->dispatched;
     --w->credit;
     if (batch->evaluations_size() >= options_.max_batch) {
-      send(*w, e);
+      send(*w, *job, e);
       batches.erase({w, job});
     }
   }
-  for (auto& [key, e] : batches) send(*key.first, e);
+  for (auto& [key, e] : batches) send(*key.first, *key.second, e);
 }
 
 Master::Impl::Outstanding* Master::Impl::NextQueued(Job& job) {
@@ -725,6 +883,23 @@ void Master::Impl::Timers(std::int64_t now) {
   }
   if (now - last_beat_ms_ >= 1000) {
     last_beat_ms_ = now;
+    // Summaries, not a line per event: a flooding client must not flood the log too.
+    if (refused_submits_ > 0) {
+      spdlog::warn("master: refused {} submits over a job limit in the last second",
+                   refused_submits_);
+      refused_submits_ = 0;
+    }
+    if (peer_logs_suppressed_ > 0) {
+      spdlog::warn("master: {} more bad messages in the last second (not logged one by one)",
+                   peer_logs_suppressed_);
+    }
+    peer_logs_this_second_ = 0;
+    peer_logs_suppressed_ = 0;
+    if (dropped_replies_ > 0) {
+      spdlog::warn("master: dropped {} messages to peers that do not read them or are gone",
+                   dropped_replies_);
+      dropped_replies_ = 0;
+    }
     proto::StatusEvent event;
     int running = 0;
     for (auto& [id, job] : jobs_) running += job.status.state() == proto::JOB_RUNNING;
@@ -797,7 +972,45 @@ proto::WorkerInfo Master::Impl::WorkerInfoOf(const Worker& w) const {
   return info;
 }
 
-proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, std::uint64_t rid) {
+std::optional<proto::Envelope> Master::Impl::CheckJobLimits(const proto::JobSpec& spec,
+                                                            const std::string& owner,
+                                                            std::uint64_t rid) {
+  std::int64_t open = 0, open_of_owner = 0;
+  for (const auto& [id, job] : jobs_) {
+    if (Finished(job.status.state())) continue;
+    ++open;
+    open_of_owner += job.status.owner() == owner;
+  }
+  std::string why;
+  if (options_.max_open_jobs_per_client > 0 && open_of_owner >= options_.max_open_jobs_per_client) {
+    why = absl::StrCat("client ", owner, " has ", open_of_owner,
+                       " open jobs, the limit per client (--max-open-jobs-per-client ",
+                       options_.max_open_jobs_per_client,
+                       "); cancel one or wait for one to finish");
+  } else if (options_.max_open_jobs > 0 && open >= options_.max_open_jobs) {
+    why = absl::StrCat("the master has ", open, " open jobs, its limit (--max-open-jobs ",
+                       options_.max_open_jobs, "); try again when one has finished");
+  } else if (options_.max_evaluations_per_job > 0) {
+    const std::int64_t step = EvaluationsPerStep(EngineConfigForJob(spec));
+    if (step > options_.max_evaluations_per_job) {
+      why = absl::StrCat("one step of this job's engine holds up to ", step,
+                         " evaluations, more than a job may hold in the master "
+                         "(--max-evaluations-per-job ",
+                         options_.max_evaluations_per_job,
+                         "); use a smaller population, seeds_per_generation, "
+                         "max_configurations or first_test");
+    }
+  }
+  if (why.empty()) return std::nullopt;
+  ++refused_submits_;
+  spdlog::debug("master: refused a job from {}: {}", owner, why);
+  return MakeError(proto::ERROR_RESOURCE_EXHAUSTED, absl::StrCat("limit reached: ", why), rid);
+}
+
+proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, const std::string& owner,
+                                       std::uint64_t rid) {
+  // The limits first: refusing is cheap, so a flood of submits over a limit costs little.
+  if (auto refused = CheckJobLimits(m.spec(), owner, rid)) return *refused;
   if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
     return MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
   }
@@ -806,19 +1019,20 @@ proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, std::uint64_t 
     return MakeError(proto::ERROR_INVALID_ARGUMENT,
                      absl::StrCat("engine: ", engine.status().message()), rid);
   }
-  auto id = store_->InsertJob(m.spec(), UnixMs());
+  auto id = store_->InsertJob(m.spec(), UnixMs(), owner);
   if (!id.ok()) return MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
   Job job;
   job.spec = m.spec();
   job.engine = std::move(*engine);
   job.status.set_job_id(*id);
   job.status.set_name(m.spec().name());
+  job.status.set_owner(owner);
   job.status.set_state(proto::JOB_RUNNING);
   job.status.set_created_unix_ms(UnixMs());
   Job& j = jobs_.emplace(*id, std::move(job)).first->second;
   Checkpoint(j);  // the job row says "running" from now on
-  spdlog::info("job {}: submitted ({}, {}, budget {})", *id, proto::Method_Name(m.spec().method()),
-               m.spec().scenario(), j.status.budget());
+  spdlog::info("job {}: submitted by {} ({}, {}, budget {})", *id, owner,
+               proto::Method_Name(m.spec().method()), m.spec().scenario(), j.status.budget());
   PullTasks(j);
   MaybeFinish(j);
   PublishJob(j, "state");
@@ -899,6 +1113,7 @@ proto::Envelope Master::Impl::OnCancel(std::uint64_t job_id, std::uint64_t rid) 
     }
     spdlog::info("job {}: cancelled", job_id);
     PublishJob(job, "state");
+    ReleaseJob(job);
   }
   return OnJobStatus(job_id, rid);
 }
@@ -917,6 +1132,12 @@ absl::StatusOr<std::unique_ptr<Master>> Master::Create(MasterOptions options) {
   if (options.heartbeat_interval_ms <= 0 || options.liveness <= 0 || options.max_batch <= 0) {
     return absl::InvalidArgumentError(
         "heartbeat_interval_ms, liveness and max_batch must be positive");
+  }
+  if (options.max_open_jobs < 0 || options.max_open_jobs_per_client < 0 ||
+      options.max_evaluations_per_job < 0) {
+    return absl::InvalidArgumentError(
+        "max_open_jobs, max_open_jobs_per_client and max_evaluations_per_job must be >= 0 "
+        "(0: no limit)");
   }
   auto impl = std::make_unique<Impl>(std::move(options));
   if (absl::Status st = impl->Init(); !st.ok()) return st;
