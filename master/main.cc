@@ -1,6 +1,7 @@
 // shepherd-master: the Shepherd design service's master.
 //   shepherd-master --listen tcp://HOST:PORT --status tcp://HOST:PORT --state-dir DIR
 //                   [--log-level L] [--heartbeat-ms N] [--liveness N] [--synthetic-engine]
+//                   [--curve-secret-key MASTER.key --curve-allowed-dir DIR]
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -38,6 +39,12 @@ int main(int argc, char** argv) {
   app.add_option("--max-batch", options.max_batch, "evaluations per dispatch message")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--curve-secret-key", options.curve.secret_key_file,
+                 "the master's key pair file (NAME.key of shepherd keygen): every socket uses "
+                 "CURVE (docs/security.md)");
+  app.add_option("--curve-allowed-dir", options.curve.allowed_keys_dir,
+                 "folder of the allowed workers' and clients' public keys (*.pub; the file name "
+                 "is the peer's name); re-read when a peer connects");
   app.add_flag("--synthetic-engine", synthetic,
                "run every job with the synthetic test engine (benchmarks and tests)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")

@@ -4,14 +4,14 @@ set(SHEPHERD_SERVICE_ENGINE_LIBS)
 if(TARGET shepherd_engine)
   list(APPEND SHEPHERD_SERVICE_ENGINE_LIBS shepherd_engine)
 endif()
-# shepherd_wire: the protocol's framing rules, shared with the worker (which needs nothing else
-# of the service).
+# shepherd_wire: the protocol's framing rules and the CURVE keys of clients, shared with the
+# worker (which needs nothing else of the service).
 shepherd_library(shepherd_wire
-  SOURCES src/wire.cc
-  PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings)
+  SOURCES src/wire.cc src/curve.cc
+  PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings cppzmq)
 shepherd_library(shepherd_service
   SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
-          src/client.cc testing/synthetic_engine.cc
+          src/client.cc src/server_security.cc testing/synthetic_engine.cc
   PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_sim cppzmq SQLite::SQLite3
               absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog
               ${SHEPHERD_SERVICE_ENGINE_LIBS})

@@ -11,10 +11,11 @@ namespace shepherd::service {
 struct Client::Sockets {
   zmq::context_t context{1};
   zmq::socket_t socket{context, zmq::socket_type::dealer};
+  std::unique_ptr<HandshakeWatch> watch;  // destroyed before the socket and the context
 };
 
-Client::Client(std::string master_endpoint, int timeout_ms)
-    : endpoint_(std::move(master_endpoint)), timeout_ms_(timeout_ms),
+Client::Client(std::string master_endpoint, int timeout_ms, CurveClientKeys curve)
+    : endpoint_(std::move(master_endpoint)), timeout_ms_(timeout_ms), curve_(std::move(curve)),
       sockets_(std::make_unique<Sockets>()) {}
 
 Client::~Client() = default;
@@ -26,6 +27,11 @@ absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
     if (request.request_id() == 1) {
       sockets_->socket.set(zmq::sockopt::linger, 0);
       sockets_->socket.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);
+      if (absl::Status st = ApplyCurveClient(sockets_->socket.handle(), curve_); !st.ok()) {
+        return st;
+      }
+      sockets_->watch = std::make_unique<HandshakeWatch>(
+          sockets_->context.handle(), sockets_->socket.handle(), curve_.enabled());
       sockets_->socket.connect(endpoint_);
     }
     std::string payload = Encode(request);
@@ -69,8 +75,10 @@ absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
     return absl::UnavailableError(absl::StrCat("cannot reach the master at ", endpoint_, ": ",
                                                e.what()));
   }
+  const std::string why = sockets_->watch ? sockets_->watch->LastFailure() : "";
   return absl::UnavailableError(absl::StrCat("no reply from the master at ", endpoint_,
-                                             " within ", timeout_ms_, " ms (is it running?)"));
+                                             " within ", timeout_ms_, " ms (",
+                                             why.empty() ? "is it running?" : why, ")"));
 }
 
 absl::StatusOr<std::string> StatusEndpoint(Client& client) {

@@ -17,6 +17,7 @@
 #include "shepherd/service/wire.h"
 #include "spdlog/spdlog.h"
 #include "src/fmt_absl.h"
+#include "src/server_security.h"
 #include "zmq.hpp"
 #include "zmq_addon.hpp"
 
@@ -130,6 +131,8 @@ class Master::Impl {
 
   MasterOptions options_;
   zmq::context_t context_;
+  // Declared before the sockets so that it outlives them: no handshake without the ZAP handler.
+  std::unique_ptr<ServerSecurity> security_;
   zmq::socket_t router_;
   zmq::socket_t publisher_;
   std::unique_ptr<JobStore> store_;
@@ -153,6 +156,11 @@ absl::Status Master::Impl::Init() {
   auto store = JobStore::Open((std::filesystem::path(options_.state_dir) / "jobs.db").string());
   if (!store.ok()) return store.status();
   store_ = std::move(*store);
+  auto security = ServerSecurity::Start(
+      context_, options_.curve,
+      {{&router_, options_.listen_endpoint}, {&publisher_, options_.status_endpoint}});
+  if (!security.ok()) return security.status();
+  security_ = std::move(*security);
   try {
     router_.set(zmq::sockopt::linger, 0);
     router_.set(zmq::sockopt::maxmsgsize, kHardMaxMessageBytes);

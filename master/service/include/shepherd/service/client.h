@@ -8,26 +8,32 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "shepherd/service/curve.h"
 #include "shepherd/protocol.pb.h"
 
 namespace shepherd::service {
 
 class Client {
  public:
-  Client(std::string master_endpoint, int timeout_ms);
+  // `curve` enabled: the connection is a CURVE client of the master (curve.h).
+  Client(std::string master_endpoint, int timeout_ms, CurveClientKeys curve = {});
   ~Client();
 
   // Sends `request` (its version and request id are set here) and waits for the reply.
-  // Errors: Unavailable "no reply from the master at ADDR within N ms"; the master's Error
-  // reply as InvalidArgument / NotFound / FailedPrecondition / Internal with its message.
+  // Errors: Unavailable "no reply from the master at ADDR within N ms" (with the reason when
+  // the handshake failed, e.g. a CURVE key the master refused); the master's Error reply as
+  // InvalidArgument / NotFound / FailedPrecondition / Internal with its message.
   absl::StatusOr<proto::Envelope> Call(proto::Envelope request);
 
   const std::string& endpoint() const { return endpoint_; }
+  // The keys of this connection, for the other sockets to the same master (status).
+  const CurveClientKeys& curve() const { return curve_; }
 
  private:
   struct Sockets;
   std::string endpoint_;
   int timeout_ms_;
+  CurveClientKeys curve_;
   std::uint64_t next_request_id_ = 1;
   std::unique_ptr<Sockets> sockets_;
 };

@@ -20,6 +20,16 @@
 
 namespace shepherd::service {
 
+// CURVE for the master (docs/security.md): both set, every socket (workers and clients, status)
+// is a CURVE server and only peers whose public key is in `allowed_keys_dir` get in; both empty,
+// the sockets are open (a warning is logged for an endpoint that is not loopback).
+struct CurveServerKeys {
+  std::string secret_key_file;   // the master's key pair (NAME.key of `shepherd keygen`)
+  std::string allowed_keys_dir;  // one NAME.pub per allowed worker or client; NAME is its
+                                 // ZAP User-Id (message property "User-Id" on the ROUTER)
+  bool enabled() const { return !secret_key_file.empty() || !allowed_keys_dir.empty(); }
+};
+
 struct MasterOptions {
   std::string listen_endpoint = "tcp://127.0.0.1:5555";  // ROUTER: workers and clients
   std::string status_endpoint = "tcp://127.0.0.1:5556";  // PUB: status events
@@ -30,12 +40,14 @@ struct MasterOptions {
   int progress_interval_ms = 250;   // status events per running job at most this often
   int max_batch = 256;              // evaluations per EvaluationBatch message
   EngineFactory engines = DefaultEngineFactory();
+  CurveServerKeys curve;            // empty: no CURVE
 };
 
 class Master {
  public:
   // Opens the store in state_dir (created if missing), binds both sockets and restores every
-  // unfinished job. Errors: the state directory or the endpoints cannot be used (named).
+  // unfinished job. Errors: the state directory or the endpoints cannot be used (named); with
+  // curve, a key file or the allowed folder is unusable, or libzmq has no CURVE.
   static absl::StatusOr<std::unique_ptr<Master>> Create(MasterOptions options);
   ~Master();
 
