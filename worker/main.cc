@@ -1,5 +1,6 @@
 // shepherd-worker: runs evaluations for a Shepherd master.
 //   shepherd-worker --master tcp://HOST:PORT [--threads K] [--zero-cost] [--log-level L]
+//                   [--curve-master-key MASTER.pub --curve-key WORKER.key]
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -31,6 +32,14 @@ int main(int argc, char** argv) {
                  "evaluations held per thread (default 2; 512 with --zero-cost)")
       ->check(CLI::PositiveNumber);
   app.add_option("--id", options.worker_id, "worker id (default host:pid:random)");
+  std::string curve_master_key, curve_key;
+  app.add_option("--curve-master-key", curve_master_key,
+                 "the master's public key file (its .pub): connect with CURVE (docs/security.md)")
+      ->envname("SHEPHERD_CURVE_MASTER_KEY");
+  app.add_option("--curve-key", curve_key,
+                 "this worker's key pair file (NAME.key of shepherd keygen; NAME.pub must be in "
+                 "the master's allowed folder)")
+      ->envname("SHEPHERD_CURVE_KEY");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -39,6 +48,12 @@ int main(int argc, char** argv) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";
     return EXIT_FAILURE;
   }
+  auto curve = shepherd::service::LoadCurveClientKeys(curve_master_key, curve_key);
+  if (!curve.ok()) {
+    std::cerr << "shepherd-worker: " << curve.status().message() << "\n";
+    return EXIT_FAILURE;
+  }
+  options.curve = *curve;
   std::signal(SIGTERM, OnSignal);
   std::signal(SIGINT, OnSignal);
   shepherd::worker::Worker worker(options);

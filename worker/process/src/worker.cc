@@ -100,6 +100,7 @@ class Worker::Impl {
 
   zmq::context_t context_{1};
   std::unique_ptr<zmq::socket_t> socket_;
+  std::unique_ptr<service::HandshakeWatch> watch_;  // of socket_: why the master is silent
   std::unique_ptr<zmq::socket_t> wakeup_;  // PULL: evaluation threads say "results ready"
   std::string wakeup_endpoint_;
   std::int64_t last_recv_ms_ = 0;
@@ -215,6 +216,15 @@ bool Worker::Impl::Connect() {
     socket_->set(zmq::sockopt::maxmsgsize, service::kHardMaxMessageBytes);
     socket_->set(zmq::sockopt::sndhwm, 100000);
     socket_->set(zmq::sockopt::rcvhwm, 100000);
+    if (absl::Status st = service::ApplyCurveClient(socket_->handle(), options_.curve);
+        !st.ok()) {
+      spdlog::error("worker: {}", std::string(st.message()));
+      socket_.reset();
+      return false;
+    }
+    watch_.reset();
+    watch_ = std::make_unique<service::HandshakeWatch>(context_.handle(), socket_->handle(),
+                                                       options_.curve.enabled());
     socket_->connect(options_.master_endpoint);
   } catch (const zmq::error_t& e) {
     spdlog::error("worker: cannot connect to {}: {}", options_.master_endpoint, e.what());
@@ -380,8 +390,10 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
       SendFinished();
       now = NowMs();
       if (now - last_recv_ms_ > static_cast<std::int64_t>(interval_ms_) * liveness_) {
-        spdlog::warn("worker {}: no word from the master at {} for {} ms; reconnecting in {} ms",
-                     worker_id_, options_.master_endpoint, now - last_recv_ms_, backoff);
+        const std::string why = watch_ ? watch_->LastFailure() : "";
+        spdlog::warn("worker {}: no word from the master at {} for {} ms{}; reconnecting in {} ms",
+                     worker_id_, options_.master_endpoint, now - last_recv_ms_,
+                     why.empty() ? "" : absl::StrCat(" (", why, ")"), backoff);
         alive = false;
       } else if (now - last_sent_ms_ >= interval_ms_) {
         proto::Envelope beat = NewEnvelope();

@@ -16,6 +16,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/job.pb.h"
 #include "shepherd/protocol.pb.h"
+#include "shepherd/service/curve.h"
 
 namespace shepherd::worker {
 
@@ -45,6 +46,7 @@ struct WorkerOptions {
   int initial_backoff_ms = 100;
   int max_backoff_ms = 4000;
   EvaluateFn evaluate;        // empty: SimulatorEvaluator() (or ZeroCostEvaluator())
+  service::CurveClientKeys curve;  // enabled: the connection is a CURVE client of the master
 };
 
 class Worker {
@@ -52,7 +54,7 @@ class Worker {
   explicit Worker(WorkerOptions options);
   ~Worker();
   // Serves until `stop` is true (checked at least every 50 ms), then says goodbye.
-  // Error: the options are invalid.
+  // Error: the options are invalid (or the CURVE keys unusable).
   absl::Status Run(const std::atomic<bool>& stop);
 
   // Counters, readable from any thread.
