@@ -14,7 +14,7 @@ void AddCancelCommand(CLI::App& app) {
   cmd->add_option("JOB", *job, "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
-    service::Client client(options->master, options->timeout_ms);
+    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     req.mutable_cancel_job()->set_job_id(*job);
     const proto::JobStatus s = CallOrExit(client, req).job_status();

@@ -23,5 +23,6 @@ void AddDesignCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
+void AddKeygenCommand(CLI::App& app);
 
 }  // namespace shepherd::cli

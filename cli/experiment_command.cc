@@ -8,6 +8,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "service_cli.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 
@@ -22,6 +23,8 @@ struct ExperimentOptions {
   std::string file;
   std::string out;
   std::string master;
+  std::string curve_master_key;
+  std::string curve_key;
   bool local = false;
   int threads = 2;
 };
@@ -29,6 +32,7 @@ struct ExperimentOptions {
 void RunExperimentCommand(const ExperimentOptions& opt) {
   if (!opt.master.empty() && opt.local) ExitWithError("give one of --master ADDR or --local");
   if (opt.threads < 1) ExitWithError("--threads must be at least 1");
+  (void)CurveKeysOrExit(opt.curve_master_key, opt.curve_key);  // bad key files: fail now
   auto experiment = experiment::LoadExperimentFile(opt.file);
   if (!experiment.ok()) ExitWithError(experiment.status());
   std::string out = opt.out;
@@ -39,6 +43,8 @@ void RunExperimentCommand(const ExperimentOptions& opt) {
   experiment::RunOptions options;
   options.threads = opt.threads;
   options.master = opt.master;
+  options.master_curve_key = opt.curve_master_key;
+  options.curve_key = opt.curve_key;
   options.progress = &std::cout;
   options.stop = &g_stop;
   std::signal(SIGINT, RequestStop);
@@ -68,6 +74,7 @@ void AddExperimentCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--out", opt->out, "results folder (default results/<experiment name>)");
   cmd->add_option("--master", opt->master, "run the design runs as jobs on this master (tcp://HOST:PORT)");
+  AddCurveOptions(cmd, &opt->curve_master_key, &opt->curve_key);
   cmd->add_flag("--local", opt->local, "run everything in this process (the default)");
   cmd->add_option("--threads", opt->threads, "simulations at a time with --local")
       ->capture_default_str();

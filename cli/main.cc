@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   shepherd::cli::AddReplayCommand(app);
   shepherd::cli::AddExperimentCommand(app);
   shepherd::cli::AddReportCommand(app);
+  shepherd::cli::AddKeygenCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -120,6 +120,10 @@ void AddRunCommand(CLI::App& app) {
     if (!spec.ok()) ExitWithError(spec.status());
     const std::string master_bin = FindBinary("shepherd-master", "master");
     const std::string worker_bin = FindBinary("shepherd-worker", "worker");
+    // The embedded master is open (loopback only, docs/security.md): its workers must not
+    // pick up CURVE keys meant for another master from the environment.
+    unsetenv("SHEPHERD_CURVE_MASTER_KEY");
+    unsetenv("SHEPHERD_CURVE_KEY");
     if (o->state_dir.empty()) {
       o->state_dir = (fs::temp_directory_path() /
                       absl::StrCat("shepherd-run-", getpid(), "-",

@@ -25,6 +25,29 @@ void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
                       "how long to wait for the master's reply")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  AddCurveOptions(command, &options->curve_master_key, &options->curve_key);
+}
+
+void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::string* curve_key) {
+  command->add_option("--curve-master-key", *curve_master_key,
+                      "the master's public key file (its .pub): connect with CURVE "
+                      "(docs/security.md)")
+      ->envname("SHEPHERD_CURVE_MASTER_KEY");
+  command->add_option("--curve-key", *curve_key,
+                      "this client's key pair file (NAME.key of shepherd keygen; NAME.pub must be "
+                      "in the master's allowed folder)")
+      ->envname("SHEPHERD_CURVE_KEY");
+}
+
+service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
+                                         const std::string& curve_key) {
+  auto keys = service::LoadCurveClientKeys(curve_master_key, curve_key);
+  if (!keys.ok()) ExitWithError(keys.status());
+  return *keys;
+}
+
+service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options) {
+  return CurveKeysOrExit(options.curve_master_key, options.curve_key);
 }
 
 proto::Envelope CallOrExit(service::Client& client, proto::Envelope request) {
@@ -94,6 +117,9 @@ proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool js
   zmq::context_t context{1};
   zmq::socket_t sub(context, zmq::socket_type::sub);
   sub.set(zmq::sockopt::linger, 0);
+  if (absl::Status st = service::ApplyCurveClient(sub.handle(), client.curve()); !st.ok()) {
+    ExitWithError(st);
+  }
   sub.set(zmq::sockopt::subscribe, job_id ? absl::StrCat("job.", job_id, ".") : "job.");
   sub.connect(*status_endpoint);
   const bool tty = isatty(STDERR_FILENO);

@@ -1,5 +1,6 @@
 // What the service's subcommands (submit, jobs, status, watch, result, cancel, workers, run)
-// share: the --master/--json/--timeout options, a client, JSON output and the progress bar.
+// share: the --master/--json/--timeout/--curve-* options, a client, JSON output and the
+// progress bar.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +17,21 @@ struct ServiceOptions {
   std::string master = "tcp://127.0.0.1:5555";
   bool json = false;
   int timeout_ms = 3000;
+  std::string curve_master_key;  // the master's .pub: connect with CURVE (docs/security.md)
+  std::string curve_key;         // this client's key pair (NAME.key)
 };
 
-// Adds --master, --json and --timeout-ms to `command`.
+// Adds --master, --json, --timeout-ms, --curve-master-key and --curve-key to `command`.
 void AddServiceOptions(CLI::App* command, ServiceOptions* options);
+// Adds only --curve-master-key and --curve-key (SHEPHERD_CURVE_MASTER_KEY / SHEPHERD_CURVE_KEY
+// in the environment when not given).
+void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::string* curve_key);
+
+// The CURVE keys of the options (none when neither flag is given); a bad key file prints one
+// line and exits non-zero.
+service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
+                                         const std::string& curve_key);
+service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options);
 
 // One request to the master; on error prints one line and exits non-zero (ExitWithError).
 proto::Envelope CallOrExit(service::Client& client, proto::Envelope request);
@@ -33,7 +45,8 @@ std::string MethodName(proto::Method method);     // "pistacchio", "evocmy", ...
 // "[#######.......]  45%  450/1000 evaluations | best 3.000 | 210 ev/s | 2 workers"
 std::string ProgressLine(const proto::JobStatus& status, int width = 30);
 
-// Follows job `job_id` (0: every job) on the master's status socket, drawing the progress
+// Follows job `job_id` (0: every job) on the master's status socket (with the client's CURVE
+// keys), drawing the progress
 // bar on stderr (or printing each event as JSON on stdout with `json`), until the job ends
 // (never, with job_id 0). Returns the job's final status. Exits with an error line when the
 // master becomes unreachable.

@@ -15,7 +15,7 @@ void AddStatusCommand(CLI::App& app) {
   cmd->add_option("JOB", *job, "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
-    service::Client client(options->master, options->timeout_ms);
+    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     req.mutable_get_job_status()->set_job_id(*job);
     const proto::JobStatus s = CallOrExit(client, req).job_status();

@@ -18,7 +18,7 @@ void AddSubmitCommand(CLI::App& app) {
   cmd->callback([options, file] {
     auto spec = service::LoadJobSpecFile(*file);
     if (!spec.ok()) ExitWithError(spec.status());
-    service::Client client(options->master, options->timeout_ms);
+    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     *req.mutable_submit_job()->mutable_spec() = *spec;
     proto::Envelope reply = CallOrExit(client, req);

@@ -13,7 +13,7 @@ void AddWorkersCommand(CLI::App& app) {
   auto options = std::make_shared<ServiceOptions>();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options] {
-    service::Client client(options->master, options->timeout_ms);
+    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     req.mutable_list_workers();
     proto::Envelope reply = CallOrExit(client, req);

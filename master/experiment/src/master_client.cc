@@ -69,10 +69,14 @@ absl::Status ReadMasterEvaluations(const std::string& path, const PlannedRun& ru
 
 }  // namespace
 
-absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms, const Experiment& e,
-                            const PlannedRun& run, const std::atomic<bool>* stop,
-                            std::ostream* progress, MasterDesign& out) {
-  service::Client client(endpoint, timeout_ms);
+absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
+                            const std::string& curve_master_key, const std::string& curve_key,
+                            const Experiment& e, const PlannedRun& run,
+                            const std::atomic<bool>* stop, std::ostream* progress,
+                            MasterDesign& out) {
+  auto curve = service::LoadCurveClientKeys(curve_master_key, curve_key);
+  if (!curve.ok()) return curve.status();
+  service::Client client(endpoint, timeout_ms, *curve);
   proto::Envelope submit;
   *submit.mutable_submit_job()->mutable_spec() = JobSpecFor(e, run);
   auto reply = client.Call(submit);
@@ -118,8 +122,9 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms, const E
 
 #else
 
-absl::Status DesignOnMaster(const std::string&, int, const Experiment&, const PlannedRun&,
-                            const std::atomic<bool>*, std::ostream*, MasterDesign&) {
+absl::Status DesignOnMaster(const std::string&, int, const std::string&, const std::string&,
+                            const Experiment&, const PlannedRun&, const std::atomic<bool>*,
+                            std::ostream*, MasterDesign&) {
   return absl::UnimplementedError("this build has no service client (shepherd_service)");
 }
 

@@ -250,7 +250,8 @@ absl::Status Runner::Design(const PlannedRun& run, DesignRow& design,
                             std::vector<EvaluationRow>& rows) {
   if (options_.master.empty()) return DesignLocally(run, design, rows);
   MasterDesign remote;
-  absl::Status s = DesignOnMaster(options_.master, options_.master_timeout_ms, e_, run,
+  absl::Status s = DesignOnMaster(options_.master, options_.master_timeout_ms,
+                                  options_.master_curve_key, options_.curve_key, e_, run,
                                   options_.stop, options_.progress, remote);
   if (!s.ok()) return s;
   rows = std::move(remote.evaluations);

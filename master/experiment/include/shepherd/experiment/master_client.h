@@ -26,11 +26,14 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
 
 // Submits the run's job to `endpoint`, polls it every second (progress lines to `progress`),
 // and reads its result; the master's evaluations CSV must be readable from here (same machine
-// or shared folder). `stop` set: the job is cancelled and Cancelled returned.
-// Errors: Unavailable (no master), the job's failure, an unreadable evaluations file;
-// Unimplemented in a build without the service.
-absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms, const Experiment& e,
-                            const PlannedRun& run, const std::atomic<bool>* stop,
-                            std::ostream* progress, MasterDesign& out);
+// or shared folder). `stop` set: the job is cancelled and Cancelled returned. Both key files
+// given: the connection uses CURVE (service/curve.h); both empty: it does not.
+// Errors: Unavailable (no master), the job's failure, an unreadable evaluations file or key
+// file; Unimplemented in a build without the service.
+absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
+                            const std::string& curve_master_key, const std::string& curve_key,
+                            const Experiment& e, const PlannedRun& run,
+                            const std::atomic<bool>* stop, std::ostream* progress,
+                            MasterDesign& out);
 
 }  // namespace shepherd::experiment

@@ -19,6 +19,8 @@ struct RunOptions {
   int threads = 2;                 // simulations at a time (--local)
   std::string master;              // non-empty: submit design runs to this master (tcp://...)
   int master_timeout_ms = 5000;    // per request to the master
+  std::string master_curve_key;    // the master's .pub file: talk to it with CURVE
+  std::string curve_key;           // with master_curve_key: this client's key pair file
   std::ostream* progress = nullptr;  // live progress lines (none if null)
   double progress_interval_s = 10.0;  // between progress lines within a design run
   // Polled between simulations: true stops the experiment (the current run is dropped).
