@@ -6,3 +6,6 @@ shepherd_test(service_synthetic_engine_test SOURCES synthetic_engine_test.cc
 target_include_directories(service_synthetic_engine_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
 shepherd_test(service_master_test SOURCES master_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
+shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)
+target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
