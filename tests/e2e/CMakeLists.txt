@@ -8,3 +8,5 @@ endif()
 shepherd_test(e2e_cli_test SOURCES cli_e2e_test.cc LIBS shepherd_service LABELS "e2e;slow"
               TIMEOUT 300)
 add_dependencies(e2e_cli_test shepherd-master shepherd-worker shepherd)
+shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LABELS "e2e;slow" TIMEOUT 120)
+add_dependencies(e2e_curve_test shepherd-master shepherd-worker shepherd)

@@ -293,7 +293,7 @@ TEST(CurveMasterTest, ClientsWithoutAnAllowedKeyAreRefusedAndSubmitNothing) {
                             " is not in " + ring.allowed))
       << log->All();
   // (Its address is read when the connection is accepted: best effort, not asserted.)
-  EXPECT_TRUE(log->Contains("on tcp://127.0.0.1:*: ")) << log->All();
+  EXPECT_TRUE(log->Contains(" on " + master.endpoint() + ": ")) << log->All();
   EXPECT_TRUE(log->Contains("does not speak CURVE")) << log->All();
 }
 

@@ -284,10 +284,11 @@ void ServerSecurity::OnMonitorEvent(Monitor& m, std::vector<zmq::message_t>& eve
       m.pending_failure = HandshakeFailure(value);
       break;
     case ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL:
-      // What a peer without CURVE usually causes: it sees the mismatch first and hangs up.
+      // What a peer without CURVE often causes (it sees the mismatch first and hangs up), but
+      // also a peer that just left mid-handshake.
       m.pending_failure =
-          "the handshake failed: it hung up or does not speak CURVE (a worker or client "
-          "without --curve-key?)";
+          "it hung up during the handshake (it does not speak CURVE: a worker or client "
+          "without --curve-key? or it just left)";
       break;
     case ZMQ_EVENT_DISCONNECTED: {
       // With one I/O thread the failing connection's DISCONNECTED follows its failure event.
@@ -297,8 +298,10 @@ void ServerSecurity::OnMonitorEvent(Monitor& m, std::vector<zmq::message_t>& eve
                             : std::string("a peer (gone before its address was read)");
       if (peer != m.peer_by_fd.end()) m.peer_by_fd.erase(peer);
       if (!m.pending_failure.empty()) {
-        LogRefused(absl::StrCat(who, "|", m.endpoint, "|", m.pending_failure),
-                   absl::StrCat(who, " on ", m.endpoint, ": ", m.pending_failure));
+        // The event names the bound endpoint (the port resolved); the configured one if not.
+        const std::string local = event[1].size() > 0 ? event[1].to_string() : m.endpoint;
+        LogRefused(absl::StrCat(who, "|", local, "|", m.pending_failure),
+                   absl::StrCat(who, " on ", local, ": ", m.pending_failure));
         m.pending_failure.clear();
       }
       break;

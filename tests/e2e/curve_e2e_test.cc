@@ -1,0 +1,141 @@
+// CURVE with the real binaries (docs/security.md): keys made by `shepherd keygen`, a
+// shepherd-master with --curve-secret-key/--curve-allowed-dir, a shepherd-worker and the client
+// commands (submit, watch, jobs) with allowed, unknown, bad and no keys.
+#include <fstream>
+
+#include "gtest/gtest.h"
+#include "process.h"
+
+namespace shepherd::e2e {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string TempDir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() /
+             ("shepherd-curve-e2e-" + name + "-" + std::to_string(getpid()) + "-" +
+              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string Trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+int Lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+const char* kJob = R"(name: "curve-e2e-job"
+method: METHOD_EVOCMY
+scenario: "herding-c2"
+budget: 400
+seed: 3
+)";
+
+TEST(CurveE2eTest, KeygenMasterWorkerAndClients) {
+  const std::string dir = TempDir("all");
+  const std::string keys = dir + "/keys";
+  const std::string allowed = dir + "/allowed";
+  for (const char* name : {"master", "worker", "alice", "mallory"}) {
+    CommandResult r = RunCli(std::string("keygen --out ") + keys + " --name " + name);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(keys + "/" + name + ".key"));
+    EXPECT_TRUE(std::filesystem::exists(keys + "/" + name + ".pub"));
+  }
+  // No silent overwrite; a clear line instead.
+  const std::string before = ReadAll(keys + "/alice.key");
+  CommandResult again = RunCli("keygen --out " + keys + " --name alice");
+  EXPECT_NE(again.exit_code, 0);
+  EXPECT_EQ(Lines(again.output), 1) << again.output;
+  EXPECT_NE(again.output.find("exists (give --force"), std::string::npos) << again.output;
+  EXPECT_EQ(ReadAll(keys + "/alice.key"), before);
+  std::filesystem::create_directories(allowed);
+  std::filesystem::copy_file(keys + "/worker.pub", allowed + "/worker.pub");
+  std::filesystem::copy_file(keys + "/alice.pub", allowed + "/alice.pub");
+
+  MasterEndpoints ep;
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
+                            {"--synthetic-engine", "--curve-secret-key", keys + "/master.key",
+                             "--curve-allowed-dir", allowed});
+  ASSERT_FALSE(ep.listen.empty());
+  auto worker = StartWorker(ep.listen, 2, dir + "/worker.log",
+                            {"--zero-cost", "--curve-master-key", keys + "/master.pub",
+                             "--curve-key", keys + "/worker.key"});
+  std::ofstream(dir + "/job.txtpb") << kJob;
+  const std::string m = " --master " + ep.listen + " --timeout-ms 1000";
+  const std::string as_alice =
+      m + " --curve-master-key " + keys + "/master.pub --curve-key " + keys + "/alice.key";
+
+  // Refused: no key, an unknown key; nothing is submitted.
+  CommandResult plain = RunCli("submit " + dir + "/job.txtpb" + m);
+  EXPECT_NE(plain.exit_code, 0);
+  EXPECT_EQ(Lines(plain.output), 1) << plain.output;
+  EXPECT_NE(plain.output.find("--curve-master-key"), std::string::npos) << plain.output;
+  CommandResult unknown = RunCli("submit " + dir + "/job.txtpb" + m + " --curve-master-key " +
+                                 keys + "/master.pub --curve-key " + keys + "/mallory.key");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("refused this peer's CURVE key"), std::string::npos)
+      << unknown.output;
+  // A bad key file: one line naming it.
+  CommandResult bad = RunCli("jobs" + m + " --curve-master-key " + keys +
+                             "/master.pub --curve-key " + keys + "/alice.pub");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(Lines(bad.output), 1) << bad.output;
+  EXPECT_NE(bad.output.find(keys + "/alice.pub: no secret-key line"), std::string::npos)
+      << bad.output;
+
+  // Allowed: submit and watch (the status socket with CURVE) to the end.
+  CommandResult empty = RunCli("jobs --json" + as_alice);
+  ASSERT_EQ(empty.exit_code, 0) << empty.output;
+  EXPECT_EQ(empty.output.find("curve-e2e-job"), std::string::npos) << empty.output;
+  CommandResult submit = RunCli("submit " + dir + "/job.txtpb" + as_alice);
+  ASSERT_EQ(submit.exit_code, 0) << submit.output;
+  const std::string job = Trim(submit.output);
+  EXPECT_EQ(job, "1");  // the refused submits made no job
+  CommandResult watch = RunCli("watch " + job + as_alice);
+  EXPECT_EQ(watch.exit_code, 0) << watch.output;
+  EXPECT_NE(watch.output.find("400/400"), std::string::npos) << watch.output;
+  EXPECT_NE(watch.output.find("done"), std::string::npos) << watch.output;
+  CommandResult jobs = RunCli("jobs --json" + as_alice);
+  ASSERT_EQ(jobs.exit_code, 0) << jobs.output;
+  EXPECT_EQ(Lines(jobs.output), 1) << jobs.output;  // one job: the allowed client's
+
+  master->Kill(SIGTERM);
+  EXPECT_EQ(master->Wait(), 0);
+  const std::string log = ReadAll(dir + "/state/master.log");
+  EXPECT_NE(log.find("master: CURVE on; 2 allowed key(s)"), std::string::npos) << log;
+  EXPECT_NE(log.find("refused 127.0.0.1: its CURVE public key"), std::string::npos) << log;
+  EXPECT_NE(log.find("does not speak CURVE"), std::string::npos) << log;
+}
+
+TEST(CurveE2eTest, MasterWithBadKeysDoesNotStart) {
+  const std::string dir = TempDir("bad");
+  ASSERT_EQ(RunCli("keygen --out " + dir + " --name master").exit_code, 0);
+  std::filesystem::create_directories(dir + "/allowed");
+  std::ofstream(dir + "/allowed/junk.pub") << "not a key\n";
+  const std::string log = dir + "/master.log";
+  Process master({MasterBinary(), "--state-dir", dir + "/state", "--listen", "tcp://127.0.0.1:*",
+                  "--status", "tcp://127.0.0.1:*", "--curve-secret-key", dir + "/master.key",
+                  "--curve-allowed-dir", dir + "/allowed"},
+                 log);
+  EXPECT_EQ(master.Wait(), 1);
+  EXPECT_NE(ReadAll(log).find("curve.allowed_keys_dir: " + dir + "/allowed/junk.pub:1"),
+            std::string::npos)
+      << ReadAll(log);
+  Process worker({WorkerBinary(), "--master", "tcp://127.0.0.1:1", "--curve-master-key",
+                  dir + "/master.pub"},
+                 dir + "/worker.log");
+  EXPECT_EQ(worker.Wait(), 1);
+  EXPECT_NE(ReadAll(dir + "/worker.log").find("--curve-key"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shepherd::e2e
