@@ -18,6 +18,8 @@
 #                          service stays up until the time limit and takes jobs from
 #                          `submit.sh --to-running` (it writes its address to STATE_DIR/master.addr)
 #   SHEPHERD_MASTER_ARGS / SHEPHERD_WORKER_ARGS   extra flags (e.g. CURVE keys, log level)
+#   SHEPHERD_CURVE_MASTER_KEY / SHEPHERD_CURVE_KEY with CURVE: the key files the job's own
+#                          client commands (submit, watch, result) use (docs/security.md)
 #SBATCH --job-name=shepherd
 #SBATCH --output=shepherd-%j.out
 #SBATCH --requeue
