@@ -253,13 +253,13 @@ TEST(CurveMasterTest, ClientsWithoutAnAllowedKeyAreRefusedAndSubmitNothing) {
   proto::Envelope submit;
   *submit.mutable_submit_job()->mutable_spec() = test::SyntheticJob(50, 1);
 
-  Client no_key(master.endpoint(), 500);
+  Client no_key(master.endpoint(), 1000);
   auto plain = no_key.Call(submit);
   ASSERT_FALSE(plain.ok());
   EXPECT_TRUE(absl::IsUnavailable(plain.status())) << plain.status();
   EXPECT_THAT(std::string(plain.status().message()), HasSubstr("give --curve-master-key"));
 
-  Client unknown(master.endpoint(), 500, ring.Client("mallory"));
+  Client unknown(master.endpoint(), 1000, ring.Client("mallory"));
   auto refused = unknown.Call(submit);
   ASSERT_FALSE(refused.ok());
   EXPECT_TRUE(absl::IsUnavailable(refused.status())) << refused.status();
@@ -359,31 +359,41 @@ TEST(CurveMasterTest, StatusEventsOnlyReachAllowedSubscribers) {
   auto allowed = subscriber(&alice);
   auto unknown = subscriber(&mallory);
   auto plain = subscriber(nullptr);
-  std::this_thread::sleep_for(200ms);  // subscriptions reach the master
-  Client client(master.endpoint(), 3000, alice);
-  const std::uint64_t job = test::Submit(client, test::SyntheticJob(200, 9));
   int got[3] = {0, 0, 0};
   zmq::socket_t* subs[3] = {allowed.get(), unknown.get(), plain.get()};
-  const auto deadline = std::chrono::steady_clock::now() + 3s;
   bool done = false;
-  while (std::chrono::steady_clock::now() < deadline && !done) {
-    zmq::pollitem_t items[3];
-    for (int i = 0; i < 3; ++i) items[i] = {subs[i]->handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(items, 3, 50ms);
-    for (int i = 0; i < 3; ++i) {
-      if (!(items[i].revents & ZMQ_POLLIN)) continue;
-      std::vector<zmq::message_t> parts;
-      if (!zmq::recv_multipart(*subs[i], std::back_inserter(parts), zmq::recv_flags::dontwait)) {
-        continue;
-      }
-      ++got[i];
-      proto::StatusEvent event;
-      if (i == 0 && parts.size() == 2 && event.ParseFromArray(parts[1].data(), parts[1].size()) &&
-          event.has_job() && event.job().job_id() == job && event.job().state() == proto::JOB_DONE) {
-        done = true;
+  std::uint64_t job = 0;
+  // Receives on all three until `until` holds or `timeout` passes.
+  auto receive = [&](auto until, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline && !until()) {
+      zmq::pollitem_t items[3];
+      for (int i = 0; i < 3; ++i) items[i] = {subs[i]->handle(), 0, ZMQ_POLLIN, 0};
+      zmq::poll(items, 3, 50ms);
+      for (int i = 0; i < 3; ++i) {
+        if (!(items[i].revents & ZMQ_POLLIN)) continue;
+        std::vector<zmq::message_t> parts;
+        if (!zmq::recv_multipart(*subs[i], std::back_inserter(parts),
+                                 zmq::recv_flags::dontwait)) {
+          continue;
+        }
+        ++got[i];
+        proto::StatusEvent event;
+        if (i == 0 && job != 0 && parts.size() == 2 &&
+            event.ParseFromArray(parts[1].data(), static_cast<int>(parts[1].size())) &&
+            event.has_job() && event.job().job_id() == job &&
+            event.job().state() == proto::JOB_DONE) {
+          done = true;
+        }
       }
     }
-  }
+  };
+  // First the master's beat (every second) reaches the allowed subscriber: it is connected.
+  receive([&] { return got[0] > 0; }, 5000ms);
+  ASSERT_GT(got[0], 0) << "the allowed subscriber received nothing";
+  Client client(master.endpoint(), 3000, alice);
+  job = test::Submit(client, test::SyntheticJob(200, 9));
+  receive([&] { return done; }, 20000ms);
   EXPECT_TRUE(done) << "the allowed subscriber did not see the job end";
   EXPECT_GT(got[0], 1);
   EXPECT_EQ(got[1], 0) << "a subscriber with an unknown key received status events";
