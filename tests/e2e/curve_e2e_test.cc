@@ -107,6 +107,18 @@ TEST(CurveE2eTest, KeygenMasterWorkerAndClients) {
   CommandResult jobs = RunCli("jobs --json" + as_alice);
   ASSERT_EQ(jobs.exit_code, 0) << jobs.output;
   EXPECT_EQ(Lines(jobs.output), 1) << jobs.output;  // one job: the allowed client's
+  // A longer job: `watch --json` prints the status events it receives over CURVE (progress at
+  // most every 250 ms); without them it would only poll every 3 s.
+  std::string longer = kJob;
+  longer.replace(longer.find("budget: 400"), 11, "budget: 150000");
+  std::ofstream(dir + "/long.txtpb") << longer;
+  CommandResult second = RunCli("submit " + dir + "/long.txtpb" + as_alice);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  CommandResult events = RunCli("watch --json " + Trim(second.output) + as_alice);
+  EXPECT_EQ(events.exit_code, 0) << events.output;
+  EXPECT_GE(Lines(events.output), 4) << events.output;  // polling alone: one every 3 s
+  std::printf("watch printed %d events in %.2f s\n", Lines(events.output), events.seconds);
+  EXPECT_NE(events.output.find("\"state\":\"JOB_DONE\""), std::string::npos) << events.output;
 
   master->Kill(SIGTERM);
   EXPECT_EQ(master->Wait(), 0);
