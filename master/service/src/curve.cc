@@ -188,7 +188,10 @@ absl::Status WriteCurveKeyFiles(const std::string& dir, const std::string& name,
     }
   }
   fs::rename(tmp, secret, ec);
-  if (ec) return absl::UnavailableError(absl::StrCat("cannot write ", secret.string(), ": ", ec.message()));
+  if (ec) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot write ", secret.string(), ": ", ec.message()));
+  }
   std::ofstream out(pub, std::ios::trunc);
   out << FormatCurveKeyFile(keys, /*with_secret=*/false);
   out.close();
