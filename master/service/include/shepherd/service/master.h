@@ -26,7 +26,8 @@ namespace shepherd::service {
 struct CurveServerKeys {
   std::string secret_key_file;   // the master's key pair (NAME.key of `shepherd keygen`)
   std::string allowed_keys_dir;  // one NAME.pub per allowed worker or client; NAME is its
-                                 // ZAP User-Id (message property "User-Id" on the ROUTER)
+                                 // ZAP User-Id (message property "User-Id" on the ROUTER;
+                                 // absent without CURVE)
   bool enabled() const { return !secret_key_file.empty() || !allowed_keys_dir.empty(); }
 };
 
