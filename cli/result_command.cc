@@ -19,7 +19,7 @@ void AddResultCommand(CLI::App& app) {
                   "stdout)");
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job, dot_path] {
-    service::Client client(options->master, options->timeout_ms);
+    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     req.mutable_get_job_result()->set_job_id(*job);
     const proto::JobResult result = CallOrExit(client, req).job_result();

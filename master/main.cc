@@ -3,6 +3,7 @@
 //                   [--log-level L] [--heartbeat-ms N] [--liveness N] [--synthetic-engine]
 //                   [--max-open-jobs N] [--max-open-jobs-per-client N]
 //                   [--max-evaluations-per-job N]
+//                   [--curve-secret-key MASTER.key --curve-allowed-dir DIR]
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -54,6 +55,12 @@ int main(int argc, char** argv) {
                  "larger is refused or fails (0: no limit)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--curve-secret-key", options.curve.secret_key_file,
+                 "the master's key pair file (NAME.key of shepherd keygen): every socket uses "
+                 "CURVE (docs/security.md)");
+  app.add_option("--curve-allowed-dir", options.curve.allowed_keys_dir,
+                 "folder of the allowed workers' and clients' public keys (*.pub; the file name "
+                 "is the peer's name); re-read when a peer connects");
   app.add_flag("--synthetic-engine", synthetic,
                "run every job with the synthetic test engine (benchmarks and tests)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")

@@ -11,3 +11,6 @@ shepherd_test(service_worker_results_test SOURCES worker_results_test.cc
 shepherd_test(service_dispatch_test SOURCES dispatch_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_limits_test SOURCES limits_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
+shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)
+target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
