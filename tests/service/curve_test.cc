@@ -537,3 +537,38 @@ TEST(CurveWireTest, TrafficIsNotPlainTextWithCurveAndIsWithout) {
 
 }  // namespace
 }  // namespace shepherd::service
+
+namespace shepherd::service {
+namespace {
+
+// The limits and CURVE together: with keys, a client is its key's name, so two clients on one
+// host (one IP address) have an allowance each, and the refusal names the key.
+TEST(CurveMasterTest, ThePerClientLimitCountsPerKey) {
+  KeyRing ring;
+  std::filesystem::copy_file(ring.keys + "/mallory.pub", ring.allowed + "/mallory.pub");
+  MasterOptions options = CurveMasterOptions(ring);
+  options.max_open_jobs_per_client = 2;
+  test::MasterThread master(options);  // no workers: submitted jobs stay open
+  Client alice(master.endpoint(), 3000, ring.Client("alice"));
+  Client mallory(master.endpoint(), 3000, ring.Client("mallory"));
+  proto::Envelope submit;
+  *submit.mutable_submit_job()->mutable_spec() = test::SyntheticJob(50, 1);
+  ASSERT_TRUE(alice.Call(submit).ok());
+  ASSERT_TRUE(alice.Call(submit).ok());
+  auto third = alice.Call(submit);
+  ASSERT_FALSE(third.ok());
+  EXPECT_TRUE(absl::IsResourceExhausted(third.status())) << third.status();
+  EXPECT_THAT(std::string(third.status().message()), HasSubstr("client alice has 2 open jobs"));
+  // Same address, another key: its own allowance.
+  EXPECT_TRUE(mallory.Call(submit).ok());
+  EXPECT_TRUE(mallory.Call(submit).ok());
+  EXPECT_FALSE(mallory.Call(submit).ok());
+  auto jobs = alice.Call(ListJobs());
+  ASSERT_TRUE(jobs.ok());
+  ASSERT_EQ(jobs->list_jobs_reply().jobs_size(), 4);
+  EXPECT_EQ(jobs->list_jobs_reply().jobs(0).owner(), "alice");
+  EXPECT_EQ(jobs->list_jobs_reply().jobs(3).owner(), "mallory");
+}
+
+}  // namespace
+}  // namespace shepherd::service
