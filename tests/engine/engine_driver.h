@@ -28,7 +28,7 @@ struct RunRecord {
 
 inline std::string Describe(const EvaluationTask& t) {
   return std::to_string(t.candidate) + "|" + t.controller + "|" + std::to_string(t.instance_index) +
-         "|" + t.instance + "|" + std::to_string(t.seed);
+         "|" + std::to_string(t.instance_position) + "|" + t.instance + "|" + std::to_string(t.seed);
 }
 
 // Runs `engine` to completion. Results come back a few at a time in a random order (from

@@ -72,6 +72,7 @@ TEST(EvolutionTest, DefaultsArePopulation100With10SharedSeeds) {
     candidates.insert(t.candidate);
     seeds.insert(t.seed);
     EXPECT_EQ(t.instance, "herding-c2");
+    EXPECT_EQ(t.instance_position, 0);  // the only instance of the list
     const std::vector<double> w = ParseGenome(t.controller);
     for (double x : w) {
       EXPECT_GE(x, -1.0);

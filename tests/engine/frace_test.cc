@@ -93,6 +93,30 @@ TEST(FRaceTest, FirstRaceFollowsTheBudgetSplit) {
   EXPECT_EQ(snap->iteration, 1);
 }
 
+// irace hands a target runner the instance's position in the instances list as its id, not
+// the race's row (race.wrapper: .irace$instancesList[instance.idx, "instance"]); rows repeat
+// the instances in shuffled blocks, so the two differ after the first block.
+TEST(FRaceTest, TasksNameTheirInstanceByItsPositionInTheList) {
+  proto::EngineConfig config = ConfigA(600, 4);
+  config.clear_instances();
+  for (const char* name : {"first", "second", "third"}) config.add_instances(name);
+  bool row_beyond_list = false;
+  std::set<int> positions;
+  const auto cost = [&](const EvaluationTask& t) {
+    EXPECT_GE(t.instance_position, 0);
+    EXPECT_LT(t.instance_position, config.instances_size());
+    if (t.instance_position >= 0 && t.instance_position < config.instances_size()) {
+      EXPECT_EQ(config.instances(t.instance_position), t.instance);
+    }
+    positions.insert(t.instance_position);
+    if (t.instance_index >= config.instances_size()) row_beyond_list = true;
+    return CostA(t);
+  };
+  Drive(std::move(*CreateEngine(config)), cost, 1, 0, config.budget());
+  EXPECT_TRUE(row_beyond_list);
+  EXPECT_EQ(positions.size(), 3u);
+}
+
 // A categorical of 20 values whose cost is its index (plus a little noise).
 TEST(FRaceTest, FirstTestEliminatesTheClearlyWorseAndKeepsTheBest) {
   std::string values;

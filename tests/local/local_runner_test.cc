@@ -78,7 +78,8 @@ class TargetRunnerTest : public ::testing::Test {
     engine::EvaluationTask t;
     t.id = 7;
     t.candidate = 3;
-    t.instance_index = 4;
+    t.instance_index = 14;   // the race's row: not what irace passes
+    t.instance_position = 4;  // the instance's place in the list: INSTANCE_ID = 5
     t.instance = "inst-a";
     t.seed = 12345;
     t.controller = "--x 1.5 --c b";
@@ -96,7 +97,7 @@ TEST_F(TargetRunnerTest, IraceCallingConventionAndLastLine) {
   auto r = TargetRunnerEvaluator(runner)(Task());
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->task_id, 7u);
-  EXPECT_DOUBLE_EQ(r->cost, 12345 + 5 + 0.25);  // INSTANCE_ID is 1-based
+  EXPECT_DOUBLE_EQ(r->cost, 12345 + 5 + 0.25);  // INSTANCE_ID: 1-based position in the list
   EXPECT_DOUBLE_EQ(r->score, -r->cost);
 }
 

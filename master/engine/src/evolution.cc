@@ -180,7 +180,8 @@ class EvolutionEngine : public Engine {
     }
     t.controller = cached->second;
     t.instance_index = task.slot();
-    t.instance = config_.instances(task.slot() % config_.instances_size());
+    t.instance_position = task.slot() % config_.instances_size();
+    t.instance = config_.instances(t.instance_position);
     t.seed = state_.seeds(task.slot());
     return t;
   }

@@ -286,6 +286,7 @@ class FRaceEngine : public Engine {
     out.candidate = c.id;
     out.controller = space_.ToCommandLine(c.config);
     out.instance_index = row;
+    out.instance_position = instances_[row].instance;
     out.instance = config_.instances(instances_[row].instance);
     out.seed = instances_[row].seed;
     return out;

@@ -70,7 +70,9 @@ TaskEvaluator TargetRunnerEvaluator(std::string command) {
     std::vector<std::string> args = absl::StrSplit(command, ' ', absl::SkipEmpty());
     if (args.empty()) return absl::InvalidArgumentError("target runner: empty command");
     args.push_back(std::to_string(task.candidate));
-    args.push_back(std::to_string(task.instance_index + 1));
+    // irace's instance id: the instance's 1-based position in the instances list (not the
+    // race's row, which irace keeps to itself).
+    args.push_back(std::to_string(task.instance_position + 1));
     args.push_back(std::to_string(task.seed));
     args.push_back(task.instance);
     for (absl::string_view part : absl::StrSplit(task.controller, ' ', absl::SkipEmpty())) {

@@ -34,6 +34,8 @@ struct EvaluationTask {
   std::uint64_t candidate = 0;  // the configuration / individual being evaluated
   std::string controller;       // FSM string, EvoCMY genome line, or a target runner's switches
   int instance_index = 0;       // which instance (row of the race, or seed slot of a generation)
+  int instance_position = 0;    // where `instance` is in EngineConfig.instances (0-based); a
+                                // target runner gets it + 1 as irace's instance id
   std::string instance;         // the instance itself: a scenario name or a line of an instances file
   std::uint64_t seed = 0;       // the evaluation's seed, chosen by the engine, recorded with it
 };
