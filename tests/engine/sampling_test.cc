@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace shepherd::engine {
 namespace {
@@ -198,6 +199,75 @@ TEST(ModelTest, SimilarConfigurations) {
   EXPECT_EQ(s, (std::vector<int>{0, 2}));
   EXPECT_TRUE(SimilarConfigurations(space, {a, far}, 1e-4).empty());
   EXPECT_EQ(SimilarConfigurations(space, {a, b}, 1e-4), (std::vector<int>{0, 1}));
+}
+
+// Marginals of 40 000 configurations sampled about one elite of bench/synthetic/mixed8.txt
+// (every parameter type, conditions, two log scales) after irace's first model update,
+// against the same from irace 3.5 itself (set.seed(42); readParameters(digits = 4);
+// initialiseModel; updateModel(iteration 2 of 5, 20 new, elitist); sampleModel, 40 000
+// configurations). Tolerances are about 4 standard errors of the difference of two samples.
+TEST(ModelTest, SamplingAboutAnEliteMatchesIraceMarginals) {
+  auto parsed = ParameterSpace::ParseIrace(R"(
+algo  "--algo "  c (sa, ga, ts)
+temp  "--temp "  r,log (0.01, 100)   | algo == "sa"
+pop   "--pop "   i (10, 500)         | algo == "ga"
+mut   "--mut "   r (0, 1)            | algo == "ga"
+tabu  "--tabu "  i (1, 50)           | algo == "ts"
+ls    "--ls "    c (none, first, best)
+iters "--iters " i,log (1, 1000)
+level "--level " o (low, mid, high)
+)");
+  ASSERT_TRUE(parsed.ok()) << parsed.status();
+  const ParameterSpace& space = *parsed;
+  auto elite = space.FromCommandLine("--algo ga --pop 300 --mut 0.5 --ls first --iters 50 --level high");
+  ASSERT_TRUE(elite.ok()) << elite.status();
+  const Model model = UpdateModel(space, *elite, InitialModel(space, *elite), true, 2, 5, 20);
+  const int algo = space.IndexOf("algo"), temp = space.IndexOf("temp"), pop = space.IndexOf("pop"),
+            mut = space.IndexOf("mut"), tabu = space.IndexOf("tabu"), ls = space.IndexOf("ls"),
+            iters = space.IndexOf("iters"), level = space.IndexOf("level");
+  EXPECT_NEAR(model[pop][0], 168.4757, 1e-4);  // irace's model: 245 * (1/20)^(1/8)
+  EXPECT_NEAR(model[algo][1], 0.4666667, 1e-7);
+  struct Moments {
+    double n = 0, sum = 0, sum2 = 0;
+    void Add(double x) { n += 1; sum += x; sum2 += x * x; }
+    double Mean() const { return sum / n; }
+    double Sd() const { return std::sqrt((sum2 - sum * sum / n) / (n - 1)); }
+  };
+  Moments m_pop, m_mut, m_temp, m_tabu, m_iters;
+  std::vector<double> p_algo(3), p_ls(3), p_level(3);
+  Rng rng(42);
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) {
+    const Configuration c = SampleAround(space, *elite, model, rng);
+    ASSERT_TRUE(space.Validate(c).ok()) << space.Validate(c);
+    p_algo[static_cast<int>(c[algo])] += 1.0 / n;
+    p_ls[static_cast<int>(c[ls])] += 1.0 / n;
+    p_level[static_cast<int>(c[level])] += 1.0 / n;
+    m_iters.Add(std::log10(c[iters]));
+    if (c[algo] == 0) m_temp.Add(std::log10(c[temp]));
+    if (c[algo] == 1) {
+      m_pop.Add(c[pop]);
+      m_mut.Add(c[mut]);
+    }
+    if (c[algo] == 2) m_tabu.Add(c[tabu]);
+  }
+  const std::vector<double> irace_algo = {0.2671, 0.4657, 0.2671}, irace_ls = {0.2645, 0.4678, 0.2676},
+                            irace_level = {0.0194, 0.2873, 0.6933};
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_NEAR(p_algo[v], irace_algo[v], 0.013) << "algo " << v;
+    EXPECT_NEAR(p_ls[v], irace_ls[v], 0.013) << "ls " << v;
+    EXPECT_NEAR(p_level[v], irace_level[v], 0.013) << "level " << v;
+  }
+  EXPECT_NEAR(m_pop.Mean(), 279.2527, 5.0);   // integer about 300 + 0.5, sd 168, on [10, 501)
+  EXPECT_NEAR(m_pop.Sd(), 121.3092, 3.5);
+  EXPECT_NEAR(m_mut.Mean(), 0.5042, 0.011);
+  EXPECT_NEAR(m_mut.Sd(), 0.2499, 0.008);
+  EXPECT_NEAR(m_temp.Mean(), -0.0039, 0.065);  // inactive in the elite: uniform in the log
+  EXPECT_NEAR(m_temp.Sd(), 1.1591, 0.035);
+  EXPECT_NEAR(m_tabu.Mean(), 25.4776, 0.8);    // inactive in the elite: uniform on 1..50
+  EXPECT_NEAR(m_tabu.Sd(), 14.4500, 0.4);
+  EXPECT_NEAR(m_iters.Mean(), 1.5845, 0.022);  // log-scale integer, upper bound log(1001)
+  EXPECT_NEAR(m_iters.Sd(), 0.7742, 0.016);
 }
 
 }  // namespace
