@@ -3,8 +3,9 @@
 //       master throughput with zero-cost workers (shepherd-worker --zero-cost)
 //   master_bench scaling [--budget N]
 //       real simulations: evaluations/s with K = 1 and 2 single-thread workers
-//   master_bench overhead [--budget N]
-//       real simulations, one single-thread worker: the share of wall time that is not
+//   master_bench overhead [--budget N] [--threads T]
+//       real simulations, one worker of T threads (default 1, the worst case: fewest results a
+//       message); the CPU lines hold for any T, the wall-time lines only for T = 1: the share of wall time that is not
 //       simulation (protocol, ZeroMQ, journal, engine), and the same evaluations run directly
 // The shepherd-master and shepherd-worker binaries are taken from this build tree.
 #include <fcntl.h>
@@ -205,8 +206,8 @@ double Scaling(int workers, std::int64_t budget) {
   return rate;
 }
 
-void Overhead(std::int64_t budget) {
-  Service s = StartService("overhead", false, 1, 1, false);
+void Overhead(std::int64_t budget, int threads) {
+  Service s = StartService("overhead", false, 1, threads, false);
   const proto::JobSpec spec = EvoJob(budget, 50, 4);
   // CPU used by the job only (not start-up): the difference over the job.
   const double master_cpu0 = CpuSeconds(s.pids[0]);
@@ -216,7 +217,7 @@ void Overhead(std::int64_t budget) {
   const double worker_cpu = CpuSeconds(s.pids[1]) - worker_cpu0;
   Stop(s.pids);
   // The worker's protocol work alone: the same job with the zero-cost evaluator.
-  Service z = StartService("overhead-zero", false, 1, 1, true);
+  Service z = StartService("overhead-zero", false, 1, threads, true);
   const double zero_worker_cpu0 = CpuSeconds(z.pids[1]);
   const double zero_master_cpu0 = CpuSeconds(z.pids[0]);
   JobRun zero = RunJob(z, spec);
@@ -298,12 +299,14 @@ void Store() {
 int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   int workers = 1;
+  int threads = 1;  // overhead: simulation threads of its one worker
   std::int64_t budget = 0;
   std::string engine = "synthetic";
   for (int i = 2; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--workers") workers = std::stoi(argv[i + 1]);
     else if (flag == "--budget") budget = std::stoll(argv[i + 1]);
+    else if (flag == "--threads") threads = std::stoi(argv[i + 1]);
     else if (flag == "--engine") engine = argv[i + 1];
     else {
       std::fprintf(stderr, "master_bench: unknown flag %s\n", flag.c_str());
@@ -320,7 +323,7 @@ int main(int argc, char** argv) {
     const double two = Scaling(2, b);
     std::printf("scaling efficiency K=2: %.1f%% of 2 x one worker\n", 100 * two / (2 * one));
   }
-  if (what == "overhead" || what == "all") Overhead(budget > 0 ? budget : 1000);
+  if (what == "overhead" || what == "all") Overhead(budget > 0 ? budget : 1000, threads);
   if (what == "store" || what == "all") Store();
   return 0;
 }
