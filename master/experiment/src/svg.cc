@@ -78,8 +78,10 @@ void Svg::Text(double x, double y, std::string_view text, std::string_view style
   if (rotate != 0.0) {
     body_ += " transform=\"rotate(" + Num(rotate) + " " + Num(x) + " " + Num(y) + ")\"";
   }
-  if (!style.empty()) body_ += " " + std::string(style);
-  body_ += ">" + XmlEscape(text) + "</text>\n";
+  // Appended piece by piece: `"literal" + std::string&&` trips GCC 12's -Wrestrict false
+  // positive at -O3.
+  if (!style.empty()) body_.append(" ").append(style);
+  body_.append(">").append(XmlEscape(text)).append("</text>\n");
 }
 
 void Svg::Raw(std::string_view markup) { body_ += markup; }
@@ -94,8 +96,8 @@ std::string Svg::Finish(std::string_view extra_root_attributes) const {
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Num(width_) +
                     "\" height=\"" + Num(height_) + "\" viewBox=\"0 0 " + Num(width_) + " " +
                     Num(height_) + "\" font-family=\"sans-serif\" font-size=\"12\"";
-  if (!extra_root_attributes.empty()) out += " " + std::string(extra_root_attributes);
-  out += ">\n" + body_ + "</svg>\n";
+  if (!extra_root_attributes.empty()) out.append(" ").append(extra_root_attributes);
+  out.append(">\n").append(body_).append("</svg>\n");
   return out;
 }
 
