@@ -6,6 +6,12 @@ function(shepherd_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off)
   if(SHEPHERD_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+    # GCC 12 at -O3 reports impossible std::string overlaps ("accessing 9223372036854775810 or
+    # more bytes", GCC bug 105329) for plain `"text" + std::string`: kept as a warning, not an
+    # error, so Release builds with -Werror work. CI's RelWithDebInfo (-O2) never emits it.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(${target} PRIVATE -Wno-error=restrict)
+    endif()
   endif()
 endfunction()
 
