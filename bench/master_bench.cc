@@ -206,24 +206,37 @@ double Scaling(int workers, std::int64_t budget) {
   return rate;
 }
 
-void Overhead(std::int64_t budget, int threads) {
-  Service s = StartService("overhead", false, 1, threads, false);
-  const proto::JobSpec spec = EvoJob(budget, 50, 4);
-  // CPU used by the job only (not start-up): the difference over the job.
-  const double master_cpu0 = CpuSeconds(s.pids[0]);
-  const double worker_cpu0 = CpuSeconds(s.pids[1]);
-  JobRun run = RunJob(s, spec);
-  const double master_cpu = CpuSeconds(s.pids[0]) - master_cpu0;
-  const double worker_cpu = CpuSeconds(s.pids[1]) - worker_cpu0;
+// A job run on a one-worker service, with the CPU its master and its worker used for the job
+// only (not start-up): the differences over the job.
+struct MeasuredJob {
+  JobRun run;
+  double master_cpu = 0, worker_cpu = 0;
+};
+
+MeasuredJob RunMeasuredJob(Service& s, const proto::JobSpec& spec) {
+  const double master0 = CpuSeconds(s.pids[0]);
+  const double worker0 = CpuSeconds(s.pids[1]);
+  MeasuredJob m;
+  m.run = RunJob(s, spec);
+  m.master_cpu = CpuSeconds(s.pids[0]) - master0;
+  m.worker_cpu = CpuSeconds(s.pids[1]) - worker0;
   Stop(s.pids);
+  return m;
+}
+
+void Overhead(std::int64_t budget, int threads) {
+  const proto::JobSpec spec = EvoJob(budget, 50, 4);
+  Service s = StartService("overhead", false, 1, threads, false);
+  const MeasuredJob real = RunMeasuredJob(s, spec);
+  const JobRun& run = real.run;
+  const double master_cpu = real.master_cpu;
+  const double worker_cpu = real.worker_cpu;
   // The worker's protocol work alone: the same job with the zero-cost evaluator.
   Service z = StartService("overhead-zero", false, 1, threads, true);
-  const double zero_worker_cpu0 = CpuSeconds(z.pids[1]);
-  const double zero_master_cpu0 = CpuSeconds(z.pids[0]);
-  JobRun zero = RunJob(z, spec);
-  const double zero_worker_cpu = CpuSeconds(z.pids[1]) - zero_worker_cpu0;
-  const double zero_master_cpu = CpuSeconds(z.pids[0]) - zero_master_cpu0;
-  Stop(z.pids);
+  const MeasuredJob zero_cost = RunMeasuredJob(z, spec);
+  const JobRun& zero = zero_cost.run;
+  const double zero_worker_cpu = zero_cost.worker_cpu;
+  const double zero_master_cpu = zero_cost.master_cpu;
   auto store = service::JobStore::Open(s.dir + "/jobs.db");
   auto records = (*store)->LoadEvaluations(run.job);
   double simulated = 0;

@@ -793,14 +793,14 @@ void Master::Impl::Dispatch() {
       blocked.insert(&w);
     }
   };
+  const auto threads = [](const Worker* x) {
+    return std::max<std::int64_t>(1, x->info.threads());
+  };
   for (;;) {
     Worker* w = nullptr;
     for (Worker* c : order) {
       if (c->credit <= 0 || blocked.count(c)) continue;
       // c less loaded than w: in_flight/threads compared without division.
-      const auto threads = [](const Worker* x) {
-        return std::max<std::int64_t>(1, x->info.threads());
-      };
       if (w == nullptr || static_cast<std::int64_t>(c->in_flight.size()) * threads(w) <
                               static_cast<std::int64_t>(w->in_flight.size()) * threads(c)) {
         w = c;

@@ -150,13 +150,13 @@ void Worker::Impl::EvaluationThread(int index) {
   zmq::socket_t notify(context_, zmq::socket_type::push);
   notify.set(zmq::sockopt::linger, 0);
   notify.connect(wakeup_endpoint_);
+  auto wake_loop = [&notify] {
+    try {
+      notify.send(zmq::message_t(), zmq::send_flags::dontwait);
+    } catch (const zmq::error_t&) {
+    }
+  };
   for (;;) {
-    auto wake_loop = [&notify] {
-      try {
-        notify.send(zmq::message_t(), zmq::send_flags::dontwait);
-      } catch (const zmq::error_t&) {
-      }
-    };
     Item item;
     bool running_low;
     {
