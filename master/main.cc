@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
                  "CURVE (docs/security.md)");
   app.add_option("--curve-allowed-dir", options.curve.allowed_keys_dir,
                  "folder of the allowed workers' and clients' public keys (*.pub; the file name "
-                 "is the peer's name); re-read when a peer connects");
+                 "is the peer's name): keys in DIR/workers only run as workers, keys in "
+                 "DIR/clients only act as clients, keys in DIR itself both; re-read when a peer "
+                 "connects");
   app.add_flag("--synthetic-engine", synthetic,
                "run every job with the synthetic test engine (benchmarks and tests)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")

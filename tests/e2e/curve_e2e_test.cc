@@ -128,6 +128,56 @@ TEST(CurveE2eTest, KeygenMasterWorkerAndClients) {
   EXPECT_NE(log.find("does not speak CURVE"), std::string::npos) << log;
 }
 
+// Roles: a key in allowed/workers/ only runs as a worker, one in allowed/clients/ only acts as a
+// client; a worker started with a client key exits with one clear line.
+TEST(CurveE2eTest, KeysInWorkersAndClientsFoldersKeepTheirRoles) {
+  const std::string dir = TempDir("roles");
+  const std::string keys = dir + "/keys";
+  const std::string allowed = dir + "/allowed";
+  for (const char* name : {"master", "node", "carol"}) {
+    ASSERT_EQ(RunCli(std::string("keygen --out ") + keys + " --name " + name).exit_code, 0);
+  }
+  std::filesystem::create_directories(allowed + "/workers");
+  std::filesystem::create_directories(allowed + "/clients");
+  std::filesystem::copy_file(keys + "/node.pub", allowed + "/workers/node.pub");
+  std::filesystem::copy_file(keys + "/carol.pub", allowed + "/clients/carol.pub");
+  MasterEndpoints ep;
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
+                            {"--synthetic-engine", "--curve-secret-key", keys + "/master.key",
+                             "--curve-allowed-dir", allowed});
+  ASSERT_FALSE(ep.listen.empty());
+  const std::string curve = " --curve-master-key " + keys + "/master.pub --curve-key " + keys;
+  auto node = StartWorker(ep.listen, 2, dir + "/node.log",
+                          {"--zero-cost", "--curve-master-key", keys + "/master.pub",
+                           "--curve-key", keys + "/node.key"});
+  std::ofstream(dir + "/job.txtpb") << kJob;
+  const std::string m = " --master " + ep.listen + " --timeout-ms 2000";
+
+  CommandResult as_worker = RunCli("submit " + dir + "/job.txtpb" + m + curve + "/node.key");
+  EXPECT_NE(as_worker.exit_code, 0);
+  EXPECT_EQ(Lines(as_worker.output), 1) << as_worker.output;
+  EXPECT_NE(as_worker.output.find("'node' is a worker key"), std::string::npos) << as_worker.output;
+
+  CommandResult submit = RunCli("submit " + dir + "/job.txtpb" + m + curve + "/carol.key");
+  ASSERT_EQ(submit.exit_code, 0) << submit.output;
+  EXPECT_EQ(Trim(submit.output), "1");
+  CommandResult watch = RunCli("watch " + Trim(submit.output) + m + curve + "/carol.key");
+  EXPECT_EQ(watch.exit_code, 0) << watch.output;
+  EXPECT_NE(watch.output.find("400/400"), std::string::npos) << watch.output;
+
+  auto impostor = StartWorker(ep.listen, 1, dir + "/impostor.log",
+                              {"--zero-cost", "--curve-master-key", keys + "/master.pub",
+                               "--curve-key", keys + "/carol.key"});
+  EXPECT_EQ(impostor->Wait(10000ms), 1) << ReadAll(dir + "/impostor.log");
+  const std::string said = ReadAll(dir + "/impostor.log");
+  EXPECT_NE(said.find("shepherd-worker: the master at " + ep.listen +
+                      " refuses this worker: 'carol' is a client key"),
+            std::string::npos)
+      << said;
+  master->Kill(SIGTERM);
+  EXPECT_EQ(master->Wait(), 0);
+}
+
 TEST(CurveE2eTest, MasterWithBadKeysDoesNotStart) {
   const std::string dir = TempDir("bad");
   ASSERT_EQ(RunCli("keygen --out " + dir + " --name master").exit_code, 0);

@@ -570,5 +570,135 @@ TEST(CurveMasterTest, ThePerClientLimitCountsPerKey) {
   EXPECT_EQ(jobs->list_jobs_reply().jobs(3).owner(), "mallory");
 }
 
+
+// --- roles: workers/ and clients/ ---
+
+// Copies keys/NAME.pub into allowed/SUBFOLDER/.
+void Allow(const KeyRing& ring, const std::string& name, const std::string& subfolder) {
+  const std::string folder = ring.allowed + "/" + subfolder;
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(ring.keys + "/" + name + ".pub", folder + "/" + name + ".pub");
+}
+
+TEST(CurveKeysTest, AnAllowedKeyTakesItsRoleFromItsFolder) {
+  KeyRing ring;  // alice.pub and worker.pub at the top
+  MakeKeys(ring.keys, "node");
+  MakeKeys(ring.keys, "carol");
+  Allow(ring, "node", "workers");
+  Allow(ring, "carol", "clients");
+  std::filesystem::create_directories(ring.allowed + "/other");  // not a role: not read
+  std::filesystem::copy_file(ring.keys + "/mallory.pub", ring.allowed + "/other/mallory.pub");
+  auto allowed = LoadAllowedKeys(ring.allowed);
+  ASSERT_TRUE(allowed.ok()) << allowed.status();
+  std::map<std::string, std::string> role_of;
+  for (const auto& [key, who] : *allowed) role_of[who.name] = PeerRoleName(who.role);
+  EXPECT_EQ(role_of, (std::map<std::string, std::string>{
+                         {"alice", "any"}, {"worker", "any"}, {"node", "worker"}, {"carol", "client"}}));
+  // One key in two folders is an error naming both files.
+  std::filesystem::copy_file(ring.keys + "/alice.pub", ring.allowed + "/clients/alice-again.pub");
+  auto twice = LoadAllowedKeys(ring.allowed);
+  ASSERT_FALSE(twice.ok());
+  EXPECT_THAT(std::string(twice.status().message()),
+              HasSubstr("clients/alice-again.pub holds the same key as " + ring.allowed + "/alice.pub"));
+}
+
+TEST(CurveMasterTest, RolesLimitWhatAKeyMayDo) {
+  auto log = CaptureLog();
+  KeyRing ring;
+  MakeKeys(ring.keys, "node");
+  MakeKeys(ring.keys, "carol");
+  Allow(ring, "node", "workers");
+  Allow(ring, "carol", "clients");
+  test::MasterThread master(CurveMasterOptions(ring));
+
+  // A worker key runs evaluations of a client key's job.
+  worker::WorkerOptions wo = test::FastWorkerOptions(master.endpoint(), 2, 1);
+  wo.curve = ring.Client("node");
+  test::WorkerThread node(wo);
+  Client carol(master.endpoint(), 3000, ring.Client("carol"));
+  const std::uint64_t job = test::Submit(carol, test::SyntheticJob(60, 4));
+  ASSERT_NE(job, 0u);
+  EXPECT_EQ(test::WaitForJob(carol, job, 20s).state(), proto::JOB_DONE);
+  EXPECT_GE(node.evaluations_run(), 60);
+
+  // The worker key may not act as a client: not submit, list, read or cancel.
+  Client as_client(master.endpoint(), 3000, ring.Client("node"));
+  proto::Envelope submit;
+  *submit.mutable_submit_job()->mutable_spec() = test::SyntheticJob(50, 1);
+  auto submitted = as_client.Call(submit);
+  ASSERT_FALSE(submitted.ok());
+  EXPECT_TRUE(absl::IsPermissionDenied(submitted.status())) << submitted.status();
+  EXPECT_THAT(std::string(submitted.status().message()), HasSubstr("'node' is a worker key"));
+  EXPECT_TRUE(absl::IsPermissionDenied(as_client.Call(ListJobs()).status()));
+  proto::Envelope cancel;
+  cancel.mutable_cancel_job()->set_job_id(job);
+  EXPECT_TRUE(absl::IsPermissionDenied(as_client.Call(cancel).status()));
+  auto jobs = carol.Call(ListJobs());
+  ASSERT_TRUE(jobs.ok());
+  EXPECT_EQ(jobs->list_jobs_reply().jobs_size(), 1);  // nothing was submitted by node
+
+  // The client key may not run as a worker: the worker stops with the reason, having run nothing.
+  worker::WorkerOptions fake = test::FastWorkerOptions(master.endpoint(), 1, 2);
+  fake.curve = ring.Client("carol");
+  test::WorkerThread impostor(fake);
+  const std::uint64_t second = test::Submit(carol, test::SyntheticJob(40, 5));
+  ASSERT_NE(second, 0u);
+  std::optional<absl::Status> exit = impostor.WaitForExit(5000ms);
+  ASSERT_TRUE(exit.has_value()) << "a worker with a client key kept running";
+  EXPECT_TRUE(absl::IsPermissionDenied(*exit)) << *exit;
+  EXPECT_THAT(std::string(exit->message()), HasSubstr("'carol' is a client key"));
+  EXPECT_EQ(impostor.evaluations_run(), 0);
+  EXPECT_EQ(test::WaitForJob(carol, second, 20s).state(), proto::JOB_DONE);
+  proto::Envelope list_workers;
+  list_workers.mutable_list_workers();
+  auto workers = carol.Call(list_workers);
+  ASSERT_TRUE(workers.ok());
+  EXPECT_EQ(workers->list_workers_reply().workers_size(), 1);
+  EXPECT_TRUE(log->Contains("is a client key (clients/carol.pub)")) << log->All();
+}
+
+TEST(CurveMasterTest, WorkerKeysMayNotReadTheStatusSocket) {
+  auto log = CaptureLog();
+  KeyRing ring;
+  MakeKeys(ring.keys, "node");
+  MakeKeys(ring.keys, "carol");
+  Allow(ring, "node", "workers");
+  Allow(ring, "carol", "clients");
+  test::MasterThread master(CurveMasterOptions(ring));
+  zmq::context_t context;
+  auto subscriber = [&](const std::string& name) {
+    auto sub = std::make_unique<zmq::socket_t>(context, zmq::socket_type::sub);
+    sub->set(zmq::sockopt::linger, 0);
+    EXPECT_TRUE(ApplyCurveClient(sub->handle(), ring.Client(name)).ok());
+    sub->set(zmq::sockopt::subscribe, "");
+    sub->connect(master.status_endpoint());
+    return sub;
+  };
+  auto carol = subscriber("carol");
+  auto node = subscriber("node");
+  auto alice = subscriber("alice");  // top of the folder: may do anything
+  zmq::socket_t* subs[3] = {carol.get(), node.get(), alice.get()};
+  int got[3] = {0, 0, 0};
+  // The master beats every second: 3 s give the allowed subscribers several events.
+  const auto deadline = std::chrono::steady_clock::now() + 3000ms;
+  while (std::chrono::steady_clock::now() < deadline) {
+    zmq::pollitem_t items[3];
+    for (int i = 0; i < 3; ++i) items[i] = {subs[i]->handle(), 0, ZMQ_POLLIN, 0};
+    zmq::poll(items, 3, 50ms);
+    for (int i = 0; i < 3; ++i) {
+      std::vector<zmq::message_t> parts;
+      if ((items[i].revents & ZMQ_POLLIN) &&
+          zmq::recv_multipart(*subs[i], std::back_inserter(parts), zmq::recv_flags::dontwait)) {
+        ++got[i];
+      }
+    }
+  }
+  EXPECT_GT(got[0], 0) << "a client key received no status event";
+  EXPECT_GT(got[2], 0) << "a key at the top of the folder received no status event";
+  EXPECT_EQ(got[1], 0) << "a worker key received status events";
+  EXPECT_TRUE(log->Contains("'node' is a worker key (workers/) and may not read the status socket"))
+      << log->All();
+}
+
 }  // namespace
 }  // namespace shepherd::service

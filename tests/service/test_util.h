@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -61,7 +62,10 @@ class MasterThread {
 class WorkerThread {
  public:
   explicit WorkerThread(worker::WorkerOptions options) : worker_(std::move(options)) {
-    thread_ = std::thread([this] { status_ = worker_.Run(stop_); });
+    thread_ = std::thread([this] {
+      status_ = worker_.Run(stop_);
+      exited_ = true;
+    });
   }
   ~WorkerThread() { Stop(); }
   void Stop() {
@@ -69,10 +73,21 @@ class WorkerThread {
     if (thread_.joinable()) thread_.join();
   }
   std::int64_t evaluations_run() const { return worker_.evaluations_run(); }
+  // Waits up to `timeout` for the worker to stop by itself; then its Run status, else nullopt.
+  std::optional<absl::Status> WaitForExit(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!exited_ && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!exited_) return std::nullopt;
+    Stop();
+    return status_;
+  }
 
  private:
   worker::Worker worker_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> exited_{false};
   std::thread thread_;
   absl::Status status_;
 };

@@ -65,6 +65,7 @@ absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
           case proto::ERROR_NOT_FOUND: return absl::NotFoundError(msg);
           case proto::ERROR_INVALID_ARGUMENT: return absl::InvalidArgumentError(msg);
           case proto::ERROR_RESOURCE_EXHAUSTED: return absl::ResourceExhaustedError(msg);
+          case proto::ERROR_PERMISSION_DENIED: return absl::PermissionDeniedError(msg);
           case proto::ERROR_VERSION:
             return absl::FailedPreconditionError(absl::StrCat("protocol mismatch: ", msg));
           default: return absl::InternalError(absl::StrCat("master: ", msg));

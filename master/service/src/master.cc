@@ -177,6 +177,10 @@ class Master::Impl {
   void OnResults(Worker& w, const proto::ResultBatch& batch);
   void RemoveWorker(const std::string& identity, const std::string& why);
 
+  // An ERROR_PERMISSION_DENIED reply when a CURVE peer's role (kRoleProperty: "worker" or
+  // "client"; "" or "any" may do anything) does not allow the message.
+  std::optional<proto::Envelope> RoleRefusal(const std::string& role, const std::string& peer,
+                                             const proto::Envelope& e);
   proto::Envelope OnSubmit(const proto::SubmitJob& m, const std::string& owner,
                            std::uint64_t request_id);
   // An ERROR_RESOURCE_EXHAUSTED reply if a job of `owner` would break a job limit.
@@ -246,7 +250,8 @@ absl::Status Master::Impl::Init() {
   store_ = std::move(*store);
   auto security = ServerSecurity::Start(
       context_, options_.curve,
-      {{&router_, options_.listen_endpoint}, {&publisher_, options_.status_endpoint}});
+      {{&router_, options_.listen_endpoint},
+       {&publisher_, options_.status_endpoint, /*status=*/true}});
   if (!security.ok()) return security.status();
   security_ = std::move(*security);
   try {
@@ -416,7 +421,52 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     Send(identity, req_style, MakeError(code, envelope.status().message()));
     return;
   }
+  const std::string role = MessageProperty(parts.back(), kRoleProperty);
+  if (auto refusal = RoleRefusal(role, PeerName(parts.back(), identity), *envelope)) {
+    Send(identity, req_style, *refusal);
+    return;
+  }
   HandleEnvelope(identity, PeerName(parts.back(), identity), req_style, *envelope);
+}
+
+std::optional<proto::Envelope> Master::Impl::RoleRefusal(const std::string& role,
+                                                         const std::string& peer,
+                                                         const proto::Envelope& e) {
+  // Messages only a worker sends, and those only a client sends; the rest anyone may.
+  bool worker_message = false, client_message = false;
+  switch (e.body_case()) {
+    case proto::Envelope::kHello:
+    case proto::Envelope::kWorkRequest:
+    case proto::Envelope::kResultBatch:
+    case proto::Envelope::kHeartbeat:
+      worker_message = true;
+      break;
+    case proto::Envelope::kSubmitJob:
+    case proto::Envelope::kListJobs:
+    case proto::Envelope::kGetJobStatus:
+    case proto::Envelope::kGetJobResult:
+    case proto::Envelope::kCancelJob:
+    case proto::Envelope::kListWorkers:
+      client_message = true;
+      break;
+    default:
+      break;
+  }
+  std::string why;
+  if (role == PeerRoleName(PeerRole::kWorker) && client_message) {
+    why = absl::StrCat("'", peer, "' is a worker key (workers/", peer,
+                       ".pub): it may not act as a client; use a key in clients/ or at the top "
+                       "of the allowed folder");
+  } else if (role == PeerRoleName(PeerRole::kClient) && worker_message) {
+    why = absl::StrCat("'", peer, "' is a client key (clients/", peer,
+                       ".pub): it may not run as a worker; use a key in workers/ or at the top "
+                       "of the allowed folder");
+  } else {
+    return std::nullopt;
+  }
+  ++dropped_frames_;
+  if (PeerLogAllowed()) spdlog::warn("master: refused a request: {}", why);
+  return MakeError(proto::ERROR_PERMISSION_DENIED, why, e.request_id());
 }
 
 void Master::Impl::HandleEnvelope(const std::string& identity, const std::string& peer,

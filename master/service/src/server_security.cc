@@ -21,6 +21,7 @@ namespace {
 
 constexpr const char* kZapEndpoint = "inproc://zeromq.zap.01";  // fixed by RFC 27
 constexpr const char* kZapDomain = "shepherd";
+constexpr const char* kStatusZapDomain = "shepherd-status";  // the status PUB socket
 constexpr std::int64_t kRescanIntervalMs = 1000;
 constexpr std::int64_t kRefusalLogIntervalMs = 60000;
 
@@ -57,44 +58,85 @@ std::string HandshakeFailure(std::uint32_t code) {
   }
 }
 
-absl::StatusOr<std::map<std::string, std::string>> ScanAllowedKeys(
-    const std::string& dir, std::vector<std::string>* problems) {
+// The .pub files directly in `dir`, sorted; a missing folder has none when `optional`.
+absl::Status ListPublicKeyFiles(const std::filesystem::path& dir, bool optional,
+                                std::vector<std::filesystem::path>* files) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  std::vector<fs::path> files;
+  if (optional && !fs::exists(dir, ec)) return absl::OkStatus();
+  std::vector<fs::path> found;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->path().extension() == ".pub") files.push_back(it->path());
+    if (it->path().extension() == ".pub") found.push_back(it->path());
   }
   if (ec) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("curve.allowed_keys_dir: cannot read ", dir, ": ", ec.message()));
+    return absl::InvalidArgumentError(absl::StrCat("curve.allowed_keys_dir: cannot read ",
+                                                   dir.string(), ": ", ec.message()));
   }
-  std::sort(files.begin(), files.end());
-  std::map<std::string, std::string> allowed;
+  std::sort(found.begin(), found.end());
+  files->insert(files->end(), found.begin(), found.end());
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::map<std::string, AllowedKey>> ScanAllowedKeys(
+    const std::string& dir, std::vector<std::string>* problems) {
+  namespace fs = std::filesystem;
+  struct Group {
+    const char* subfolder;
+    PeerRole role;
+  };
+  const Group groups[] = {{"", PeerRole::kAny}, {"workers", PeerRole::kWorker},
+                          {"clients", PeerRole::kClient}};
+  std::map<std::string, AllowedKey> allowed;
   std::map<std::string, std::string> file_of;
-  for (const fs::path& file : files) {
-    auto key = LoadCurvePublicKey(file.string());
-    std::string problem;
-    if (!key.ok()) {
-      problem = std::string(key.status().message());
-    } else if (auto seen = file_of.find(*key); seen != file_of.end()) {
-      problem = absl::StrCat(file.string(), " holds the same key as ", seen->second);
-    } else {
-      allowed.emplace(*key, file.stem().string());
-      file_of.emplace(*key, file.string());
-      continue;
+  for (const Group& group : groups) {
+    std::vector<fs::path> files;
+    const bool top = group.subfolder[0] == '\0';
+    const fs::path folder = top ? fs::path(dir) : fs::path(dir) / group.subfolder;
+    if (absl::Status st = ListPublicKeyFiles(folder, !top, &files); !st.ok()) return st;
+    for (const fs::path& file : files) {
+      auto key = LoadCurvePublicKey(file.string());
+      std::string problem;
+      if (!key.ok()) {
+        problem = std::string(key.status().message());
+      } else if (auto seen = file_of.find(*key); seen != file_of.end()) {
+        problem = absl::StrCat(file.string(), " holds the same key as ", seen->second);
+      } else {
+        allowed.emplace(*key, AllowedKey{file.stem().string(), group.role});
+        file_of.emplace(*key, file.string());
+        continue;
+      }
+      if (problems == nullptr) {
+        return absl::InvalidArgumentError(absl::StrCat("curve.allowed_keys_dir: ", problem));
+      }
+      problems->push_back(problem);
     }
-    if (problems == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat("curve.allowed_keys_dir: ", problem));
-    }
-    problems->push_back(problem);
   }
   return allowed;
 }
 
+// ZMTP metadata (RFC 23) of one property, as a ZAP reply's last frame carries it.
+std::string Metadata(std::string_view name, std::string_view value) {
+  std::string out;
+  out.push_back(static_cast<char>(name.size()));
+  out.append(name);
+  const auto n = static_cast<std::uint32_t>(value.size());
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((n >> shift) & 0xff));
+  out.append(value);
+  return out;
+}
+
 }  // namespace
 
-absl::StatusOr<std::map<std::string, std::string>> LoadAllowedKeys(const std::string& dir) {
+const char* PeerRoleName(PeerRole role) {
+  switch (role) {
+    case PeerRole::kWorker: return "worker";
+    case PeerRole::kClient: return "client";
+    case PeerRole::kAny: break;
+  }
+  return "any";
+}
+
+absl::StatusOr<std::map<std::string, AllowedKey>> LoadAllowedKeys(const std::string& dir) {
   return ScanAllowedKeys(dir, nullptr);
 }
 
@@ -152,7 +194,7 @@ absl::StatusOr<std::unique_ptr<ServerSecurity>> ServerSecurity::Start(
     for (const Socket& s : sockets) {
       s.socket->set(zmq::sockopt::curve_server, true);
       s.socket->set(zmq::sockopt::curve_secretkey, own->secret_key);
-      s.socket->set(zmq::sockopt::zap_domain, kZapDomain);
+      s.socket->set(zmq::sockopt::zap_domain, s.status ? kStatusZapDomain : kZapDomain);
       auto monitor = std::make_unique<Monitor>();
       const std::string monitor_endpoint =
           absl::StrCat("inproc://shepherd.security.monitor.", n++);
@@ -218,14 +260,15 @@ void ServerSecurity::AnswerZap(std::vector<zmq::message_t>& request) {
   // Request (RFC 27): version, request id, domain, address, routing id, mechanism, credentials.
   // Reply: version, request id, status code, status text, user id, metadata.
   std::string request_id = request.size() > 1 ? request[1].to_string() : "";
-  auto reply = [&](const char* code, const std::string& text, const std::string& user) {
+  auto reply = [&](const char* code, const std::string& text, const std::string& user,
+                   const std::string& metadata = "") {
     std::vector<zmq::message_t> out;
     out.emplace_back(std::string_view("1.0"));
     out.emplace_back(std::string_view(request_id));
     out.emplace_back(std::string_view(code));
     out.emplace_back(std::string_view(text));
     out.emplace_back(std::string_view(user));
-    out.emplace_back();
+    out.emplace_back(std::string_view(metadata));
     zmq::send_multipart(*zap_, out);
   };
   if (request.size() < 6 || request[0].to_string_view() != "1.0") {
@@ -266,8 +309,17 @@ void ServerSecurity::AnswerZap(std::vector<zmq::message_t>& request) {
     reply("400", "public key not allowed", "");
     return;
   }
-  spdlog::debug("master: CURVE peer '{}' connected from {}", found->second, address);
-  reply("200", "OK", found->second);
+  const AllowedKey& peer = found->second;
+  if (peer.role == PeerRole::kWorker && request[2].to_string_view() == kStatusZapDomain) {
+    LogRefused(absl::StrCat(address, "|", key, "|status"),
+               absl::StrCat(address, ": '", peer.name,
+                            "' is a worker key (workers/) and may not read the status socket"));
+    reply("400", "worker keys may not subscribe to status", "");
+    return;
+  }
+  spdlog::debug("master: CURVE peer '{}' ({}) connected from {}", peer.name,
+                PeerRoleName(peer.role), address);
+  reply("200", "OK", peer.name, Metadata(kRoleProperty, PeerRoleName(peer.role)));
 }
 
 void ServerSecurity::OnMonitorEvent(Monitor& m, std::vector<zmq::message_t>& event) {

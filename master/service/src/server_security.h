@@ -15,15 +15,34 @@
 
 namespace shepherd::service {
 
-// The allowed peers: every NAME.pub file of a folder, public key (Z85) -> NAME.
-// Errors of Load: the folder cannot be read, or a .pub file is not a public key file (named).
-absl::StatusOr<std::map<std::string, std::string>> LoadAllowedKeys(const std::string& dir);
+// What an allowed key may do, from where its NAME.pub lies in the allowed folder: at the top,
+// anything (worker and client); in workers/, only run as a worker; in clients/, only act as a
+// client (submit, read, cancel, watch).
+enum class PeerRole { kAny, kWorker, kClient };
+
+// The role's name as the ZAP handler hands it on ("any", "worker", "client").
+const char* PeerRoleName(PeerRole role);
+
+// The message property (ZAP metadata) that carries a CURVE peer's role; absent without CURVE.
+inline constexpr const char* kRoleProperty = "X-Shepherd-Role";
+
+struct AllowedKey {
+  std::string name;  // the .pub file's stem: the ZAP User-Id
+  PeerRole role = PeerRole::kAny;
+};
+
+// The allowed peers, public key (Z85) -> key: every NAME.pub file of `dir` and of its
+// subfolders workers/ and clients/ (either may be missing).
+// Errors: a folder cannot be read, a .pub file is not a public key file, or one key is in two
+// files (each named).
+absl::StatusOr<std::map<std::string, AllowedKey>> LoadAllowedKeys(const std::string& dir);
 
 class ServerSecurity {
  public:
   struct Socket {
     zmq::socket_t* socket;
     std::string endpoint;  // as configured, for the log
+    bool status = false;   // the status PUB socket: worker keys are refused there
   };
 
   // With keys.enabled(): loads the key pair and the allowed folder, starts the thread that
@@ -56,7 +75,7 @@ class ServerSecurity {
   void LogRefused(const std::string& group, const std::string& message);
 
   std::string allowed_dir_;
-  std::map<std::string, std::string> allowed_;  // public key -> name
+  std::map<std::string, AllowedKey> allowed_;  // public key -> name and role
   std::int64_t last_scan_ms_ = 0;
   std::unique_ptr<zmq::socket_t> zap_;
   std::vector<std::unique_ptr<Monitor>> monitors_;

@@ -100,6 +100,7 @@ class Worker::Impl {
   std::string worker_id_;
   int capacity_ = 1;
   int interval_ms_ = 1000;
+  absl::Status fatal_;  // the master refused this worker for good (its key's role): stop
   int liveness_ = 3;
 
   zmq::context_t context_{1};
@@ -342,6 +343,15 @@ void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
         }
         return;
       }
+      if (e.error().code() == proto::ERROR_PERMISSION_DENIED) {
+        // Retrying cannot help: the key has to change.
+        spdlog::error("worker {}: the master refuses this worker: {}", worker_id_,
+                      e.error().message());
+        fatal_ = absl::PermissionDeniedError(
+            absl::StrCat("the master at ", options_.master_endpoint, " refuses this worker: ",
+                         e.error().message()));
+        return;
+      }
       spdlog::warn("worker: master reports {}: {}", proto::ErrorCode_Name(e.error().code()),
                    e.error().message());
       return;
@@ -364,11 +374,11 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
   }
   int backoff = options_.initial_backoff_ms;
   int linger_left_ms = -1;  // until held results must be sent
-  while (!stop.load()) {
+  while (!stop.load() && fatal_.ok()) {
     if (!Connect()) return absl::InvalidArgumentError(
         absl::StrCat("cannot connect to ", options_.master_endpoint));
     bool alive = true;
-    while (!stop.load() && alive) {
+    while (!stop.load() && alive && fatal_.ok()) {
       zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0},
                                  {wakeup_->handle(), 0, ZMQ_POLLIN, 0}};
       try {
@@ -422,7 +432,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
         Send(beat);
       }
     }
-    if (stop.load()) break;
+    if (stop.load() || !fatal_.ok()) break;
     socket_.reset();
     for (int waited = 0; waited < backoff && !stop.load(); waited += 10) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -445,7 +455,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
   for (std::thread& t : threads_) t.join();
   threads_.clear();
   spdlog::info("worker {}: stopped after {} evaluations", worker_id_, owner_->evaluations_run());
-  return absl::OkStatus();
+  return fatal_;
 }
 
 Worker::Worker(WorkerOptions options) : options_(std::move(options)) {}
