@@ -1,4 +1,6 @@
 // shepherd result JOB: the best design, its cost and a CSV of every evaluation.
+#include <fstream>
+#include <iostream>
 #include <memory>
 
 #include "commands.h"
@@ -13,12 +15,17 @@ void AddResultCommand(CLI::App& app) {
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
   auto dot_path = std::make_shared<std::string>();
+  auto evaluations_path = std::make_shared<std::string>();
   cmd->add_option("JOB", *job, "job id")->required();
+  cmd->add_option("--evaluations", *evaluations_path,
+                  "also fetch every finished evaluation over the connection and write it as "
+                  "CSV to FILE ('-': stdout), from any machine (the path the master prints is "
+                  "on the master's machine)");
   cmd->add_option("--dot", *dot_path,
                   "also write the best design (Pistacchio) as a Graphviz graph to FILE ('-': "
                   "stdout)");
   AddServiceOptions(cmd, options.get());
-  cmd->callback([options, job, dot_path] {
+  cmd->callback([options, job, dot_path, evaluations_path] {
     service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;
     req.mutable_get_job_result()->set_job_id(*job);
@@ -27,6 +34,19 @@ void AddResultCommand(CLI::App& app) {
       if (!result.has_best()) ExitWithError("--dot: job has no design yet");
       WriteFsmDotOrExit(result.best().controller(), *dot_path);
       if (*dot_path == "-") return;  // stdout holds the graph alone
+    }
+    if (!evaluations_path->empty()) {
+      auto rows = service::FetchJobEvaluations(client, *job);
+      if (!rows.ok()) ExitWithError(rows.status());
+      const std::string csv = service::EvaluationsCsv(*job, *rows);
+      if (*evaluations_path == "-") {
+        std::cout << csv;
+        return;  // stdout holds the CSV alone
+      }
+      std::ofstream out(*evaluations_path, std::ios::trunc);
+      out << csv;
+      out.close();
+      if (!out) ExitWithError("--evaluations: cannot write '" + *evaluations_path + "'");
     }
     PrintResult(result, options->json);
   });

@@ -31,6 +31,11 @@ int CountLines(const std::string& path) {
   return n;
 }
 
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 std::string Trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -104,6 +109,15 @@ TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   const std::string csv = Trim(result.output.substr(at + marker.size()));
   EXPECT_EQ(CountLines(csv), 3001) << csv;
   EXPECT_NE(RunCli("result 1 --json" + m).output.find("\"evaluations_csv\""), std::string::npos);
+  // --evaluations fetches the same rows over the connection (a client on another machine).
+  CommandResult fetched = RunCli("result 1 --evaluations -" + m);
+  EXPECT_EQ(fetched.exit_code, 0) << fetched.output;
+  EXPECT_EQ(fetched.output, ReadAll(csv));
+  EXPECT_EQ(RunCli("result 1 --evaluations " + dir + "/fetched.csv" + m).exit_code, 0);
+  EXPECT_EQ(ReadAll(dir + "/fetched.csv"), ReadAll(csv));
+  CommandResult unknown = RunCli("result 77 --evaluations -" + m);
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("no job 77"), std::string::npos) << unknown.output;
   // The synthetic engine's designs are not state machines: --dot says so in one line.
   CommandResult dot = RunCli("result 1 --dot -" + m);
   EXPECT_NE(dot.exit_code, 0);

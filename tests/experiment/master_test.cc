@@ -92,6 +92,10 @@ TEST(Master, SameResultsAsLocal) {
     EXPECT_EQ(testing::ReadFile(dir / "master" / name), testing::ReadFile(dir / "local" / name)) << name;
   }
   EXPECT_GT(testing::ReadFile(dir / "master" / "evaluations.csv").size(), 1000u);
+  // Everything came over the connection: the master wrote no file of its own for a client to
+  // read (so a client on another machine gets the same).
+  EXPECT_TRUE(!std::filesystem::exists(dir / "state" / "results") ||
+              std::filesystem::is_empty(dir / "state" / "results"));
 }
 
 TEST(Master, NoMasterIsAClearError) {

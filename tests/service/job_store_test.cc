@@ -127,6 +127,31 @@ TEST(JobStoreTest, EvaluationsAreJournaledOnceAndSurviveReopening) {
   EXPECT_FALSE(checkpoint->has_value());
 }
 
+TEST(JobStoreTest, EvaluationPagesStartAtTheirFirstIdAndKeepOrder) {
+  auto store = JobStore::Open(test::TempDir("store") + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  std::vector<EvaluationRecord> batch;
+  for (std::uint64_t id : {4, 0, 2, 1, 3}) batch.push_back(Record(1, id, 0.5 * id));
+  batch.push_back(Record(2, 0, 9.0));  // another job's row is never returned
+  ASSERT_TRUE((*store)->AppendEvaluations(batch).ok());
+  auto ids = [&](std::uint64_t from, std::int64_t limit) {
+    std::vector<std::uint64_t> out;
+    auto page = (*store)->LoadEvaluationsFrom(1, from, limit);
+    EXPECT_TRUE(page.ok()) << page.status();
+    for (const EvaluationRecord& r : *page) out.push_back(r.evaluation_id);
+    return out;
+  };
+  EXPECT_EQ(ids(0, 2), (std::vector<std::uint64_t>{0, 1}));
+  EXPECT_EQ(ids(2, 10), (std::vector<std::uint64_t>{2, 3, 4}));
+  EXPECT_EQ(ids(5, 10), (std::vector<std::uint64_t>{}));
+  auto first = (*store)->LoadEvaluationsFrom(1, 3, 1);
+  ASSERT_TRUE(first.ok());
+  ASSERT_EQ(first->size(), 1u);
+  EXPECT_EQ((*first)[0].cost, 1.5);
+  EXPECT_EQ((*first)[0].seed, 0xFFFFFFFFFFFFFFF3ull);
+  EXPECT_EQ((*first)[0].worker, "w1");
+}
+
 TEST(JobStoreTest, CheckpointsReplaceEachOtherAndKeepBinaryData) {
   std::string dir = test::TempDir("store");
   auto store = JobStore::Open(dir + "/jobs.db");

@@ -1,6 +1,8 @@
 // The master with workers on threads of this process: results, fairness, bad input.
 #include "shepherd/service/master.h"
 
+#include <fstream>
+
 #include "gtest/gtest.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/service/wire.h"
@@ -57,6 +59,54 @@ void ExpectSameAsInProcess(int workers, std::uint64_t shuffle) {
 
 TEST(MasterTest, OneWorkerGivesTheInProcessResult) { ExpectSameAsInProcess(1, 100); }
 TEST(MasterTest, ThreeWorkersGiveTheInProcessResult) { ExpectSameAsInProcess(3, 200); }
+
+// A job's evaluations come over the connection page by page, in evaluation order, equal to
+// the CSV the master writes on its own machine.
+TEST(MasterTest, EvaluationsArePagedOverTheConnection) {
+  const std::string dir = test::TempDir("master-pages");
+  test::MasterThread master(test::FastMasterOptions(dir));
+  test::WorkerThread worker(test::FastWorkerOptions(master.endpoint(), 2, 5));
+  Client client(master.endpoint(), 2000);
+  const std::uint64_t job = test::Submit(client, test::SyntheticJob(120, 3));
+  ASSERT_EQ(test::WaitForJob(client, job, 30s).state(), proto::JOB_DONE);
+
+  auto page = [&](std::uint64_t from, std::uint32_t limit) {
+    proto::Envelope req;
+    req.mutable_get_job_evaluations()->set_job_id(job);
+    req.mutable_get_job_evaluations()->set_from_evaluation(from);
+    req.mutable_get_job_evaluations()->set_limit(limit);
+    auto reply = client.Call(req);
+    EXPECT_TRUE(reply.ok()) << reply.status();
+    return reply.ok() ? reply->job_evaluations() : proto::JobEvaluations();
+  };
+  const proto::JobEvaluations first = page(0, 50);
+  ASSERT_EQ(first.rows_size(), 50);
+  EXPECT_TRUE(first.more());
+  const proto::JobEvaluations second = page(first.rows(49).evaluation_id() + 1, 50);
+  ASSERT_EQ(second.rows_size(), 50);
+  EXPECT_TRUE(second.more());
+  EXPECT_GT(second.rows(0).evaluation_id(), first.rows(49).evaluation_id());
+  const proto::JobEvaluations last = page(second.rows(49).evaluation_id() + 1, 50);
+  EXPECT_EQ(last.rows_size(), 20);
+  EXPECT_FALSE(last.more());
+  const proto::JobEvaluations all = page(0, 0);  // the master's page size: one page here
+  EXPECT_EQ(all.rows_size(), 120);
+  EXPECT_FALSE(all.more());
+
+  auto fetched = FetchJobEvaluations(client, job, 7);  // 18 pages
+  ASSERT_TRUE(fetched.ok()) << fetched.status();
+  ASSERT_EQ(fetched->size(), 120u);
+  proto::Envelope get;
+  get.mutable_get_job_result()->set_job_id(job);
+  auto result = client.Call(get);
+  ASSERT_TRUE(result.ok()) << result.status();
+  std::ifstream in(result->job_result().evaluations_csv());
+  const std::string on_master((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(EvaluationsCsv(job, *fetched), on_master);
+
+  auto unknown = FetchJobEvaluations(client, job + 100);
+  EXPECT_TRUE(absl::IsNotFound(unknown.status())) << unknown.status();
+}
 
 TEST(MasterTest, WorkerLeavingMidJobChangesNothing) {
   const proto::JobSpec spec = test::SyntheticJob(240, 3);

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
@@ -33,37 +31,25 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
 #ifdef SHEPHERD_HAVE_SERVICE
 namespace {
 
-// The master's CSV: job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,
-// wall_seconds.
-absl::Status ReadMasterEvaluations(const std::string& path, const PlannedRun& run,
-                                   std::vector<EvaluationRow>& rows) {
-  std::ifstream in(path);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot read the master's evaluations file ", path));
-  std::string line;
-  std::getline(in, line);
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    auto fields = SplitCsvLine(line);
-    if (!fields.ok() || fields->size() < 8) {
-      return absl::InvalidArgumentError(absl::StrCat(path, ":", number, ": not an evaluation row"));
-    }
-    const auto& f = *fields;
+// The job's evaluations, read from the master over the connection (any machine).
+absl::Status FetchEvaluations(service::Client& client, std::uint64_t job_id,
+                              const PlannedRun& run, std::vector<EvaluationRow>& rows) {
+  auto fetched = service::FetchJobEvaluations(client, job_id);
+  if (!fetched.ok()) return fetched.status();
+  rows.reserve(rows.size() + fetched->size());
+  for (const proto::EvaluationRow& f : *fetched) {
     EvaluationRow r;
     r.method = std::string(MethodName(run.method));
     r.scenario = sim::ScenarioName(run.scenario);
     r.run = run.run;
-    r.task = std::stoull(f[1]);
-    r.candidate = std::stoull(f[2]);
-    r.instance = std::stoi(f[3]);
-    r.seed = std::stoull(f[5]);
-    r.cost = std::stod(f[6]);
-    r.score = std::stod(f[7]);
+    r.task = f.evaluation_id();
+    r.candidate = f.candidate();
+    r.instance = f.instance_index();
+    r.seed = f.seed();
+    r.cost = f.cost();
+    r.score = f.score();
     rows.push_back(std::move(r));
   }
-  std::sort(rows.begin(), rows.end(),
-            [](const EvaluationRow& a, const EvaluationRow& b) { return a.task < b.task; });
   return absl::OkStatus();
 }
 
@@ -96,7 +82,11 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
     auto status = client.Call(ask);
     if (!status.ok()) return status.status();
     const proto::JobStatus& s = status->job_status();
-    if (s.state() == proto::JOB_DONE) break;
+    if (s.state() == proto::JOB_DONE) {
+      out.controller = s.best().controller();
+      out.estimated_cost = s.best().estimated_cost();
+      break;
+    }
     if (s.state() == proto::JOB_FAILED || s.state() == proto::JOB_CANCELLED) {
       return absl::InternalError(absl::StrCat("job ", job_id, " on ", endpoint, " ended ",
                                               proto::JobState_Name(s.state()), ": ", s.error()));
@@ -110,14 +100,7 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
-  proto::Envelope get;
-  get.mutable_get_job_result()->set_job_id(job_id);
-  auto result = client.Call(get);
-  if (!result.ok()) return result.status();
-  const proto::JobResult& r = result->job_result();
-  out.controller = r.best().controller();
-  out.estimated_cost = r.best().estimated_cost();
-  return ReadMasterEvaluations(r.evaluations_csv(), run, out.evaluations);
+  return FetchEvaluations(client, job_id, run, out.evaluations);
 }
 
 #else

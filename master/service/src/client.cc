@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "shepherd/service/wire.h"
 #include "zmq.hpp"
 
@@ -89,6 +90,46 @@ absl::StatusOr<std::string> StatusEndpoint(Client& client) {
   auto reply = client.Call(req);
   if (!reply.ok()) return reply.status();
   return ResolveAdvertised(reply->master_info().status_endpoint(), client.endpoint());
+}
+
+absl::StatusOr<std::vector<proto::EvaluationRow>> FetchJobEvaluations(Client& client,
+                                                                      std::uint64_t job_id,
+                                                                      std::uint32_t page_rows) {
+  std::vector<proto::EvaluationRow> rows;
+  std::uint64_t from = 0;
+  for (;;) {
+    proto::Envelope req;
+    proto::GetJobEvaluations* get = req.mutable_get_job_evaluations();
+    get->set_job_id(job_id);
+    get->set_from_evaluation(from);
+    get->set_limit(page_rows);
+    auto reply = client.Call(req);
+    if (!reply.ok()) return reply.status();
+    if (!reply->has_job_evaluations()) {
+      return absl::InternalError("the master did not answer GetJobEvaluations");
+    }
+    proto::JobEvaluations* page = reply->mutable_job_evaluations();
+    for (proto::EvaluationRow& row : *page->mutable_rows()) {
+      if (row.evaluation_id() < from) {
+        return absl::InternalError("the master's evaluation pages are out of order");
+      }
+      from = row.evaluation_id() + 1;
+      rows.push_back(std::move(row));
+    }
+    if (!page->more()) return rows;
+    if (page->rows_size() == 0) return absl::InternalError("the master sent an empty page");
+  }
+}
+
+std::string EvaluationsCsv(std::uint64_t job_id, const std::vector<proto::EvaluationRow>& rows) {
+  std::string out = "job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,"
+                    "wall_seconds\n";
+  for (const proto::EvaluationRow& r : rows) {
+    absl::StrAppendFormat(&out, "%d,%d,%d,%d,%s,%d,%.17g,%.17g,%s,%.6f\n", job_id,
+                          r.evaluation_id(), r.candidate(), r.instance_index(), r.instance(),
+                          r.seed(), r.cost(), r.score(), r.worker(), r.wall_seconds());
+  }
+  return out;
 }
 
 }  // namespace shepherd::service

@@ -362,6 +362,38 @@ absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluations(std::uin
   return out;
 }
 
+absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluationsFrom(
+    std::uint64_t job_id, std::uint64_t from, std::int64_t limit) {
+  auto p = Prepare(
+      "SELECT evaluation_id, candidate, instance_index, instance, seed, cost, score, worker, "
+      "wall_seconds, finished_unix_ms FROM evaluations WHERE job_id=? AND evaluation_id>=? "
+      "ORDER BY evaluation_id LIMIT ?");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  sqlite3_bind_int64(s.s, 1, ToSql(job_id));
+  sqlite3_bind_int64(s.s, 2, ToSql(from));
+  sqlite3_bind_int64(s.s, 3, limit);
+  std::vector<EvaluationRecord> out;
+  int rc;
+  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
+    EvaluationRecord r;
+    r.job_id = job_id;
+    r.evaluation_id = FromSql(sqlite3_column_int64(s.s, 0));
+    r.candidate = FromSql(sqlite3_column_int64(s.s, 1));
+    r.instance_index = sqlite3_column_int(s.s, 2);
+    r.instance = Text(s.s, 3);
+    r.seed = FromSql(sqlite3_column_int64(s.s, 4));
+    r.cost = sqlite3_column_double(s.s, 5);
+    r.score = sqlite3_column_double(s.s, 6);
+    r.worker = Text(s.s, 7);
+    r.wall_seconds = sqlite3_column_double(s.s, 8);
+    r.finished_unix_ms = sqlite3_column_int64(s.s, 9);
+    out.push_back(std::move(r));
+  }
+  if (rc != SQLITE_DONE) return Error("load evaluations");
+  return out;
+}
+
 absl::StatusOr<std::int64_t> JobStore::CountEvaluations(std::uint64_t job_id) {
   auto p = Prepare("SELECT COUNT(*) FROM evaluations WHERE job_id=?");
   if (!p.ok()) return p.status();

@@ -50,6 +50,8 @@ void SetDesign(const engine::Design& d, proto::DesignInfo* out) {
 }
 
 constexpr std::int64_t kMaxCredit = 1 << 20;
+// Evaluation rows in one JobEvaluations reply: about 1.5 MB, far under every message cap.
+constexpr std::int64_t kEvaluationPageRows = 20000;
 
 // Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
 // Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
@@ -177,6 +179,8 @@ class Master::Impl {
   void OnResults(Worker& w, const proto::ResultBatch& batch);
   void RemoveWorker(const std::string& identity, const std::string& why);
 
+  // A page of the job's finished evaluations (GetJobEvaluations).
+  proto::Envelope OnJobEvaluations(const proto::GetJobEvaluations& m, std::uint64_t rid);
   // An ERROR_PERMISSION_DENIED reply when a CURVE peer's role (kRoleProperty: "worker" or
   // "client"; "" or "any" may do anything) does not allow the message.
   std::optional<proto::Envelope> RoleRefusal(const std::string& role, const std::string& peer,
@@ -445,6 +449,7 @@ std::optional<proto::Envelope> Master::Impl::RoleRefusal(const std::string& role
     case proto::Envelope::kListJobs:
     case proto::Envelope::kGetJobStatus:
     case proto::Envelope::kGetJobResult:
+    case proto::Envelope::kGetJobEvaluations:
     case proto::Envelope::kCancelJob:
     case proto::Envelope::kListWorkers:
       client_message = true;
@@ -515,6 +520,9 @@ void Master::Impl::HandleEnvelope(const std::string& identity, const std::string
       return;
     case proto::Envelope::kGetJobResult:
       Send(identity, req_style, OnJobResult(e.get_job_result().job_id(), rid));
+      return;
+    case proto::Envelope::kGetJobEvaluations:
+      Send(identity, req_style, OnJobEvaluations(e.get_job_evaluations(), rid));
       return;
     case proto::Envelope::kCancelJob:
       Send(identity, req_style, OnCancel(e.cancel_job().job_id(), rid));
@@ -1148,6 +1156,36 @@ proto::Envelope Master::Impl::OnJobResult(std::uint64_t job_id, std::uint64_t ri
   *result->mutable_status() = status.job_status();
   if (status.job_status().has_best()) *result->mutable_best() = status.job_status().best();
   result->set_evaluations_csv(csv);
+  return reply;
+}
+
+proto::Envelope Master::Impl::OnJobEvaluations(const proto::GetJobEvaluations& m,
+                                               std::uint64_t rid) {
+  if (auto row = store_->GetJob(m.job_id()); !row.ok()) {
+    return MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
+  }
+  const std::int64_t limit =
+      m.limit() == 0 ? kEvaluationPageRows : std::min<std::int64_t>(m.limit(), kEvaluationPageRows);
+  // One row more than asked tells whether another page follows.
+  auto records = store_->LoadEvaluationsFrom(m.job_id(), m.from_evaluation(), limit + 1);
+  if (!records.ok()) return MakeError(proto::ERROR_INTERNAL, records.status().message(), rid);
+  proto::Envelope reply = NewEnvelope(rid);
+  proto::JobEvaluations* page = reply.mutable_job_evaluations();
+  page->set_job_id(m.job_id());
+  page->set_more(static_cast<std::int64_t>(records->size()) > limit);
+  if (page->more()) records->pop_back();
+  for (const EvaluationRecord& r : *records) {
+    proto::EvaluationRow* row = page->add_rows();
+    row->set_evaluation_id(r.evaluation_id);
+    row->set_candidate(r.candidate);
+    row->set_instance_index(r.instance_index);
+    row->set_instance(r.instance);
+    row->set_seed(r.seed);
+    row->set_cost(r.cost);
+    row->set_score(r.score);
+    row->set_worker(r.worker);
+    row->set_wall_seconds(r.wall_seconds);
+  }
   return reply;
 }
 

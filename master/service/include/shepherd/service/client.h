@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "shepherd/service/curve.h"
@@ -23,7 +24,7 @@ class Client {
   // Errors: Unavailable "no reply from the master at ADDR within N ms" (with the reason when
   // the handshake failed, e.g. a CURVE key the master refused); the master's Error reply as
   // InvalidArgument / NotFound / FailedPrecondition / ResourceExhausted (a limit of the
-  // master) / Internal with its message.
+  // master) / PermissionDenied (the CURVE key's role) / Internal with its message.
   absl::StatusOr<proto::Envelope> Call(proto::Envelope request);
 
   const std::string& endpoint() const { return endpoint_; }
@@ -41,5 +42,16 @@ class Client {
 
 // The master's status endpoint as this client can reach it (asks GetMasterInfo).
 absl::StatusOr<std::string> StatusEndpoint(Client& client);
+
+// Every finished evaluation of `job_id`, in evaluation order, read over the connection page by
+// page (GetJobEvaluations; `page_rows` 0: the master's page size), so that it works from any
+// machine. Errors: those of Call (NotFound for an unknown job).
+absl::StatusOr<std::vector<proto::EvaluationRow>> FetchJobEvaluations(Client& client,
+                                                                      std::uint64_t job_id,
+                                                                      std::uint32_t page_rows = 0);
+
+// `rows` as the master's evaluations CSV (JobStore::WriteEvaluationsCsv: job, evaluation,
+// candidate, instance_index, instance, seed, cost, score, worker, wall_seconds).
+std::string EvaluationsCsv(std::uint64_t job_id, const std::vector<proto::EvaluationRow>& rows);
 
 }  // namespace shepherd::service

@@ -63,6 +63,11 @@ class JobStore {
   // left unchanged (duplicates are ignored, not an error).
   absl::Status AppendEvaluations(std::span<const EvaluationRecord> records);
   absl::StatusOr<std::vector<EvaluationRecord>> LoadEvaluations(std::uint64_t job_id);
+  // The job's evaluations with evaluation_id >= `from`, in evaluation order, at most `limit`
+  // (controller left empty).
+  absl::StatusOr<std::vector<EvaluationRecord>> LoadEvaluationsFrom(std::uint64_t job_id,
+                                                                    std::uint64_t from,
+                                                                    std::int64_t limit);
   absl::StatusOr<std::int64_t> CountEvaluations(std::uint64_t job_id);
 
   // Replaces the job's checkpoint (an engine's serialized state) and its progress row, in one
