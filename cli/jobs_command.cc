@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "absl/strings/str_format.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
 
@@ -11,19 +12,24 @@ namespace shepherd::cli {
 void AddJobsCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("jobs", "List the master's jobs");
   auto options = std::make_shared<ServiceOptions>();
+  auto last = std::make_shared<int>(0);
+  cmd->add_option("--last", *last, "only the N most recent jobs (default: all)")
+      ->check(CLI::NonNegativeNumber);
   AddServiceOptions(cmd, options.get());
-  cmd->callback([options] {
+  cmd->callback([options, last] {
     service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    proto::Envelope req;
-    req.mutable_list_jobs();
-    proto::Envelope reply = CallOrExit(client, req);
+    auto jobs = service::FetchJobs(client);
+    if (!jobs.ok()) ExitWithError(jobs.status());
+    if (*last > 0 && jobs->jobs_size() > *last) {
+      jobs->mutable_jobs()->DeleteSubrange(0, jobs->jobs_size() - *last);
+    }
     if (options->json) {
-      std::cout << ToJson(reply.list_jobs_reply()) << std::endl;
+      std::cout << ToJson(*jobs) << std::endl;
       return;
     }
     std::cout << absl::StrFormat("%-5s %-10s %-20s %15s %12s\n", "ID", "STATE", "NAME",
                                  "EVALUATIONS", "BEST COST");
-    for (const proto::JobStatus& j : reply.list_jobs_reply().jobs()) {
+    for (const proto::JobStatus& j : jobs->jobs()) {
       std::cout << absl::StrFormat(
           "%-5d %-10s %-20s %15s %12s\n", j.job_id(), JobStateName(j.state()), j.name(),
           absl::StrFormat("%d/%d", j.results(), j.budget()),

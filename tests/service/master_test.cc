@@ -108,6 +108,40 @@ TEST(MasterTest, EvaluationsArePagedOverTheConnection) {
   EXPECT_TRUE(absl::IsNotFound(unknown.status())) << unknown.status();
 }
 
+// The job list comes in pages of at most `limit` jobs, in id order, without specs.
+TEST(MasterTest, JobsAreListedInPages) {
+  MasterOptions options = test::FastMasterOptions(test::TempDir("master-jobs"));
+  options.max_open_jobs_per_client = 0;  // no limit: 25 open jobs of one client
+  test::MasterThread master(options);
+  Client client(master.endpoint(), 2000);  // no worker: the jobs stay open
+  for (int i = 0; i < 25; ++i) ASSERT_NE(test::Submit(client, test::SyntheticJob(50, i)), 0u);
+  auto page = [&](std::uint64_t from, std::uint32_t limit) {
+    proto::Envelope req;
+    req.mutable_list_jobs()->set_from_job_id(from);
+    req.mutable_list_jobs()->set_limit(limit);
+    auto reply = client.Call(req);
+    EXPECT_TRUE(reply.ok()) << reply.status();
+    return reply.ok() ? reply->list_jobs_reply() : proto::ListJobsReply();
+  };
+  const proto::ListJobsReply first = page(0, 10);
+  ASSERT_EQ(first.jobs_size(), 10);
+  EXPECT_TRUE(first.more());
+  EXPECT_EQ(first.jobs(0).job_id(), 1u);
+  EXPECT_FALSE(first.jobs(0).has_spec());
+  const proto::ListJobsReply rest = page(first.jobs(9).job_id() + 1, 100);
+  ASSERT_EQ(rest.jobs_size(), 15);
+  EXPECT_FALSE(rest.more());
+  EXPECT_EQ(rest.jobs(0).job_id(), 11u);
+  EXPECT_EQ(page(26, 10).jobs_size(), 0);
+  EXPECT_EQ(page(0, 0).jobs_size(), 25);  // the master's page: 1 000 jobs
+
+  auto all = FetchJobs(client, 4);  // 7 pages
+  ASSERT_TRUE(all.ok()) << all.status();
+  ASSERT_EQ(all->jobs_size(), 25);
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(all->jobs(i).job_id(), static_cast<std::uint64_t>(i + 1));
+  EXPECT_FALSE(all->more());
+}
+
 TEST(MasterTest, WorkerLeavingMidJobChangesNothing) {
   const proto::JobSpec spec = test::SyntheticJob(240, 3);
   const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 1);

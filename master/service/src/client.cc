@@ -92,6 +92,27 @@ absl::StatusOr<std::string> StatusEndpoint(Client& client) {
   return ResolveAdvertised(reply->master_info().status_endpoint(), client.endpoint());
 }
 
+absl::StatusOr<proto::ListJobsReply> FetchJobs(Client& client, std::uint32_t page_jobs) {
+  proto::ListJobsReply all;
+  std::uint64_t from = 0;
+  for (;;) {
+    proto::Envelope req;
+    req.mutable_list_jobs()->set_from_job_id(from);
+    req.mutable_list_jobs()->set_limit(page_jobs);
+    auto reply = client.Call(req);
+    if (!reply.ok()) return reply.status();
+    if (!reply->has_list_jobs_reply()) return absl::InternalError("the master did not answer ListJobs");
+    proto::ListJobsReply* page = reply->mutable_list_jobs_reply();
+    for (proto::JobStatus& job : *page->mutable_jobs()) {
+      if (job.job_id() < from) return absl::InternalError("the master's job pages are out of order");
+      from = job.job_id() + 1;
+      *all.add_jobs() = std::move(job);
+    }
+    if (!page->more()) return all;
+    if (page->jobs_size() == 0) return absl::InternalError("the master sent an empty page");
+  }
+}
+
 absl::StatusOr<std::vector<proto::EvaluationRow>> FetchJobEvaluations(Client& client,
                                                                       std::uint64_t job_id,
                                                                       std::uint32_t page_rows) {

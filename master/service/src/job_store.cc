@@ -259,11 +259,15 @@ absl::Status JobStore::UpdateJob(const proto::JobStatus& j) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<std::vector<proto::JobStatus>> JobStore::ListJobs() {
-  std::string sql = absl::StrCat("SELECT ", kJobColumns, " FROM jobs ORDER BY id");
+absl::StatusOr<std::vector<proto::JobStatus>> JobStore::ListJobs(std::uint64_t from,
+                                                                std::int64_t limit) {
+  std::string sql =
+      absl::StrCat("SELECT ", kJobColumns, " FROM jobs WHERE id>=? ORDER BY id LIMIT ?");
   auto p = Prepare(sql.c_str());
   if (!p.ok()) return p.status();
   Stmt s{*p};
+  sqlite3_bind_int64(s.s, 1, ToSql(from));
+  sqlite3_bind_int64(s.s, 2, limit);  // SQLite: a negative LIMIT is no limit
   std::vector<proto::JobStatus> jobs;
   int rc;
   while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) jobs.push_back(JobFromRow(s.s));

@@ -52,6 +52,10 @@ void SetDesign(const engine::Design& d, proto::DesignInfo* out) {
 constexpr std::int64_t kMaxCredit = 1 << 20;
 // Evaluation rows in one JobEvaluations reply: about 1.5 MB, far under every message cap.
 constexpr std::int64_t kEvaluationPageRows = 20000;
+// Jobs in one ListJobsReply: at most 1 000, and no more once 4 MiB are reached (an EvoCMY job's
+// best design alone is about 4 KB).
+constexpr std::int64_t kJobPageRows = 1000;
+constexpr std::size_t kJobPageBytes = 4u << 20;
 
 // Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
 // Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
@@ -191,7 +195,7 @@ class Master::Impl {
   std::optional<proto::Envelope> CheckJobLimits(const proto::JobSpec& spec,
                                                 const std::string& owner,
                                                 std::uint64_t request_id);
-  proto::Envelope OnListJobs(std::uint64_t request_id);
+  proto::Envelope OnListJobs(const proto::ListJobs& m, std::uint64_t request_id);
   proto::Envelope OnJobStatus(std::uint64_t job_id, std::uint64_t request_id);
   proto::Envelope OnJobResult(std::uint64_t job_id, std::uint64_t request_id);
   proto::Envelope OnCancel(std::uint64_t job_id, std::uint64_t request_id);
@@ -513,7 +517,7 @@ void Master::Impl::HandleEnvelope(const std::string& identity, const std::string
       Send(identity, req_style, OnSubmit(e.submit_job(), peer, rid));
       return;
     case proto::Envelope::kListJobs:
-      Send(identity, req_style, OnListJobs(rid));
+      Send(identity, req_style, OnListJobs(e.list_jobs(), rid));
       return;
     case proto::Envelope::kGetJobStatus:
       Send(identity, req_style, OnJobStatus(e.get_job_status().job_id(), rid));
@@ -1108,19 +1112,28 @@ proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, const std::str
   return reply;
 }
 
-proto::Envelope Master::Impl::OnListJobs(std::uint64_t rid) {
-  auto rows = store_->ListJobs();
+proto::Envelope Master::Impl::OnListJobs(const proto::ListJobs& m, std::uint64_t rid) {
+  const std::int64_t limit =
+      m.limit() == 0 ? kJobPageRows : std::min<std::int64_t>(m.limit(), kJobPageRows);
+  // One row more than asked tells whether another page follows.
+  auto rows = store_->ListJobs(m.from_job_id(), limit + 1);
   if (!rows.ok()) return MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
   proto::Envelope reply = NewEnvelope(rid);
-  reply.mutable_list_jobs_reply();  // set even when there are no jobs: an empty list is a reply
+  proto::ListJobsReply* page = reply.mutable_list_jobs_reply();  // set even when empty
+  std::size_t bytes = 0;
   for (proto::JobStatus& row : *rows) {
+    if (page->jobs_size() == limit || (page->jobs_size() > 0 && bytes >= kJobPageBytes)) {
+      page->set_more(true);
+      break;
+    }
     auto live = jobs_.find(row.job_id());
     if (live != jobs_.end()) {
       RefreshStatus(live->second);
       row = live->second.status;
     }
     row.clear_spec();
-    *reply.mutable_list_jobs_reply()->add_jobs() = std::move(row);
+    bytes += row.ByteSizeLong();
+    *page->add_jobs() = std::move(row);
   }
   return reply;
 }

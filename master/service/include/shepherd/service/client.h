@@ -43,6 +43,10 @@ class Client {
 // The master's status endpoint as this client can reach it (asks GetMasterInfo).
 absl::StatusOr<std::string> StatusEndpoint(Client& client);
 
+// Every job of the master, in id order (ListJobs page by page; `page_jobs` 0: the master's
+// page). Errors: those of Call.
+absl::StatusOr<proto::ListJobsReply> FetchJobs(Client& client, std::uint32_t page_jobs = 0);
+
 // Every finished evaluation of `job_id`, in evaluation order, read over the connection page by
 // page (GetJobEvaluations; `page_rows` 0: the master's page size), so that it works from any
 // machine. Errors: those of Call (NotFound for an unknown job).

@@ -55,7 +55,9 @@ class JobStore {
                                           const std::string& owner = "");
   // Writes the job's state, progress, best design and error (status.job_id names the row).
   absl::Status UpdateJob(const proto::JobStatus& status);
-  absl::StatusOr<std::vector<proto::JobStatus>> ListJobs();
+  // The jobs with id >= `from`, in id order, at most `limit` of them (negative: all).
+  absl::StatusOr<std::vector<proto::JobStatus>> ListJobs(std::uint64_t from = 0,
+                                                         std::int64_t limit = -1);
   // NotFound if there is no such job.
   absl::StatusOr<proto::JobStatus> GetJob(std::uint64_t job_id);
 
