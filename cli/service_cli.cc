@@ -180,7 +180,7 @@ proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool js
         if (Finished(current.state())) return current;
       } else {
         proto::Envelope req;
-        req.mutable_list_jobs();
+        req.mutable_list_jobs()->set_limit(1);  // only: is the master still there?
         CallOrExit(client, req);
       }
     }
