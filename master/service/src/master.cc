@@ -429,12 +429,12 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     Send(identity, req_style, MakeError(code, envelope.status().message()));
     return;
   }
-  const std::string role = MessageProperty(parts.back(), kRoleProperty);
-  if (auto refusal = RoleRefusal(role, PeerName(parts.back(), identity), *envelope)) {
+  const std::string peer = PeerName(parts.back(), identity);
+  if (auto refusal = RoleRefusal(MessageProperty(parts.back(), kRoleProperty), peer, *envelope)) {
     Send(identity, req_style, *refusal);
     return;
   }
-  HandleEnvelope(identity, PeerName(parts.back(), identity), req_style, *envelope);
+  HandleEnvelope(identity, peer, req_style, *envelope);
 }
 
 std::optional<proto::Envelope> Master::Impl::RoleRefusal(const std::string& role,
