@@ -657,6 +657,39 @@ TEST(CurveMasterTest, RolesLimitWhatAKeyMayDo) {
   EXPECT_TRUE(log->Contains("is a client key (clients/carol.pub)")) << log->All();
 }
 
+TEST(CurveMasterTest, ClientKeysCancelOnlyTheirOwnJobs) {
+  KeyRing ring;  // alice at the top of the folder
+  MakeKeys(ring.keys, "carol");
+  MakeKeys(ring.keys, "dave");
+  Allow(ring, "carol", "clients");
+  Allow(ring, "dave", "clients");
+  test::MasterThread master(CurveMasterOptions(ring));  // no workers: jobs stay open
+  Client carol(master.endpoint(), 3000, ring.Client("carol"));
+  Client dave(master.endpoint(), 3000, ring.Client("dave"));
+  Client alice(master.endpoint(), 3000, ring.Client("alice"));
+  const std::uint64_t first = test::Submit(carol, test::SyntheticJob(50, 1));
+  const std::uint64_t second = test::Submit(carol, test::SyntheticJob(50, 2));
+  ASSERT_NE(first, 0u);
+  ASSERT_NE(second, 0u);
+  auto cancel = [](Client& client, std::uint64_t job) {
+    proto::Envelope e;
+    e.mutable_cancel_job()->set_job_id(job);
+    return client.Call(e);
+  };
+  auto refused = cancel(dave, first);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_TRUE(absl::IsPermissionDenied(refused.status())) << refused.status();
+  EXPECT_THAT(std::string(refused.status().message()),
+              HasSubstr("job " + std::to_string(first) + " belongs to 'carol'"));
+  auto own = cancel(carol, first);
+  ASSERT_TRUE(own.ok()) << own.status();
+  EXPECT_EQ(own->job_status().state(), proto::JOB_CANCELLED);
+  auto by_top_level_key = cancel(alice, second);
+  ASSERT_TRUE(by_top_level_key.ok()) << by_top_level_key.status();
+  EXPECT_EQ(by_top_level_key->job_status().state(), proto::JOB_CANCELLED);
+  EXPECT_TRUE(absl::IsNotFound(cancel(dave, 999).status()));  // unknown stays NotFound
+}
+
 TEST(CurveMasterTest, WorkerKeysMayNotReadTheStatusSocket) {
   auto log = CaptureLog();
   KeyRing ring;

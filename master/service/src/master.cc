@@ -189,6 +189,10 @@ class Master::Impl {
   // "client"; "" or "any" may do anything) does not allow the message.
   std::optional<proto::Envelope> RoleRefusal(const std::string& role, const std::string& peer,
                                              const proto::Envelope& e);
+  // An ERROR_PERMISSION_DENIED reply when a client key (role "client") cancels a job that
+  // another peer submitted.
+  std::optional<proto::Envelope> CancelRefusal(const std::string& role, const std::string& peer,
+                                               std::uint64_t job_id, std::uint64_t rid);
   proto::Envelope OnSubmit(const proto::SubmitJob& m, const std::string& owner,
                            std::uint64_t request_id);
   // An ERROR_RESOURCE_EXHAUSTED reply if a job of `owner` would break a job limit.
@@ -430,11 +434,35 @@ void Master::Impl::HandleFrame(std::vector<zmq::message_t>& parts) {
     return;
   }
   const std::string peer = PeerName(parts.back(), identity);
-  if (auto refusal = RoleRefusal(MessageProperty(parts.back(), kRoleProperty), peer, *envelope)) {
+  const std::string role = MessageProperty(parts.back(), kRoleProperty);
+  if (auto refusal = RoleRefusal(role, peer, *envelope)) {
     Send(identity, req_style, *refusal);
     return;
   }
+  if (envelope->has_cancel_job()) {
+    if (auto refusal = CancelRefusal(role, peer, envelope->cancel_job().job_id(),
+                                     envelope->request_id())) {
+      Send(identity, req_style, *refusal);
+      return;
+    }
+  }
   HandleEnvelope(identity, peer, req_style, *envelope);
+}
+
+std::optional<proto::Envelope> Master::Impl::CancelRefusal(const std::string& role,
+                                                           const std::string& peer,
+                                                           std::uint64_t job_id,
+                                                           std::uint64_t rid) {
+  if (role != PeerRoleName(PeerRole::kClient)) return std::nullopt;
+  auto row = store_->GetJob(job_id);
+  if (!row.ok() || row->owner() == peer) return std::nullopt;  // unknown: OnCancel says so
+  const std::string why =
+      absl::StrCat("job ", job_id, " belongs to '", row->owner(), "'; '", peer,
+                   "' is a client key (clients/", peer,
+                   ".pub) and cancels only its own jobs (keys at the top of the allowed folder "
+                   "cancel any)");
+  if (PeerLogAllowed()) spdlog::warn("master: refused a cancel: {}", why);
+  return MakeError(proto::ERROR_PERMISSION_DENIED, why, rid);
 }
 
 std::optional<proto::Envelope> Master::Impl::RoleRefusal(const std::string& role,
