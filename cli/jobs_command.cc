@@ -27,13 +27,14 @@ void AddJobsCommand(CLI::App& app) {
       std::cout << ToJson(*jobs) << std::endl;
       return;
     }
-    std::cout << absl::StrFormat("%-5s %-10s %-20s %15s %12s\n", "ID", "STATE", "NAME",
-                                 "EVALUATIONS", "BEST COST");
+    std::cout << absl::StrFormat("%-5s %-10s %-20s %15s %12s  %s\n", "ID", "STATE", "NAME",
+                                 "EVALUATIONS", "BEST COST", "OWNER");
     for (const proto::JobStatus& j : jobs->jobs()) {
       std::cout << absl::StrFormat(
-          "%-5d %-10s %-20s %15s %12s\n", j.job_id(), JobStateName(j.state()), j.name(),
+          "%-5d %-10s %-20s %15s %12s  %s\n", j.job_id(), JobStateName(j.state()), j.name(),
           absl::StrFormat("%d/%d", j.results(), j.budget()),
-          j.has_best() ? absl::StrFormat("%.6g", j.best().estimated_cost()) : "-");
+          j.has_best() ? absl::StrFormat("%.6g", j.best().estimated_cost()) : "-",
+          j.owner().empty() ? "-" : j.owner());
     }
   });
 }

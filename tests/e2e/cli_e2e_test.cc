@@ -90,6 +90,8 @@ TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   CommandResult jobs = RunCli("jobs" + m);
   EXPECT_EQ(jobs.exit_code, 0);
   EXPECT_NE(jobs.output.find("3000/3000"), std::string::npos) << jobs.output;
+  EXPECT_NE(jobs.output.find("OWNER"), std::string::npos) << jobs.output;
+  EXPECT_NE(jobs.output.find("  127.0.0.1\n"), std::string::npos) << jobs.output;  // who submitted
   CommandResult jobs_json = RunCli("jobs --json" + m);
   EXPECT_NE(jobs_json.output.find("\"job_id\":\"1\""), std::string::npos) << jobs_json.output;
   EXPECT_NE(jobs_json.output.find("\"state\":\"JOB_DONE\""), std::string::npos);
