@@ -2,7 +2,9 @@
 // external target runner, run locally with K processes at a time.
 #include <cinttypes>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,17 +13,25 @@
 #include "commands.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/local/irace_scenario.h"
 #include "shepherd/local/local_runner.h"
 
 namespace shepherd::cli {
 namespace {
 
 struct TuneOptions {
-  std::string parameters, target_runner, instances;
+  std::string scenario, parameters, target_runner, instances, exec_dir;
   std::int64_t budget = 0;
-  std::uint64_t seed = 0;
-  int parallel = 1;
+  std::optional<std::uint64_t> seed;
+  int parallel = 0;  // 0: the scenario's, else 1
 };
+
+// A path with a folder part made absolute (the target runner may run in another folder); a bare
+// command name is left for PATH.
+std::string Absolute(const std::string& path) {
+  if (path.find('/') == std::string::npos) return path;
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
 
 std::string ReadFileOrExit(const std::string& path, const char* flag) {
   std::ifstream in(path);
@@ -47,18 +57,50 @@ std::vector<std::string> InstanceLines(const std::string& text) {
   return out;
 }
 
-void RunTune(const TuneOptions& o) {
+void RunTune(TuneOptions o) {
   proto::EngineConfig config;
   config.set_method(proto::METHOD_IRACE);
-  config.set_parameter_space(ReadFileOrExit(o.parameters, "--parameters"));
-  for (const std::string& line : InstanceLines(ReadFileOrExit(o.instances, "--instances"))) {
-    config.add_instances(line);
+  if (!o.scenario.empty()) {
+    // The scenario's settings, under the flags given (a flag wins).
+    auto scenario = local::ReadIraceScenario(o.scenario);
+    if (!scenario.ok()) ExitWithError(scenario.status());
+    if (o.parameters.empty()) o.parameters = scenario->parameter_file;
+    if (o.target_runner.empty()) o.target_runner = scenario->target_runner;
+    if (o.exec_dir.empty()) o.exec_dir = scenario->exec_dir;
+    if (o.budget == 0 && scenario->max_experiments) o.budget = *scenario->max_experiments;
+    if (!o.seed && scenario->seed) o.seed = scenario->seed;
+    if (o.parallel == 0 && scenario->parallel) o.parallel = *scenario->parallel;
+    if (o.instances.empty()) {
+      auto instances = local::ReadIraceInstances(*scenario);
+      if (!instances.ok()) ExitWithError(std::string(o.scenario) + ": " +
+                                         std::string(instances.status().message()));
+      for (const std::string& instance : *instances) config.add_instances(instance);
+    }
   }
-  if (config.instances_size() == 0) ExitWithError("--instances: '" + o.instances + "' lists no instance");
-  if (o.budget <= 0) ExitWithError("--budget: must be a positive number of target-runner calls");
+  if (o.parameters.empty()) ExitWithError("--parameters: required (or --scenario with parameterFile)");
+  if (o.target_runner.empty()) ExitWithError("--target-runner: required (or --scenario)");
+  if (o.instances.empty() && config.instances_size() == 0) {
+    ExitWithError("--instances: required (or --scenario with trainInstancesFile)");
+  }
+  if (!o.seed) ExitWithError("--seed: required (or seed = N in the scenario): every seed is recorded");
+  if (o.parallel == 0) o.parallel = 1;
+  config.set_parameter_space(ReadFileOrExit(o.parameters, "--parameters"));
+  if (!o.instances.empty()) {
+    for (const std::string& line : InstanceLines(ReadFileOrExit(o.instances, "--instances"))) {
+      config.add_instances(line);
+    }
+    if (config.instances_size() == 0) ExitWithError("--instances: '" + o.instances + "' lists no instance");
+  }
+  if (o.budget <= 0) {
+    ExitWithError("--budget: must be a positive number of target-runner calls (or maxExperiments "
+                  "in the scenario)");
+  }
   if (o.parallel < 1) ExitWithError("--parallel: must be at least 1");
+  if (!o.exec_dir.empty() && !std::filesystem::is_directory(o.exec_dir)) {
+    ExitWithError("--exec-dir: '" + o.exec_dir + "' is not a folder");
+  }
   config.set_budget(o.budget);
-  config.set_seed(DeriveSeed(o.seed, "engine", 0));
+  config.set_seed(DeriveSeed(*o.seed, "engine", 0));
   auto engine = engine::CreateEngine(config);
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
@@ -71,7 +113,9 @@ void RunTune(const TuneOptions& o) {
     if (p.best) std::fprintf(stderr, ", best %" PRIu64 " (mean cost %.6g)", p.best->candidate, p.best->estimated_cost);
     std::fprintf(stderr, "\n");
   };
-  auto design = local::RunEngine(**engine, local::TargetRunnerEvaluator(o.target_runner), o.parallel, progress);
+  const std::string runner = o.exec_dir.empty() ? o.target_runner : Absolute(o.target_runner);
+  auto design = local::RunEngine(**engine, local::TargetRunnerEvaluator(runner, o.exec_dir),
+                                 o.parallel, progress);
   if (!design.ok()) ExitWithError(design.status());
   std::printf("configuration: %" PRIu64 "\n", design->candidate);
   std::printf("mean cost: %.10g (%d runs)\n", design->estimated_cost, design->evaluations);
@@ -85,15 +129,23 @@ void AddTuneCommand(CLI::App& app) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand(
       "tune", "Iterated F-race (irace 3.5) on an irace parameters file with a target runner");
-  cmd->add_option("--parameters", options->parameters, "irace parameters file")->required();
+  cmd->add_option("--scenario", options->scenario,
+                  "an irace scenario file: parameterFile, trainInstancesFile/trainInstancesDir, "
+                  "targetRunner, execDir, maxExperiments, seed, parallel (paths relative to the "
+                  "file, as irace reads them); the flags below override it");
+  cmd->add_option("--parameters", options->parameters, "irace parameters file");
   cmd->add_option("--target-runner", options->target_runner,
                   "command called as: CMD CONFIG_ID INSTANCE_ID SEED INSTANCE switches...; "
-                  "the cost is the first number of the last line it prints")->required();
-  cmd->add_option("--instances", options->instances, "instances file, one a line")->required();
-  cmd->add_option("--budget", options->budget, "target-runner calls allowed")->required();
-  cmd->add_option("--seed", options->seed, "seed of the tuning run")->required();
+                  "the cost is the first number of the last line it prints");
+  cmd->add_option("--instances", options->instances, "instances file, one a line");
+  cmd->add_option("--budget", options->budget, "target-runner calls allowed");
+  cmd->add_option("--seed", options->seed, "seed of the tuning run");
   cmd->add_option("--parallel", options->parallel, "target runners at a time (default 1)");
+  cmd->add_option("--exec-dir", options->exec_dir, "folder the target runner runs in (default: here)");
   cmd->callback([options] { RunTune(*options); });
+  cmd->footer(
+      "Give either --parameters, --target-runner, --instances, --budget and --seed, or "
+      "--scenario FILE (the same scenario.txt irace reads) and any of them to override it.");
 }
 
 }  // namespace shepherd::cli

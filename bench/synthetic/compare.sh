@@ -17,8 +17,8 @@ for spec in $problems; do
   problem=${spec%%:*}
   budget=${spec##*:}
   for seed in $seeds; do
-    if [ "$method" = irace ]; then
-      cat > "$work/scenario.txt" <<SCEN
+    # One scenario file, read by both tools (shepherd tune --scenario reads irace's format).
+    cat > "$work/scenario.txt" <<SCEN
 parameterFile = "$here/$problem.txt"
 trainInstancesFile = "$here/$problem-instances.txt"
 trainInstancesDir = ""
@@ -28,11 +28,11 @@ seed = $seed
 logFile = ""
 execDir = "$work"
 SCEN
+    if [ "$method" = irace ]; then
       best=$("$irace" --scenario "$work/scenario.txt" 2>&1 |
              awk 'f == 1 { sub(/^[0-9]+ +/, ""); print; f = 2 } /^# Best configurations as commandlines/ { f = 1 }')
     else
-      best=$("$build/cli/shepherd" tune --parameters "$here/$problem.txt" --target-runner "$target" \
-             --instances "$here/$problem-instances.txt" --budget "$budget" --seed "$seed" 2>/dev/null |
+      best=$("$build/cli/shepherd" tune --scenario "$work/scenario.txt" 2>/dev/null |
              sed -n 's/^controller: //p')
     fi
     # shellcheck disable=SC2086

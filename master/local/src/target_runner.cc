@@ -24,7 +24,8 @@ struct ProcessOutput {
   std::string out;
 };
 
-absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args) {
+absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args,
+                                         const std::string& working_dir) {
   int fds[2];
   if (pipe(fds) != 0) return absl::InternalError(absl::StrCat("pipe: ", std::strerror(errno)));
   posix_spawn_file_actions_t actions;
@@ -32,6 +33,7 @@ absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args) {
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
+  if (!working_dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -64,8 +66,9 @@ absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args) {
 
 }  // namespace
 
-TaskEvaluator TargetRunnerEvaluator(std::string command) {
-  return [command = std::move(command)](const engine::EvaluationTask& task)
+TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir) {
+  return [command = std::move(command), working_dir = std::move(working_dir)](
+             const engine::EvaluationTask& task)
              -> absl::StatusOr<engine::EvaluationResult> {
     std::vector<std::string> args = absl::StrSplit(command, ' ', absl::SkipEmpty());
     if (args.empty()) return absl::InvalidArgumentError("target runner: empty command");
@@ -78,7 +81,7 @@ TaskEvaluator TargetRunnerEvaluator(std::string command) {
     for (absl::string_view part : absl::StrSplit(task.controller, ' ', absl::SkipEmpty())) {
       args.emplace_back(part);
     }
-    auto output = RunProcess(args);
+    auto output = RunProcess(args, working_dir);
     if (!output.ok()) return output.status();
     const std::string shown = output->out.substr(0, 300);
     if (output->exit_status != 0) {

@@ -30,8 +30,9 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
 // irace 3.x target runner: runs `command CONFIG_ID INSTANCE_ID SEED INSTANCE switches...`
 // (INSTANCE_ID 1-based, the switches split at spaces) and reads the cost as the first number
 // of the last non-empty line of its standard output. A non-zero exit status or no number is
-// an error quoting the command's output. Score = -cost.
-TaskEvaluator TargetRunnerEvaluator(std::string command);
+// an error quoting the command's output. Score = -cost. `working_dir` (empty: this process's)
+// is the folder the command runs in (irace's execDir).
+TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir = "");
 
 // The simulator: eval::Evaluate(controller, ParseScenario(instance), seed, settings).
 // Unavailable (returns an evaluator that fails with Unimplemented) when built without

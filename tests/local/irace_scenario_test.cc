@@ -1,0 +1,143 @@
+// irace scenario files for `shepherd tune --scenario`: what is read, how paths resolve, what is
+// refused; and the target runner's working folder (execDir).
+#include "shepherd/local/irace_scenario.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "shepherd/local/local_runner.h"
+
+namespace shepherd::local {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path TempDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() /
+                 ("shepherd-scenario-" + name + "-" + std::to_string(getpid()) + "-" +
+                  std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+void Write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+TEST(IraceScenarioTest, ReadsSettingsAndResolvesPathsAgainstTheFile) {
+  const fs::path dir = TempDir("read");
+  Write(dir / "tuning" / "scenario.txt",
+        "## irace scenario\n"
+        "parameterFile = \"./parameters.txt\"\n"
+        "trainInstancesFile <- 'lists/train.txt'   # a comment\n"
+        "trainInstancesDir = \"\"\n"
+        "targetRunner = \"/opt/bin/run # not a comment\"\n"
+        "execDir = \"../exec\"\n"
+        "maxExperiments = 5000\n"
+        "seed = 123L\n"
+        "parallel = 4\n"
+        "logFile = \"\"\n"
+        "debugLevel = 0\n"
+        ".myOwn = 7\n");
+  auto s = ReadIraceScenario((dir / "tuning" / "scenario.txt").string());
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_EQ(s->parameter_file, (dir / "tuning" / "parameters.txt").string());
+  EXPECT_EQ(s->train_instances_file, (dir / "tuning" / "lists" / "train.txt").string());
+  EXPECT_EQ(s->train_instances_dir, "");
+  EXPECT_EQ(s->target_runner, "/opt/bin/run # not a comment");
+  EXPECT_EQ(s->exec_dir, (dir / "exec").string());
+  EXPECT_EQ(s->max_experiments, 5000);
+  EXPECT_EQ(s->seed, 123u);
+  EXPECT_EQ(s->parallel, 4);
+}
+
+TEST(IraceScenarioTest, UnsetSettingsKeepIracesDefaults) {
+  const fs::path dir = TempDir("defaults");
+  Write(dir / "scenario.txt", "maxExperiments = 300\n");
+  auto s = ReadIraceScenario((dir / "scenario.txt").string());
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_EQ(s->parameter_file, "./parameters.txt");
+  EXPECT_EQ(s->train_instances_dir, "./Instances");
+  EXPECT_EQ(s->target_runner, "./target-runner");
+  EXPECT_FALSE(s->seed.has_value());
+  EXPECT_FALSE(s->parallel.has_value());
+}
+
+TEST(IraceScenarioTest, SettingsThatWouldChangeTheAlgorithmAreRefusedByName) {
+  const fs::path dir = TempDir("refused");
+  const std::string path = (dir / "scenario.txt").string();
+  Write(path, "maxExperiments = 300\n\ncapping = 1\n");
+  auto capping = ReadIraceScenario(path);
+  ASSERT_FALSE(capping.ok());
+  EXPECT_THAT(std::string(capping.status().message()),
+              HasSubstr(path + ":3: 'capping' is not supported by shepherd tune"));
+  Write(path, "maxExperiments = \"lots\"\n");
+  auto lots = ReadIraceScenario(path);
+  ASSERT_FALSE(lots.ok());
+  EXPECT_THAT(std::string(lots.status().message()),
+              HasSubstr(path + ":1: maxExperiments: must be a positive integer"));
+  Write(path, "parameterFile = parameters.txt\n");
+  auto unquoted = ReadIraceScenario(path);
+  ASSERT_FALSE(unquoted.ok());
+  EXPECT_THAT(std::string(unquoted.status().message()), HasSubstr(":1: parameterFile: cannot read"));
+  Write(path, "just some words\n");
+  EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()), HasSubstr(":1: not a setting"));
+  EXPECT_THAT(std::string(ReadIraceScenario((dir / "none.txt").string()).status().message()),
+              HasSubstr("cannot read"));
+}
+
+TEST(IraceScenarioTest, InstancesComeFromTheFileOrTheFolder) {
+  const fs::path dir = TempDir("instances");
+  Write(dir / "train.txt", "# instances\n  a.tsp\n\nb.tsp # the second\n   \n");
+  IraceScenario s;
+  s.train_instances_file = (dir / "train.txt").string();
+  s.train_instances_dir = "";
+  auto plain = ReadIraceInstances(s);
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  EXPECT_EQ(*plain, (std::vector<std::string>{"a.tsp", "b.tsp "}));  // irace keeps trailing blanks
+  s.train_instances_dir = "/data";
+  EXPECT_EQ(*ReadIraceInstances(s), (std::vector<std::string>{"/data/a.tsp", "/data/b.tsp "}));
+  // Without a file: every file under the folder, sorted.
+  Write(dir / "set" / "z.txt", "");
+  Write(dir / "set" / "sub" / "m.txt", "");
+  Write(dir / "set" / "a.txt", "");
+  s.train_instances_file = "";
+  s.train_instances_dir = (dir / "set").string();
+  auto listed = ReadIraceInstances(s);
+  ASSERT_TRUE(listed.ok()) << listed.status();
+  EXPECT_EQ(*listed, (std::vector<std::string>{(dir / "set" / "a.txt").string(),
+                                               (dir / "set" / "sub" / "m.txt").string(),
+                                               (dir / "set" / "z.txt").string()}));
+  Write(dir / "empty.txt", "# nothing\n");
+  s.train_instances_file = (dir / "empty.txt").string();
+  EXPECT_THAT(std::string(ReadIraceInstances(s).status().message()), HasSubstr("no instance"));
+}
+
+TEST(IraceScenarioTest, TheTargetRunnerRunsInTheExecFolder) {
+  const fs::path dir = TempDir("exec");
+  const fs::path runner = dir / "runner.sh";
+  Write(runner, "#!/bin/sh\npwd > where.txt\necho 2.5\n");
+  fs::permissions(runner, fs::perms::owner_all);
+  fs::create_directories(dir / "exec");
+  engine::EvaluationTask task;
+  task.candidate = 1;
+  task.instance = "i";
+  task.controller = "--x 1";
+  auto result = TargetRunnerEvaluator(runner.string(), (dir / "exec").string())(task);
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->cost, 2.5);
+  std::ifstream where(dir / "exec" / "where.txt");
+  std::string line;
+  std::getline(where, line);
+  EXPECT_EQ(fs::canonical(line), fs::canonical(dir / "exec"));
+}
+
+}  // namespace
+}  // namespace shepherd::local
