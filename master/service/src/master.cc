@@ -80,6 +80,9 @@ constexpr std::int64_t kPubMaxMessageBytes = 4096;
 // heartbeats and dispatch run again. ROUTER fair-queues its peers, so within a round a
 // flooding peer gets one turn per turn of every other peer with a message waiting.
 constexpr int kMaxMessagesPerRound = 4096;
+// The longest the master's poll sleeps: how soon it notices a stop request (signals wake it at
+// once).
+constexpr std::int64_t kMaxPollMs = 100;
 constexpr std::int64_t kMaxRoundMs = 20;
 constexpr std::int64_t kPeerLogsPerSecond = 20;
 
@@ -217,6 +220,8 @@ class Master::Impl {
   Outstanding* NextQueued(Job& job);
   void FlushAcks();
   void Timers(std::int64_t now);
+  // How long the poll may sleep before Timers has something to do.
+  int MsUntilNextTimer(std::int64_t now) const;
   void Checkpoint(Job& job);
   void RefreshStatus(Job& job);
   void Publish(const std::string& topic, const proto::StatusEvent& event);
@@ -345,7 +350,9 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
   while (!stop.load() && fatal_.ok()) {
     zmq::pollitem_t items[] = {{router_.handle(), 0, ZMQ_POLLIN, 0}};
     try {
-      zmq::poll(items, 1, std::chrono::milliseconds(50));
+      // Sleep until the next timer is due, not on a fixed tick: an idle master (or one between
+      // result batches) wakes a few times a second instead of 20.
+      zmq::poll(items, 1, std::chrono::milliseconds(MsUntilNextTimer(SteadyMs())));
     } catch (const zmq::error_t& e) {
       if (e.num() != EINTR) return absl::InternalError(absl::StrCat("poll: ", e.what()));
     }
@@ -945,6 +952,28 @@ Master::Impl::Outstanding* Master::Impl::NextQueued(Job& job) {
     job.queue.pop_front();  // stale: finished or already running elsewhere
   }
   return nullptr;
+}
+
+int Master::Impl::MsUntilNextTimer(std::int64_t now) const {
+  // At most kMaxPollMs, so that a stop request is seen soon; at least 1.
+  std::int64_t due = now + kMaxPollMs;
+  const std::int64_t deadline = static_cast<std::int64_t>(options_.heartbeat_interval_ms) *
+                                options_.liveness;
+  for (const auto& [id, w] : workers_) {
+    due = std::min({due, w.last_seen_ms + deadline + 1,
+                    w.last_sent_ms + options_.heartbeat_interval_ms});
+  }
+  for (const auto& [id, job] : jobs_) {
+    if (job.status.state() != proto::JOB_RUNNING) continue;
+    if (job.status.results() != job.results_at_checkpoint) {
+      due = std::min(due, job.last_checkpoint_ms + options_.checkpoint_interval_ms);
+    }
+    if (job.status.results() != job.results_at_progress) {
+      due = std::min(due, job.last_progress_ms + options_.progress_interval_ms);
+    }
+  }
+  due = std::min(due, last_beat_ms_ + 1000);
+  return static_cast<int>(std::clamp<std::int64_t>(due - now, 1, kMaxPollMs));
 }
 
 void Master::Impl::Timers(std::int64_t now) {
