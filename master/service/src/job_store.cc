@@ -125,6 +125,25 @@ proto::JobStatus JobFromRow(sqlite3_stmt* s) {
   return j;
 }
 
+// One evaluation row: job_id, evaluation_id, candidate, instance_index, instance, seed,
+// controller, cost, score, worker, wall_seconds, finished_unix_ms.
+EvaluationRecord EvaluationFromRow(sqlite3_stmt* s) {
+  EvaluationRecord r;
+  r.job_id = FromSql(sqlite3_column_int64(s, 0));
+  r.evaluation_id = FromSql(sqlite3_column_int64(s, 1));
+  r.candidate = FromSql(sqlite3_column_int64(s, 2));
+  r.instance_index = sqlite3_column_int(s, 3);
+  r.instance = Text(s, 4);
+  r.seed = FromSql(sqlite3_column_int64(s, 5));
+  r.controller = Text(s, 6);
+  r.cost = sqlite3_column_double(s, 7);
+  r.score = sqlite3_column_double(s, 8);
+  r.worker = Text(s, 9);
+  r.wall_seconds = sqlite3_column_double(s, 10);
+  r.finished_unix_ms = sqlite3_column_int64(s, 11);
+  return r;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path) {
@@ -346,32 +365,18 @@ absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluations(std::uin
   sqlite3_bind_int64(s.s, 1, ToSql(job_id));
   std::vector<EvaluationRecord> out;
   int rc;
-  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
-    EvaluationRecord r;
-    r.job_id = FromSql(sqlite3_column_int64(s.s, 0));
-    r.evaluation_id = FromSql(sqlite3_column_int64(s.s, 1));
-    r.candidate = FromSql(sqlite3_column_int64(s.s, 2));
-    r.instance_index = sqlite3_column_int(s.s, 3);
-    r.instance = Text(s.s, 4);
-    r.seed = FromSql(sqlite3_column_int64(s.s, 5));
-    r.controller = Text(s.s, 6);
-    r.cost = sqlite3_column_double(s.s, 7);
-    r.score = sqlite3_column_double(s.s, 8);
-    r.worker = Text(s.s, 9);
-    r.wall_seconds = sqlite3_column_double(s.s, 10);
-    r.finished_unix_ms = sqlite3_column_int64(s.s, 11);
-    out.push_back(std::move(r));
-  }
+  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) out.push_back(EvaluationFromRow(s.s));
   if (rc != SQLITE_DONE) return Error("load evaluations");
   return out;
 }
 
 absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluationsFrom(
     std::uint64_t job_id, std::uint64_t from, std::int64_t limit) {
+  // The same columns without the controllers (a page need not carry them): '' in their place.
   auto p = Prepare(
-      "SELECT evaluation_id, candidate, instance_index, instance, seed, cost, score, worker, "
-      "wall_seconds, finished_unix_ms FROM evaluations WHERE job_id=? AND evaluation_id>=? "
-      "ORDER BY evaluation_id LIMIT ?");
+      "SELECT job_id, evaluation_id, candidate, instance_index, instance, seed, '', cost, "
+      "score, worker, wall_seconds, finished_unix_ms FROM evaluations "
+      "WHERE job_id=? AND evaluation_id>=? ORDER BY evaluation_id LIMIT ?");
   if (!p.ok()) return p.status();
   Stmt s{*p};
   sqlite3_bind_int64(s.s, 1, ToSql(job_id));
@@ -379,21 +384,7 @@ absl::StatusOr<std::vector<EvaluationRecord>> JobStore::LoadEvaluationsFrom(
   sqlite3_bind_int64(s.s, 3, limit);
   std::vector<EvaluationRecord> out;
   int rc;
-  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
-    EvaluationRecord r;
-    r.job_id = job_id;
-    r.evaluation_id = FromSql(sqlite3_column_int64(s.s, 0));
-    r.candidate = FromSql(sqlite3_column_int64(s.s, 1));
-    r.instance_index = sqlite3_column_int(s.s, 2);
-    r.instance = Text(s.s, 3);
-    r.seed = FromSql(sqlite3_column_int64(s.s, 4));
-    r.cost = sqlite3_column_double(s.s, 5);
-    r.score = sqlite3_column_double(s.s, 6);
-    r.worker = Text(s.s, 7);
-    r.wall_seconds = sqlite3_column_double(s.s, 8);
-    r.finished_unix_ms = sqlite3_column_int64(s.s, 9);
-    out.push_back(std::move(r));
-  }
+  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) out.push_back(EvaluationFromRow(s.s));
   if (rc != SQLITE_DONE) return Error("load evaluations");
   return out;
 }

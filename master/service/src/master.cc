@@ -57,6 +57,11 @@ constexpr std::int64_t kEvaluationPageRows = 20000;
 constexpr std::int64_t kJobPageRows = 1000;
 constexpr std::size_t kJobPageBytes = 4u << 20;
 
+// The rows of a page a client asked for: `requested`, 0 meaning the master's page, never more.
+std::int64_t PageRows(std::uint32_t requested, std::int64_t page) {
+  return requested == 0 ? page : std::min<std::int64_t>(requested, page);
+}
+
 // Queue bounds of the sockets, in messages per peer (ZeroMQ keeps one pipe per connection).
 // Inbound: a peer that sends faster than the master reads is held back by TCP once its pipe
 // holds kRouterRcvHwm messages, so a flood costs the master at most kRouterRcvHwm x
@@ -1170,8 +1175,7 @@ proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, const std::str
 }
 
 proto::Envelope Master::Impl::OnListJobs(const proto::ListJobs& m, std::uint64_t rid) {
-  const std::int64_t limit =
-      m.limit() == 0 ? kJobPageRows : std::min<std::int64_t>(m.limit(), kJobPageRows);
+  const std::int64_t limit = PageRows(m.limit(), kJobPageRows);
   // One row more than asked tells whether another page follows.
   auto rows = store_->ListJobs(m.from_job_id(), limit + 1);
   if (!rows.ok()) return MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
@@ -1234,8 +1238,7 @@ proto::Envelope Master::Impl::OnJobEvaluations(const proto::GetJobEvaluations& m
   if (auto row = store_->GetJob(m.job_id()); !row.ok()) {
     return MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
   }
-  const std::int64_t limit =
-      m.limit() == 0 ? kEvaluationPageRows : std::min<std::int64_t>(m.limit(), kEvaluationPageRows);
+  const std::int64_t limit = PageRows(m.limit(), kEvaluationPageRows);
   // One row more than asked tells whether another page follows.
   auto records = store_->LoadEvaluationsFrom(m.job_id(), m.from_evaluation(), limit + 1);
   if (!records.ok()) return MakeError(proto::ERROR_INTERNAL, records.status().message(), rid);
