@@ -29,7 +29,7 @@
 #include "shepherd/service/client.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 extern char** environ;
 
@@ -246,7 +246,7 @@ void Overhead(std::int64_t budget, int threads) {
   for (const auto& r : *records) {
     eval::EvaluationRequest req;
     req.controller = r.controller;
-    req.scenario = *sim::ParseScenario(r.instance);
+    req.scenario = *shepherd::ParseScenario(r.instance);
     req.seed = r.seed;
     auto out = eval::Evaluate(req);
     if (!out.ok() || out->cost != r.cost) {

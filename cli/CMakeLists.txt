@@ -1,12 +1,15 @@
-# The `shepherd` command-line client. One file per subcommand (NAME_command.cc), each
-# defining an AddNameCommand(CLI::App&) declared in commands.h.
+# The client side: the `shepherd` command-line client (one NAME_command.cc per subcommand, each
+# defining an AddNameCommand(CLI::App&) declared in commands.h) and the libraries only clients
+# use: local runs (local/), experiments (experiment/), the report (report/) and the replay
+# viewer (replay/). None of them runs in shepherd-master (docs/architecture.md).
+add_subdirectory(local)
+add_subdirectory(report)
+add_subdirectory(replay)
+add_subdirectory(experiment)
+
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
-target_link_libraries(shepherd PRIVATE shepherd_common CLI11::CLI11 spdlog::spdlog)
-foreach(lib shepherd_sim shepherd_control shepherd_eval shepherd_engine shepherd_local shepherd_service
-    shepherd_experiment)
-  if(TARGET ${lib})
-    target_link_libraries(shepherd PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
+                      shepherd_engine shepherd_local shepherd_service shepherd_experiment
+                      shepherd_report shepherd_replay CLI11::CLI11 spdlog::spdlog)
 shepherd_defaults(shepherd)

@@ -12,7 +12,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/control/shepherd_factory.h"
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::cli {
 
@@ -37,7 +37,7 @@ inline absl::StatusOr<std::string> ControllerText(std::string_view text) {
 // The factory of `text` (see ControllerText) for `scenario` (which "manual" needs).
 // Error: InvalidArgument naming what was wrong.
 inline absl::StatusOr<sim::ControllerFactory> ResolveShepherdController(
-    std::string_view text, const sim::Scenario& scenario) {
+    std::string_view text, const shepherd::Scenario& scenario) {
   auto controller = ControllerText(text);
   if (!controller.ok()) return controller.status();
   return control::MakeShepherdFactory(*controller, scenario);

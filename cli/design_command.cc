@@ -11,7 +11,7 @@
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/local/local_runner.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::cli {
 namespace {
@@ -51,14 +51,14 @@ void RunDesign(const DesignOptions& o) {
   } else {
     ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
   }
-  auto scenario = sim::ParseScenario(o.scenario);
+  auto scenario = shepherd::ParseScenario(o.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
   if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.set_budget(o.budget);
   config.set_seed(DeriveSeed(o.seed, "engine", 0));
-  config.add_instances(sim::ScenarioName(*scenario));
+  config.add_instances(shepherd::ScenarioName(*scenario));
   auto engine = engine::CreateEngine(config);
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
@@ -83,12 +83,12 @@ void RunDesign(const DesignOptions& o) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
                 ", \"simulations\": %" PRId64 ", \"estimated_cost\": %.17g, \"evaluations\": %d, "
                 "\"controller\": %s}\n",
-                JsonString(o.method).c_str(), JsonString(sim::ScenarioName(*scenario)).c_str(), o.budget,
+                JsonString(o.method).c_str(), JsonString(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
                 o.seed, used, design->estimated_cost, design->evaluations,
                 JsonString(design->controller).c_str());
   } else {
     std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),
-                sim::ScenarioName(*scenario).c_str(), used, o.budget);
+                shepherd::ScenarioName(*scenario).c_str(), used, o.budget);
     std::printf("mean cost: %.10g (%d simulations of the design)\n", design->estimated_cost, design->evaluations);
     std::printf("controller: %s\n", design->controller.c_str());
   }

@@ -17,7 +17,7 @@
 #include "absl/status/statusor.h"
 #include "commands.h"
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::cli {
 namespace {
@@ -40,13 +40,13 @@ struct EvaluateOptions {
 };
 
 // The scenario an irace instance names: its file name without directories or extension.
-absl::StatusOr<sim::Scenario> ScenarioOfInstance(const std::string& instance) {
+absl::StatusOr<shepherd::Scenario> ScenarioOfInstance(const std::string& instance) {
   std::string name = instance;
   if (const auto slash = name.find_last_of('/'); slash != std::string::npos) {
     name = name.substr(slash + 1);
   }
   if (const auto dot = name.find('.'); dot != std::string::npos) name = name.substr(0, dot);
-  auto scenario = sim::ParseScenario(name);
+  auto scenario = shepherd::ParseScenario(name);
   if (!scenario.ok()) {
     return absl::InvalidArgumentError("INSTANCE '" + instance +
                                       "': " + std::string(scenario.status().message()));

@@ -11,9 +11,9 @@
 #include "controller_arg.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/common/seeds.h"
-#include "shepherd/experiment/replay.h"
-#include "shepherd/experiment/trace.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/replay/replay.h"
+#include "shepherd/replay/trace.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::cli {
 namespace {
@@ -30,7 +30,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 void RunReplay(const ReplayOptions& opt) {
-  auto scenario = sim::ParseScenario(opt.scenario);
+  auto scenario = shepherd::ParseScenario(opt.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (opt.seed.empty() || opt.seed.size() > 16 ||
       opt.seed.find_first_not_of("0123456789") != std::string::npos ||
@@ -59,7 +59,7 @@ void RunReplay(const ReplayOptions& opt) {
   out.close();
   if (!out) ExitWithError("--out: cannot write '" + opt.out + "'");
   std::printf("%s seed %llu: score %.17g cost %.17g -> %s\n",
-              sim::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
+              shepherd::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
               trace->result.score, trace->result.cost, opt.out.c_str());
 }
 

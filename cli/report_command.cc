@@ -5,7 +5,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
-#include "shepherd/experiment/report.h"
+#include "shepherd/report/report.h"
 
 namespace shepherd::cli {
 namespace {

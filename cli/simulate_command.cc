@@ -19,7 +19,7 @@
 #include "shepherd/control/shepherd_factory.h"
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::cli {
 namespace {
@@ -28,7 +28,7 @@ namespace {
 // text into controllers: an FSM string, a file holding an FSM string or an EvoCMY genome
 // ('#' lines are comments), rwalk, still, or manual (the scenario's hand-made design).
 absl::StatusOr<sim::ControllerFactory> ResolveShepherd(std::string_view text,
-                                                       const sim::Scenario& scenario) {
+                                                       const shepherd::Scenario& scenario) {
   std::string controller(text);
   std::error_code ec;
   if (controller.rfind("--", 0) != 0 && std::filesystem::is_regular_file(controller, ec)) {
@@ -138,7 +138,7 @@ struct SimulateOptions {
 };
 
 void RunSimulate(const SimulateOptions& opt) {
-  auto scenario = sim::ParseScenario(opt.scenario);
+  auto scenario = shepherd::ParseScenario(opt.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (opt.seed.empty() == opt.seeds.empty()) ExitWithError("give exactly one of --seed N or --seeds A-B");
   SeedRange range;
@@ -166,7 +166,7 @@ void RunSimulate(const SimulateOptions& opt) {
   }
 
   const sim::SimulationSettings settings;
-  const std::string name = sim::ScenarioName(*scenario);
+  const std::string name = shepherd::ScenarioName(*scenario);
   const std::string shepherd_json = JsonEscape(opt.shepherd);
   for (std::uint64_t seed = range.first;; ++seed) {
     if (trace) trace->set_seed(seed);
@@ -176,8 +176,8 @@ void RunSimulate(const SimulateOptions& opt) {
       std::printf(
           "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":\"%s\","
           "\"seed\":%" PRIu64 ",\"score\":%.17g,\"cost\":%.17g}\n",
-          name.c_str(), std::string(sim::MissionName(scenario->mission)).c_str(),
-          std::string(sim::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
+          name.c_str(), std::string(shepherd::MissionName(scenario->mission)).c_str(),
+          std::string(shepherd::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
           result->score, result->cost);
     } else {
       std::printf("%s seed %" PRIu64 ": score %.17g cost %.17g\n", name.c_str(), seed,

@@ -1,17 +1,8 @@
-# Master side: the design engines (no network) and the service (job store, scheduler,
-# worker registry, status publisher), and the master process.
+# Master side: the design engines (no network), the service (job store, scheduler, worker
+# registry, status publisher) and the master process. Nothing here that shepherd-master does
+# not run: local runs, experiments, the report and the replay live on the client side (cli/).
 add_subdirectory(engine)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/local/CMakeLists.txt)
-  add_subdirectory(local)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
-  add_subdirectory(service)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/CMakeLists.txt)
-  add_subdirectory(experiment)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
-  add_executable(shepherd-master main.cc)
-  target_link_libraries(shepherd-master PRIVATE shepherd_service CLI11::CLI11)
-  shepherd_defaults(shepherd-master)
-endif()
+add_subdirectory(service)
+add_executable(shepherd-master main.cc)
+target_link_libraries(shepherd-master PRIVATE shepherd_service CLI11::CLI11)
+shepherd_defaults(shepherd-master)

@@ -1,9 +1,5 @@
 # shepherd_service: job store (SQLite), scheduler, worker registry, heartbeats, status
-# publisher, the client, and a synthetic engine for tests and benchmarks (testing/).
-set(SHEPHERD_SERVICE_ENGINE_LIBS)
-if(TARGET shepherd_engine)
-  list(APPEND SHEPHERD_SERVICE_ENGINE_LIBS shepherd_engine)
-endif()
+# publisher, and a synthetic engine for tests and benchmarks (testing/).
 # shepherd_wire: the protocol's framing rules and the CURVE keys of clients, shared with the
 # worker (which needs nothing else of the service).
 shepherd_library(shepherd_wire
@@ -12,11 +8,6 @@ shepherd_library(shepherd_wire
 shepherd_library(shepherd_service
   SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
           src/client.cc src/server_security.cc testing/synthetic_engine.cc
-  PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_sim cppzmq SQLite::SQLite3
-              absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog
-              ${SHEPHERD_SERVICE_ENGINE_LIBS})
-target_include_directories(shepherd_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../engine/include
-                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-if(TARGET shepherd_engine)
-  target_compile_definitions(shepherd_service PRIVATE SHEPHERD_HAVE_ENGINE=1)
-endif()
+  PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_engine cppzmq SQLite::SQLite3
+              absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)
+target_include_directories(shepherd_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -81,10 +81,10 @@ TEST(DesignSpaceTest, InvalidConfigurationNamesTheParameter) {
 TEST(ManualDesignsTest, OneValidDesignWithAnIdeaPerScenario) {
   const auto designs = AllManualDesigns();
   ASSERT_EQ(designs.size(), 9u);
-  for (const auto& scenario : sim::AllScenarios()) {
+  for (const auto& scenario : shepherd::AllScenarios()) {
     auto d = ManualDesignFor(scenario);
     ASSERT_TRUE(d.ok()) << d.status();
-    EXPECT_EQ(d->scenario, sim::ScenarioName(scenario));
+    EXPECT_EQ(d->scenario, shepherd::ScenarioName(scenario));
     EXPECT_FALSE(d->idea.empty());
     auto fsm = ParseFsm(d->fsm_string);
     ASSERT_TRUE(fsm.ok()) << fsm.status();
@@ -107,7 +107,7 @@ TEST(ManualDesignsTest, CommentsAreStripped) {
 }
 
 TEST(ShepherdFactoryTest, AcceptsEveryKindOfController) {
-  const sim::Scenario scenario{sim::Mission::kHerding, sim::SheepKind::kRepulsion};
+  const shepherd::Scenario scenario{shepherd::Mission::kHerding, shepherd::SheepKind::kRepulsion};
   std::string genome = "evocmy";
   for (int i = 0; i < 192; ++i) genome += " 0.5";
   for (const std::string& text :
@@ -135,7 +135,7 @@ TEST(ShepherdFactoryTest, AcceptsEveryKindOfController) {
 }
 
 TEST(ShepherdFactoryTest, ErrorsComeFromTheParsers) {
-  const sim::Scenario scenario;
+  const shepherd::Scenario scenario;
   EXPECT_THAT(MakeShepherdFactory("--nstates 1 --s0 1", scenario).status().message(),
               HasSubstr("--cle0: missing"));
   EXPECT_THAT(MakeShepherdFactory("evocmy 1 2", scenario).status().message(),

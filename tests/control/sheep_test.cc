@@ -9,7 +9,7 @@ using sim::Actuators;
 using sim::CameraColor;
 using sim::Led;
 using sim::Readings;
-using sim::SheepKind;
+using shepherd::SheepKind;
 using sim::Vec2;
 
 Readings Seeing(CameraColor c, Vec2 v) {

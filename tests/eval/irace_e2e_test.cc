@@ -107,7 +107,7 @@ TEST(IraceEndToEndTest, IraceTunesAnFsmThroughShepherdEvaluate) {
   ASSERT_TRUE(fsm.ok()) << fsm.status() << ": " << best;
   eval::EvaluationRequest request;
   request.controller = control::PrintFsm(*fsm);
-  request.scenario = {sim::Mission::kHerding, sim::SheepKind::kAttraction};
+  request.scenario = {shepherd::Mission::kHerding, shepherd::SheepKind::kAttraction};
   request.seed = 1;
   auto outcome = eval::Evaluate(request);
   ASSERT_TRUE(outcome.ok()) << outcome.status();

@@ -9,7 +9,7 @@
 namespace shepherd::eval {
 namespace {
 
-double MedianCost(const char* controller, const sim::Scenario& scenario) {
+double MedianCost(const char* controller, const shepherd::Scenario& scenario) {
   std::vector<double> costs;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     EvaluationRequest r;
@@ -25,10 +25,10 @@ double MedianCost(const char* controller, const sim::Scenario& scenario) {
 }
 
 TEST(ManualDesignsTest, EachBeatsRWalkOnItsScenario) {
-  for (const sim::Scenario& scenario : sim::AllScenarios()) {
+  for (const shepherd::Scenario& scenario : shepherd::AllScenarios()) {
     const double manual = MedianCost("manual", scenario);
     const double rwalk = MedianCost("rwalk", scenario);
-    EXPECT_LT(manual, rwalk) << sim::ScenarioName(scenario);
+    EXPECT_LT(manual, rwalk) << shepherd::ScenarioName(scenario);
   }
 }
 

@@ -1,6 +1,7 @@
 # The experiment protocol, its results folder, the report and the replay viewer.
 find_package(ZLIB REQUIRED)
-set(SHEPHERD_EXPERIMENT_TEST_LIBS shepherd_experiment shepherd_eval shepherd_control shepherd_sim)
+set(SHEPHERD_EXPERIMENT_TEST_LIBS shepherd_experiment shepherd_report shepherd_replay shepherd_eval
+    shepherd_control shepherd_sim)
 shepherd_test(experiment_statistics_test SOURCES statistics_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_report_test SOURCES report_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_replay_test SOURCES replay_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
@@ -11,10 +12,6 @@ shepherd_test(experiment_browser_test SOURCES browser_test.cc
   LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS} ZLIB::ZLIB LABELS slow TIMEOUT 300)
 shepherd_test(experiment_master_test SOURCES master_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS}
   LABELS "slow;e2e" TIMEOUT 300)
-if(TARGET shepherd-master AND TARGET shepherd-worker)
-  add_dependencies(experiment_master_test shepherd-master shepherd-worker)
-endif()
+add_dependencies(experiment_master_test shepherd-master shepherd-worker)
 shepherd_test(experiment_cli_test SOURCES cli_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
-if(TARGET shepherd)
-  add_dependencies(experiment_cli_test shepherd)
-endif()
+add_dependencies(experiment_cli_test shepherd)

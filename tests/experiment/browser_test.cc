@@ -10,8 +10,8 @@
 #include "gtest/gtest.h"
 #include "png_check.h"
 #include "shepherd/control/shepherd_factory.h"
-#include "shepherd/experiment/replay.h"
-#include "shepherd/experiment/trace.h"
+#include "shepherd/replay/replay.h"
+#include "shepherd/replay/trace.h"
 #include "test_util.h"
 
 namespace shepherd::experiment {
@@ -27,7 +27,7 @@ std::string FindChromium() {
 TEST(Browser, ScreenshotShowsTheArenaAndTheRobots) {
   const std::string chromium = FindChromium();
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh --with-extras)";
-  auto scenario = sim::ParseScenario("herding-c1");
+  auto scenario = shepherd::ParseScenario("herding-c1");
   ASSERT_TRUE(scenario.ok());
   // Shepherds that stop and show magenta; the sheep show yellow until they reach white floor.
   const char* controller = "--nstates 1 --s0 1 --cle0 5";

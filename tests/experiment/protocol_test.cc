@@ -8,8 +8,8 @@
 #include "gtest/gtest.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/experiment/report.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/report.h"
+#include "shepherd/report/results.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 #include "test_util.h"
@@ -48,7 +48,7 @@ TEST(Protocol, QuickPresetEndToEnd) {
   std::set<std::uint64_t> run_seeds;
   std::map<std::pair<std::string, std::string>, std::set<std::uint64_t>> assessment_seeds;
   for (const PlannedRun& p : Plan(*e)) {
-    const Key key{MethodName(p.method), sim::ScenarioName(p.scenario), p.run};
+    const Key key{MethodName(p.method), shepherd::ScenarioName(p.scenario), p.run};
     ASSERT_TRUE(designs.count(key)) << std::get<0>(key) << " " << std::get<1>(key) << " " << p.run;
     const DesignRow& d = *designs[key];
     EXPECT_TRUE(std::filesystem::exists(dir / d.design_file)) << d.design_file;
@@ -71,7 +71,7 @@ TEST(Protocol, QuickPresetEndToEnd) {
   for (const auto& a : t->assessments) {
     const Key key{a.method, a.scenario, a.run};
     ASSERT_TRUE(designs.count(key));
-    auto scenario = sim::ParseScenario(a.scenario);
+    auto scenario = shepherd::ParseScenario(a.scenario);
     ASSERT_TRUE(scenario.ok());
     EXPECT_EQ(a.seed, AssessmentSeed(*e, *scenario, a.run));
     EXPECT_TRUE((assessment_seeds[{a.method, a.scenario}].insert(a.seed).second));

@@ -3,8 +3,8 @@
 #include "gtest/gtest.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/shepherd_factory.h"
-#include "shepherd/experiment/replay.h"
-#include "shepherd/experiment/trace.h"
+#include "shepherd/replay/replay.h"
+#include "shepherd/replay/trace.h"
 #include "shepherd/sim/episode.h"
 #include "xml_check.h"
 
@@ -17,7 +17,7 @@ using testing::ParseXml;
 constexpr const char* kMagentaStop = "--nstates 1 --s0 1 --cle0 5";
 
 EpisodeTrace Record(const char* scenario_name, const char* controller, int steps) {
-  auto scenario = sim::ParseScenario(scenario_name);
+  auto scenario = shepherd::ParseScenario(scenario_name);
   EXPECT_TRUE(scenario.ok());
   auto factory = control::MakeShepherdFactory(controller, *scenario);
   EXPECT_TRUE(factory.ok()) << factory.status();
@@ -35,7 +35,7 @@ TEST(Trace, RecordsEveryStepAndTheSameResultAsRunEpisode) {
   EXPECT_EQ(trace.steps[0].size(), 15u);
   EXPECT_EQ(trace.score.back(), trace.result.score);
   // The observer changes nothing: RunEpisode without it gives the same result.
-  auto scenario = sim::ParseScenario("herding-c1");
+  auto scenario = shepherd::ParseScenario("herding-c1");
   auto factory = control::MakeShepherdFactory("rwalk", *scenario);
   sim::SimulationSettings settings;
   settings.control_steps = 60;

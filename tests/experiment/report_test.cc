@@ -3,8 +3,8 @@
 #include <numeric>
 
 #include "gtest/gtest.h"
-#include "shepherd/experiment/report.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/report.h"
+#include "shepherd/report/results.h"
 #include "test_util.h"
 #include "xml_check.h"
 

@@ -4,7 +4,7 @@
 #include <atomic>
 
 #include "gtest/gtest.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/results.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 #include "test_util.h"

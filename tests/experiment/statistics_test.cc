@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "shepherd/experiment/report.h"
+#include "shepherd/report/report.h"
 
 namespace shepherd::experiment {
 namespace {

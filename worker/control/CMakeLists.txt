@@ -25,13 +25,8 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cc CONTENT "${
 
 set(SHEPHERD_CONTROL_SOURCES
   src/fsm.cc src/fsm_string.cc src/evocmy.cc src/design_space.cc src/manual_designs.cc
-  src/shepherd_factory.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cc)
-# The simulator helper's files (behaviours, sheep, simple shepherds), when present.
-foreach(src behaviours.cc sheep.cc simple_shepherds.cc)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${src})
-    list(APPEND SHEPHERD_CONTROL_SOURCES src/${src})
-  endif()
-endforeach()
+  src/shepherd_factory.cc src/behaviours.cc src/sheep.cc src/simple_shepherds.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cc)
 shepherd_library(shepherd_control
   SOURCES ${SHEPHERD_CONTROL_SOURCES}
   PUBLIC_LIBS shepherd_sim shepherd_common absl::status absl::statusor

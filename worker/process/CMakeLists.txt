@@ -2,9 +2,5 @@
 # heartbeats, reconnect) and the synthetic evaluator of --zero-cost.
 shepherd_library(shepherd_worker_lib
   SOURCES src/worker.cc src/simulator_evaluator.cc src/synthetic.cc
-  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_wire cppzmq Threads::Threads
+  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_wire shepherd_eval cppzmq Threads::Threads
               absl::status absl::statusor absl::strings spdlog::spdlog CLI11::CLI11)
-if(TARGET shepherd_eval)
-  target_link_libraries(shepherd_worker_lib PUBLIC shepherd_eval)
-  target_compile_definitions(shepherd_worker_lib PRIVATE SHEPHERD_HAVE_EVAL=1)
-endif()

@@ -9,7 +9,7 @@
 #include "google/protobuf/io/tokenizer.h"
 #include "google/protobuf/text_format.h"
 #include "shepherd/common/seeds.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::service {
 namespace {
@@ -98,7 +98,7 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
     return absl::InvalidArgumentError("scenario: missing (e.g. \"herding-c2\")");
   }
   if (!spec.scenario().empty()) {
-    auto scenario = sim::ParseScenario(spec.scenario());
+    auto scenario = shepherd::ParseScenario(spec.scenario());
     if (!scenario.ok()) {
       return absl::InvalidArgumentError(absl::StrCat("scenario: ", scenario.status().message()));
     }

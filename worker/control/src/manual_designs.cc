@@ -65,8 +65,8 @@ absl::StatusOr<ManualDesign> ParseManualDesignText(std::string_view scenario,
   return design;
 }
 
-absl::StatusOr<ManualDesign> ManualDesignFor(const sim::Scenario& scenario) {
-  const std::string name = sim::ScenarioName(scenario);
+absl::StatusOr<ManualDesign> ManualDesignFor(const shepherd::Scenario& scenario) {
+  const std::string name = shepherd::ScenarioName(scenario);
   for (const auto& [key, text] : EmbeddedManualDesigns()) {
     if (key == name) return ParseManualDesignText(key, text);
   }

@@ -4,11 +4,11 @@
 
 namespace shepherd::control {
 
-Sheep::Sheep(sim::SheepKind kind)
-    : attracted_(kind == sim::SheepKind::kAttraction ||
-                 kind == sim::SheepKind::kAttractionRepulsion),
-      repelled_(kind == sim::SheepKind::kRepulsion ||
-                kind == sim::SheepKind::kAttractionRepulsion) {}
+Sheep::Sheep(shepherd::SheepKind kind)
+    : attracted_(kind == shepherd::SheepKind::kAttraction ||
+                 kind == shepherd::SheepKind::kAttractionRepulsion),
+      repelled_(kind == shepherd::SheepKind::kRepulsion ||
+                kind == shepherd::SheepKind::kAttractionRepulsion) {}
 
 void Sheep::Step(const sim::Readings& in, sim::Actuators& out) {
   if (halted_ || in.ground == sim::FloorColor::kWhite) {
@@ -29,7 +29,7 @@ void Sheep::Step(const sim::Readings& in, sim::Actuators& out) {
   }
 }
 
-sim::ControllerFactory SheepFactory(sim::SheepKind kind) {
+sim::ControllerFactory SheepFactory(shepherd::SheepKind kind) {
   return [kind](int /*index*/, std::uint64_t /*seed*/) -> std::unique_ptr<sim::Controller> {
     return std::make_unique<Sheep>(kind);
   };

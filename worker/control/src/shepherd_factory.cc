@@ -22,7 +22,7 @@ absl::StatusOr<sim::ControllerFactory> FsmFactoryOf(std::string_view text) {
 }  // namespace
 
 absl::StatusOr<sim::ControllerFactory> MakeShepherdFactory(std::string_view controller,
-                                                           const sim::Scenario& scenario) {
+                                                           const shepherd::Scenario& scenario) {
   const std::string text = StripCommentLines(controller);
   if (text.rfind("--", 0) == 0) return FsmFactoryOf(text);
   if (text.rfind("evocmy", 0) == 0) {

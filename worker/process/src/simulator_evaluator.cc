@@ -2,19 +2,16 @@
 #include "absl/strings/str_cat.h"
 #include "shepherd/worker/worker.h"
 
-#ifdef SHEPHERD_HAVE_EVAL
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/sim/scenario.h"
-#endif
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::worker {
 
 EvaluateFn SimulatorEvaluator() {
-#ifdef SHEPHERD_HAVE_EVAL
   return [](const proto::Evaluation& e,
             const proto::SimulationSettings& s) -> absl::StatusOr<EvaluationOutput> {
     eval::EvaluationRequest request;
-    auto scenario = sim::ParseScenario(e.instance());
+    auto scenario = shepherd::ParseScenario(e.instance());
     if (!scenario.ok()) return scenario.status();
     request.controller = e.controller();
     request.scenario = *scenario;
@@ -33,13 +30,6 @@ EvaluateFn SimulatorEvaluator() {
     if (!outcome.ok()) return outcome.status();
     return EvaluationOutput{outcome->cost, outcome->score, outcome->wall_seconds};
   };
-#else
-  return [](const proto::Evaluation&,
-            const proto::SimulationSettings&) -> absl::StatusOr<EvaluationOutput> {
-    return absl::UnimplementedError(
-        "this worker was built without the simulator (worker/eval); run it with --zero-cost");
-  };
-#endif
 }
 
 }  // namespace shepherd::worker

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::control {
 
@@ -25,7 +25,7 @@ absl::StatusOr<ManualDesign> ParseManualDesignText(std::string_view scenario,
                                                    std::string_view text);
 
 // The design of `scenario`. Error: NotFound if the build has none for it.
-absl::StatusOr<ManualDesign> ManualDesignFor(const sim::Scenario& scenario);
+absl::StatusOr<ManualDesign> ManualDesignFor(const shepherd::Scenario& scenario);
 
 // Every compiled-in design, sorted by scenario name.
 std::vector<ManualDesign> AllManualDesigns();

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::control {
 
@@ -15,7 +15,7 @@ namespace shepherd::control {
 // Otherwise it shows yellow. Deterministic: it draws no random numbers.
 class Sheep final : public sim::Controller {
  public:
-  explicit Sheep(sim::SheepKind kind);
+  explicit Sheep(shepherd::SheepKind kind);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
   bool halted() const { return halted_; }
 
@@ -26,6 +26,6 @@ class Sheep final : public sim::Controller {
 };
 
 // Makes Sheep(kind) for every robot of the group (index and seed unused).
-sim::ControllerFactory SheepFactory(sim::SheepKind kind);
+sim::ControllerFactory SheepFactory(shepherd::SheepKind kind);
 
 }  // namespace shepherd::control

@@ -5,7 +5,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::control {
 
@@ -19,6 +19,6 @@ inline constexpr std::string_view kRWalkFsmString = "--nstates 1 --s0 0 --rwm0 1
 // Every robot's controller draws from its own seed (the factory's seed argument).
 // Errors: InvalidArgument with the parser's message naming the field, or naming the text.
 absl::StatusOr<sim::ControllerFactory> MakeShepherdFactory(std::string_view controller,
-                                                           const sim::Scenario& scenario);
+                                                           const shepherd::Scenario& scenario);
 
 }  // namespace shepherd::control

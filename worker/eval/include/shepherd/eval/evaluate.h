@@ -7,13 +7,13 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::eval {
 
 struct EvaluationRequest {
   std::string controller;   // FSM string, EvoCMY genome line, "rwalk", "still" or "manual"
-  sim::Scenario scenario;
+  shepherd::Scenario scenario;
   std::uint64_t seed = 0;   // the episode's seed (SPEC 1: placement, noise, controllers)
   sim::SimulationSettings settings;
 };

@@ -6,7 +6,7 @@
 
 #include "shepherd/sim/geometry.h"
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::sim {
 

@@ -10,7 +10,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::sim {
 

@@ -11,12 +11,12 @@
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/sim/robot_io.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::experiment {
 
 struct EpisodeTrace {
-  sim::Scenario scenario;
+  shepherd::Scenario scenario;
   sim::ArenaModel arena;
   std::string controller;  // the shepherds' controller as the user gave it (label only)
   std::uint64_t seed = 0;
@@ -33,7 +33,7 @@ struct EpisodeTrace {
 
 // Runs the episode with the paper's layout of the scenario's mission, the sheep of its kind
 // and `shepherds`, recording every step. Errors: RunEpisode's.
-absl::StatusOr<EpisodeTrace> RecordEpisode(const sim::Scenario& scenario,
+absl::StatusOr<EpisodeTrace> RecordEpisode(const shepherd::Scenario& scenario,
                                            const sim::SimulationSettings& settings,
                                            std::uint64_t seed,
                                            const sim::ControllerFactory& shepherds,

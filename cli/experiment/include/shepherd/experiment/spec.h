@@ -11,25 +11,16 @@
 #include "shepherd/engine.pb.h"
 #include "shepherd/experiment.pb.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
+#include "shepherd/report/method.h"
 
 namespace shepherd::experiment {
 
-// The four methods of the paper; in the paper's order of presentation in its figures.
-enum class Method { kRWalk, kManual, kEvoCmy, kPistacchio };
-
-std::string MethodName(Method m);        // "rwalk", "manual", "evocmy", "pistacchio"
-std::string MethodLabel(Method m);       // "R-Walk", "Manual", "EvoCMY", "Pistacchio"
-absl::StatusOr<Method> ParseMethod(std::string_view name);
-// Pistacchio and EvoCMY design; manual and rwalk have one fixed design per scenario.
-bool IsAutomatic(Method m);
-// Every method in display order.
-std::vector<Method> AllMethods();
 
 // A validated spec with its defaults applied.
 struct Experiment {
   proto::ExperimentSpec spec;         // as given, defaults filled in
-  std::vector<sim::Scenario> scenarios;
+  std::vector<shepherd::Scenario> scenarios;
   std::vector<Method> methods;        // display order
   int runs = 10;
   std::int64_t budget = 100000;
@@ -50,15 +41,15 @@ std::string CanonicalText(const Experiment& experiment);
 //     for `shepherd submit` (service::EngineConfigForJob), so --local and --master agree.
 //   assessment r on scenario s: DeriveSeed(seed, "assess/<s>", r), shared by every method
 //     (paired observations; fresh: no engine ever draws it).
-std::uint64_t DesignRunSeed(const Experiment& e, Method m, const sim::Scenario& s, int run);
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run);
 std::uint64_t EngineSeed(std::uint64_t run_seed);
-std::uint64_t AssessmentSeed(const Experiment& e, const sim::Scenario& s, int run);
+std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int run);
 
 // One row of the plan: design run `run` (1-based) of `method` on `scenario`; for manual and
 // rwalk there is no design process, and `run` numbers the assessments.
 struct PlannedRun {
   Method method;
-  sim::Scenario scenario;
+  shepherd::Scenario scenario;
   int run = 1;
   std::uint64_t run_seed = 0;         // 0 for manual and rwalk
   std::uint64_t assessment_seed = 0;
@@ -71,9 +62,9 @@ std::vector<PlannedRun> Plan(const Experiment& e);
 proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run);
 
 // The controller of a manual or rwalk design (the manual FSM of the scenario, R-Walk's FSM).
-absl::StatusOr<std::string> FixedDesign(Method m, const sim::Scenario& s);
+absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s);
 
 // Key of a run in file names and tables: "<method>-<scenario>-<run>", e.g. "evocmy-herding-c2-3".
-std::string RunKey(Method m, const sim::Scenario& s, int run);
+std::string RunKey(Method m, const shepherd::Scenario& s, int run);
 
 }  // namespace shepherd::experiment

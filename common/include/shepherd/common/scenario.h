@@ -7,7 +7,7 @@
 
 #include "absl/status/statusor.h"
 
-namespace shepherd::sim {
+namespace shepherd {
 
 enum class Mission { kAggregation, kDispersion, kHerding };
 
@@ -33,4 +33,4 @@ absl::StatusOr<Scenario> ParseScenario(std::string_view name);
 // All nine, missions in the paper's order (aggregation, dispersion, herding), then sheep.
 std::vector<Scenario> AllScenarios();
 
-}  // namespace shepherd::sim
+}  // namespace shepherd

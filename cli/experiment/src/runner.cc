@@ -19,7 +19,7 @@
 #include "shepherd/engine/engine.h"
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/experiment/master_client.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/results.h"
 #include "shepherd/local/local_runner.h"
 
 namespace shepherd::experiment {
@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 using Key = std::tuple<std::string, std::string, int>;  // method, scenario, run
 
 Key KeyOf(const PlannedRun& p) {
-  return {std::string(MethodName(p.method)), sim::ScenarioName(p.scenario), p.run};
+  return {std::string(MethodName(p.method)), shepherd::ScenarioName(p.scenario), p.run};
 }
 
 absl::Status ReadWholeFile(const fs::path& path, std::string& out) {
@@ -168,7 +168,7 @@ absl::Status Runner::WriteDesignFile(const PlannedRun& run, const std::string& c
   design.design_file = absl::StrCat("designs/", RunKey(run.method, run.scenario, run.run),
                                     genome ? ".genome" : ".fsm");
   std::string text = absl::StrCat("# ", MethodLabel(run.method), " design for ",
-                                  sim::ScenarioName(run.scenario), ", run ", run.run);
+                                  shepherd::ScenarioName(run.scenario), ", run ", run.run);
   if (IsAutomatic(run.method)) {
     absl::StrAppend(&text, ", design-run seed ", run.run_seed, ", budget ", e_.budget);
   }
@@ -178,7 +178,7 @@ absl::Status Runner::WriteDesignFile(const PlannedRun& run, const std::string& c
 }
 
 absl::StatusOr<AssessmentRow> Runner::Assess(const PlannedRun& run, const std::string& controller) {
-  auto scenario_name = sim::ScenarioName(run.scenario);
+  auto scenario_name = shepherd::ScenarioName(run.scenario);
   eval::EvaluationRequest request;
   request.controller = controller;
   request.scenario = run.scenario;
@@ -208,7 +208,7 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   std::mutex mu;
   std::map<std::uint64_t, EvaluationRow> recorded;  // by task id: the table is in task order
   const std::string method(MethodName(run.method));
-  const std::string scenario = sim::ScenarioName(run.scenario);
+  const std::string scenario = shepherd::ScenarioName(run.scenario);
   const local::TaskEvaluator simulate = local::SimulatorEvaluator(e_.settings);
   local::TaskEvaluator evaluator =
       [&](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
@@ -303,7 +303,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
       design = found->second;
     } else {
       design.method = std::string(MethodName(run.method));
-      design.scenario = sim::ScenarioName(run.scenario);
+      design.scenario = shepherd::ScenarioName(run.scenario);
       design.run = run.run;
       std::vector<EvaluationRow> rows;
       if (IsAutomatic(run.method)) {

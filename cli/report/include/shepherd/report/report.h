@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/results.h"
 
 namespace shepherd::experiment {
 

@@ -1,4 +1,4 @@
-#include "shepherd/experiment/replay.h"
+#include "shepherd/replay/replay.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/experiment/svg.h"
+#include "shepherd/report/svg.h"
 #include "shepherd/sim/missions.h"
 
 namespace shepherd::experiment {
@@ -67,11 +67,11 @@ void DrawRobot(const sim::RobotSnapshot& r, const View& view, Svg& svg) {
            "stroke=\"#000000\" stroke-width=\"1.5\"");
 }
 
-std::string ScoreLabel(sim::Mission mission) {
+std::string ScoreLabel(shepherd::Mission mission) {
   switch (mission) {
-    case sim::Mission::kAggregation: return "F1: mean distance to the sheep's centre (m), lower is better";
-    case sim::Mission::kDispersion: return "F1: mean distance to the sheep's centre (m), higher is better";
-    case sim::Mission::kHerding: break;
+    case shepherd::Mission::kAggregation: return "F1: mean distance to the sheep's centre (m), lower is better";
+    case shepherd::Mission::kDispersion: return "F1: mean distance to the sheep's centre (m), higher is better";
+    case shepherd::Mission::kHerding: break;
   }
   return "F2: sheep outside the white discs, lower is better";
 }
@@ -85,7 +85,7 @@ std::string ScoreChart(const EpisodeTrace& trace, double width, double height) {
   if (!trace.score.empty()) {
     hi = *std::max_element(trace.score.begin(), trace.score.end());
     lo = std::min(0.0, *std::min_element(trace.score.begin(), trace.score.end()));
-    if (trace.scenario.mission == sim::Mission::kHerding) hi = std::max(hi, double(trace.sheep));
+    if (trace.scenario.mission == shepherd::Mission::kHerding) hi = std::max(hi, double(trace.sheep));
     if (hi <= lo) hi = lo + 1.0;
   }
   const int steps = std::max<int>(1, static_cast<int>(trace.score.size()) - 1);
@@ -263,7 +263,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
   Svg arena(side, side);
   DrawArena(trace.arena, view, arena);
   arena.Raw("<g id=\"trails\"></g>\n<g id=\"robots\"></g>\n");
-  const std::string name = sim::ScenarioName(trace.scenario);
+  const std::string name = shepherd::ScenarioName(trace.scenario);
   const std::string title =
       absl::StrCat("Shepherd replay: ", name, ", seed ", trace.seed);
   std::string controller = trace.controller;
@@ -313,7 +313,7 @@ std::string RenderReplaySvg(const EpisodeTrace& trace) {
   Svg svg(side, side + header);
   svg.Rect(0, 0, side, side + header, "fill=\"#ffffff\"");
   svg.Text(8, 16,
-           absl::StrCat(sim::ScenarioName(trace.scenario), ", seed ", trace.seed, ", final score ",
+           absl::StrCat(shepherd::ScenarioName(trace.scenario), ", seed ", trace.seed, ", final score ",
                         Num(trace.result.score, 4)),
            "font-size=\"14\"");
   std::string label = trace.controller;

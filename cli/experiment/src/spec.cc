@@ -43,39 +43,6 @@ absl::Status ApplySettings(const proto::SimulationSettings& p, sim::SimulationSe
 
 }  // namespace
 
-std::string MethodName(Method m) {
-  switch (m) {
-    case Method::kRWalk: return "rwalk";
-    case Method::kManual: return "manual";
-    case Method::kEvoCmy: return "evocmy";
-    case Method::kPistacchio: break;
-  }
-  return "pistacchio";
-}
-
-std::string MethodLabel(Method m) {
-  switch (m) {
-    case Method::kRWalk: return "R-Walk";
-    case Method::kManual: return "Manual";
-    case Method::kEvoCmy: return "EvoCMY";
-    case Method::kPistacchio: break;
-  }
-  return "Pistacchio";
-}
-
-std::vector<Method> AllMethods() {
-  return {Method::kRWalk, Method::kManual, Method::kEvoCmy, Method::kPistacchio};
-}
-
-absl::StatusOr<Method> ParseMethod(std::string_view name) {
-  for (Method m : AllMethods()) {
-    if (MethodName(m) == name) return m;
-  }
-  return absl::InvalidArgumentError(absl::StrCat(
-      "method '", std::string(name), "' is none of pistacchio, evocmy, manual, rwalk"));
-}
-
-bool IsAutomatic(Method m) { return m == Method::kEvoCmy || m == Method::kPistacchio; }
 
 absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name) {
   const std::string source(source_name);
@@ -91,10 +58,10 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
   };
   proto::ExperimentSpec& spec = e.spec;
   if (spec.scenarios().empty()) {
-    for (const sim::Scenario& s : sim::AllScenarios()) spec.add_scenarios(sim::ScenarioName(s));
+    for (const shepherd::Scenario& s : shepherd::AllScenarios()) spec.add_scenarios(shepherd::ScenarioName(s));
   }
   for (const std::string& name : spec.scenarios()) {
-    auto s = sim::ParseScenario(name);
+    auto s = shepherd::ParseScenario(name);
     if (!s.ok()) return bad(absl::StrCat("scenarios: ", s.status().message()));
     for (const auto& seen : e.scenarios) {
       if (seen == *s) return bad(absl::StrCat("scenarios: '", name, "' is listed twice"));
@@ -145,22 +112,22 @@ std::string CanonicalText(const Experiment& experiment) {
   return text;
 }
 
-std::uint64_t DesignRunSeed(const Experiment& e, Method m, const sim::Scenario& s, int run) {
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run) {
   return ClampSeedForExport(DeriveSeed(
-      e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", sim::ScenarioName(s)), run));
+      e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", shepherd::ScenarioName(s)), run));
 }
 
 std::uint64_t EngineSeed(std::uint64_t run_seed) { return DeriveSeed(run_seed, "engine", 0); }
 
-std::uint64_t AssessmentSeed(const Experiment& e, const sim::Scenario& s, int run) {
+std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int run) {
   return ClampSeedForExport(
-      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", sim::ScenarioName(s)), run));
+      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", shepherd::ScenarioName(s)), run));
 }
 
 std::vector<PlannedRun> Plan(const Experiment& e) {
   std::vector<PlannedRun> plan;
   for (int run = 1; run <= e.runs; ++run) {
-    for (const sim::Scenario& s : e.scenarios) {
+    for (const shepherd::Scenario& s : e.scenarios) {
       for (Method m : e.methods) {
         PlannedRun p{m, s, run, IsAutomatic(m) ? DesignRunSeed(e, m, s, run) : 0,
                      AssessmentSeed(e, s, run)};
@@ -177,13 +144,13 @@ proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run) 
                                                       : proto::METHOD_EVOCMY);
   config.set_budget(e.budget);
   config.set_seed(EngineSeed(run.run_seed));
-  config.add_instances(sim::ScenarioName(run.scenario));
+  config.add_instances(shepherd::ScenarioName(run.scenario));
   *config.mutable_frace() = e.spec.frace();
   *config.mutable_evolution() = e.spec.evolution();
   return config;
 }
 
-absl::StatusOr<std::string> FixedDesign(Method m, const sim::Scenario& s) {
+absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s) {
   if (m == Method::kRWalk) return std::string(control::kRWalkFsmString);
   if (m == Method::kManual) {
     auto design = control::ManualDesignFor(s);
@@ -194,8 +161,8 @@ absl::StatusOr<std::string> FixedDesign(Method m, const sim::Scenario& s) {
       absl::StrCat(MethodName(m), " designs by running its engine, it has no fixed design"));
 }
 
-std::string RunKey(Method m, const sim::Scenario& s, int run) {
-  return absl::StrCat(MethodName(m), "-", sim::ScenarioName(s), "-", run);
+std::string RunKey(Method m, const shepherd::Scenario& s, int run) {
+  return absl::StrCat(MethodName(m), "-", shepherd::ScenarioName(s), "-", run);
 }
 
 }  // namespace shepherd::experiment

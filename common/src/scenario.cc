@@ -1,9 +1,9 @@
-#include "shepherd/sim/scenario.h"
+#include "shepherd/common/scenario.h"
 
 #include <array>
 #include <string>
 
-namespace shepherd::sim {
+namespace shepherd {
 namespace {
 
 constexpr std::array<Mission, 3> kMissions = {Mission::kAggregation, Mission::kDispersion,
@@ -72,4 +72,4 @@ std::vector<Scenario> AllScenarios() {
   return all;
 }
 
-}  // namespace shepherd::sim
+}  // namespace shepherd

@@ -1,4 +1,4 @@
-#include "shepherd/experiment/report.h"
+#include "shepherd/report/report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +11,9 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "shepherd/engine/statistics.h"
-#include "shepherd/experiment/spec.h"
-#include "shepherd/experiment/svg.h"
-#include "shepherd/sim/scenario.h"
+#include "shepherd/report/method.h"
+#include "shepherd/report/svg.h"
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -60,23 +60,23 @@ std::string LineColor(const std::string& method) {
 
 constexpr double kCellW = 290, kCellH = 200, kLeft = 70, kTop = 40;
 
-const std::vector<sim::Mission>& Missions();
+const std::vector<shepherd::Mission>& Missions();
 
-std::string MissionTitle(sim::Mission m) {
+std::string MissionTitle(shepherd::Mission m) {
   switch (m) {
-    case sim::Mission::kAggregation: return "Aggregation";
-    case sim::Mission::kDispersion: return "Dispersion";
-    case sim::Mission::kHerding: break;
+    case shepherd::Mission::kAggregation: return "Aggregation";
+    case shepherd::Mission::kDispersion: return "Dispersion";
+    case shepherd::Mission::kHerding: break;
   }
   return "Herding";
 }
 
 // What the y axis of a row shows (score for box-plots, cost for convergence).
-std::string MeasureName(sim::Mission m, bool cost) {
+std::string MeasureName(shepherd::Mission m, bool cost) {
   switch (m) {
-    case sim::Mission::kAggregation: return "F1 (m), lower is better";
-    case sim::Mission::kDispersion: return cost ? "cost -F1 (m), lower is better" : "F1 (m), higher is better";
-    case sim::Mission::kHerding: break;
+    case shepherd::Mission::kAggregation: return "F1 (m), lower is better";
+    case shepherd::Mission::kDispersion: return cost ? "cost -F1 (m), lower is better" : "F1 (m), higher is better";
+    case shepherd::Mission::kHerding: break;
   }
   return "F2 (sheep outside), lower is better";
 }
@@ -87,23 +87,23 @@ void RowTitle(Svg& svg, size_t row, bool cost) {
   svg.Text(40, y, MeasureName(Missions()[row], cost), "font-size=\"10\"", "middle", -90);
 }
 
-std::string SheepTitle(sim::SheepKind s) {
+std::string SheepTitle(shepherd::SheepKind s) {
   switch (s) {
-    case sim::SheepKind::kAttraction: return "C1 Attraction";
-    case sim::SheepKind::kRepulsion: return "C2 Repulsion";
-    case sim::SheepKind::kAttractionRepulsion: break;
+    case shepherd::SheepKind::kAttraction: return "C1 Attraction";
+    case shepherd::SheepKind::kRepulsion: return "C2 Repulsion";
+    case shepherd::SheepKind::kAttractionRepulsion: break;
   }
   return "C3 Attraction & Repulsion";
 }
 
-const std::vector<sim::Mission>& Missions() {
-  static const std::vector<sim::Mission> m = {sim::Mission::kAggregation, sim::Mission::kDispersion,
-                                              sim::Mission::kHerding};
+const std::vector<shepherd::Mission>& Missions() {
+  static const std::vector<shepherd::Mission> m = {shepherd::Mission::kAggregation, shepherd::Mission::kDispersion,
+                                              shepherd::Mission::kHerding};
   return m;
 }
-const std::vector<sim::SheepKind>& SheepKinds() {
-  static const std::vector<sim::SheepKind> s = {sim::SheepKind::kAttraction, sim::SheepKind::kRepulsion,
-                                                sim::SheepKind::kAttractionRepulsion};
+const std::vector<shepherd::SheepKind>& SheepKinds() {
+  static const std::vector<shepherd::SheepKind> s = {shepherd::SheepKind::kAttraction, shepherd::SheepKind::kRepulsion,
+                                                shepherd::SheepKind::kAttractionRepulsion};
   return s;
 }
 
@@ -167,7 +167,7 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
   for (size_t r = 0; r < 3; ++r) {
     RowTitle(svg, r, false);
     for (size_t c = 0; c < 3; ++c) {
-      const std::string scenario = sim::ScenarioName({Missions()[r], SheepKinds()[c]});
+      const std::string scenario = shepherd::ScenarioName({Missions()[r], SheepKinds()[c]});
       const double cx = kLeft + kCellW * c, cy = kTop + kCellH * r;
       svg.BeginGroup(absl::StrCat("class=\"cell\" data-scenario=\"", scenario, "\""));
       auto found = cells.find(scenario);
@@ -190,7 +190,7 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
       }
       PadRange(lo, hi);
       const Frame f{cx + 40, cy + 10, kCellW - 50, kCellH - 45, lo, hi};
-      Axis(svg, f, Missions()[r] == sim::Mission::kHerding);
+      Axis(svg, f, Missions()[r] == shepherd::Mission::kHerding);
       const double slot = f.w / std::max<size_t>(1, methods.size());
       for (size_t i = 0; i < methods.size(); ++i) {
         const double mid = f.x + slot * (i + 0.5);
@@ -296,7 +296,7 @@ std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves) {
   for (size_t r = 0; r < 3; ++r) {
     RowTitle(svg, r, true);
     for (size_t c = 0; c < 3; ++c) {
-      const std::string scenario = sim::ScenarioName({Missions()[r], SheepKinds()[c]});
+      const std::string scenario = shepherd::ScenarioName({Missions()[r], SheepKinds()[c]});
       const double cx = kLeft + kCellW * c, cy = kTop + kCellH * r;
       svg.BeginGroup(absl::StrCat("class=\"cell\" data-scenario=\"", scenario, "\""));
       auto found = by_scenario.find(scenario);
@@ -353,8 +353,8 @@ std::string SummaryText(const ResultsTables& t, const std::vector<std::string>& 
   absl::StrAppend(&out, absl::StrFormat("%-16s %-11s %4s %10s %10s %10s %10s\n", "scenario", "method",
                                         "n", "median", "q1", "q3", "mean"));
   std::vector<std::string> scenarios;
-  for (const sim::Scenario& s : sim::AllScenarios()) {
-    if (cells.count(sim::ScenarioName(s))) scenarios.push_back(sim::ScenarioName(s));
+  for (const shepherd::Scenario& s : shepherd::AllScenarios()) {
+    if (cells.count(shepherd::ScenarioName(s))) scenarios.push_back(shepherd::ScenarioName(s));
   }
   for (const auto& [name, by_method] : cells) {
     if (std::find(scenarios.begin(), scenarios.end(), name) == scenarios.end()) scenarios.push_back(name);
@@ -445,7 +445,7 @@ absl::StatusOr<FriedmanSummary> FriedmanAcrossScenarios(const ResultsTables& tab
   if (f.methods.size() < 2) return absl::FailedPreconditionError("fewer than 2 methods assessed");
   const Cells cells = Group(tables, true);
   std::vector<std::string> order;
-  for (const sim::Scenario& s : sim::AllScenarios()) order.push_back(sim::ScenarioName(s));
+  for (const shepherd::Scenario& s : shepherd::AllScenarios()) order.push_back(shepherd::ScenarioName(s));
   for (const auto& [name, by_method] : cells) {
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
   }
@@ -537,8 +537,8 @@ Report BuildReport(const ResultsTables& tables, double confidence, const std::st
   absl::StrAppend(&h, "<h2 id=\"summary\">Summary</h2>\n<table id=\"summary-table\">\n<tr><th>scenario</th>"
                       "<th>method</th><th>n</th><th>median</th><th>q1</th><th>q3</th><th>mean</th></tr>\n");
   const Cells cells = Group(tables, false);
-  for (const sim::Scenario& s : sim::AllScenarios()) {
-    auto it = cells.find(sim::ScenarioName(s));
+  for (const shepherd::Scenario& s : shepherd::AllScenarios()) {
+    auto it = cells.find(shepherd::ScenarioName(s));
     if (it == cells.end()) continue;
     for (const auto& m : methods) {
       auto v = it->second.find(m);

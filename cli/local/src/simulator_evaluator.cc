@@ -1,17 +1,14 @@
-// The simulator as a task evaluator (when shepherd_eval is part of the build).
+// The simulator as a task evaluator.
 #include "shepherd/local/local_runner.h"
 
-#ifdef SHEPHERD_HAVE_EVAL
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/sim/scenario.h"
-#endif
+#include "shepherd/common/scenario.h"
 
 namespace shepherd::local {
 
 TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
-#ifdef SHEPHERD_HAVE_EVAL
   return [settings](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
-    auto scenario = sim::ParseScenario(task.instance);
+    auto scenario = shepherd::ParseScenario(task.instance);
     if (!scenario.ok()) return scenario.status();
     eval::EvaluationRequest request;
     request.controller = task.controller;
@@ -26,12 +23,6 @@ TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
     r.score = outcome->score;
     return r;
   };
-#else
-  (void)settings;
-  return [](const engine::EvaluationTask&) -> absl::StatusOr<engine::EvaluationResult> {
-    return absl::UnimplementedError("this build has no simulator (shepherd_eval)");
-  };
-#endif
 }
 
 }  // namespace shepherd::local

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/results.h"
 #include "shepherd/experiment/spec.h"
 #include "shepherd/job.pb.h"
 

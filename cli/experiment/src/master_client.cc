@@ -8,9 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 
-#ifdef SHEPHERD_HAVE_SERVICE
 #include "shepherd/service/client.h"
-#endif
 
 namespace shepherd::experiment {
 
@@ -19,7 +17,7 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(run.method, run.scenario, run.run)));
   job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
                                                    : proto::METHOD_EVOCMY);
-  job.set_scenario(sim::ScenarioName(run.scenario));
+  job.set_scenario(shepherd::ScenarioName(run.scenario));
   job.set_budget(e.budget);
   job.set_seed(run.run_seed);
   *job.mutable_engine()->mutable_frace() = e.spec.frace();
@@ -28,7 +26,6 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   return job;
 }
 
-#ifdef SHEPHERD_HAVE_SERVICE
 namespace {
 
 // The job's evaluations, read from the master over the connection (any machine).
@@ -40,7 +37,7 @@ absl::Status FetchEvaluations(service::Client& client, std::uint64_t job_id,
   for (const proto::EvaluationRow& f : *fetched) {
     EvaluationRow r;
     r.method = std::string(MethodName(run.method));
-    r.scenario = sim::ScenarioName(run.scenario);
+    r.scenario = shepherd::ScenarioName(run.scenario);
     r.run = run.run;
     r.task = f.evaluation_id();
     r.candidate = f.candidate();
@@ -102,15 +99,5 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
   }
   return FetchEvaluations(client, job_id, run, out.evaluations);
 }
-
-#else
-
-absl::Status DesignOnMaster(const std::string&, int, const std::string&, const std::string&,
-                            const Experiment&, const PlannedRun&, const std::atomic<bool>*,
-                            std::ostream*, MasterDesign&) {
-  return absl::UnimplementedError("this build has no service client (shepherd_service)");
-}
-
-#endif
 
 }  // namespace shepherd::experiment

@@ -1,4 +1,4 @@
-#include "shepherd/experiment/trace.h"
+#include "shepherd/replay/trace.h"
 
 #include <utility>
 
@@ -28,7 +28,7 @@ class Recorder final : public sim::EpisodeObserver {
 
 }  // namespace
 
-absl::StatusOr<EpisodeTrace> RecordEpisode(const sim::Scenario& scenario,
+absl::StatusOr<EpisodeTrace> RecordEpisode(const shepherd::Scenario& scenario,
                                            const sim::SimulationSettings& settings,
                                            std::uint64_t seed,
                                            const sim::ControllerFactory& shepherds,

@@ -1,4 +1,4 @@
-#include "shepherd/experiment/svg.h"
+#include "shepherd/report/svg.h"
 
 #include <cmath>
 #include <algorithm>

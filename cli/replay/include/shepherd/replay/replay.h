@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "shepherd/experiment/trace.h"
+#include "shepherd/replay/trace.h"
 
 namespace shepherd::experiment {
 

@@ -1,4 +1,4 @@
-#include "shepherd/experiment/results.h"
+#include "shepherd/report/results.h"
 
 #include <cerrno>
 #include <cmath>

@@ -1,0 +1,7 @@
+# shepherd_report: the results folder of an experiment (its CSV tables), the methods compared,
+# and the report (box-plots, Friedman ranks, convergence) drawn as SVG. Links common only:
+# it reads files and draws, it never simulates or designs.
+shepherd_library(shepherd_report
+  SOURCES src/method.cc src/results.cc src/svg.cc src/report.cc
+  PUBLIC_LIBS shepherd_common absl::status absl::statusor
+  PRIVATE_LIBS shepherd_engine absl::strings absl::str_format)
