@@ -1,5 +1,7 @@
-# shepherd_service: job store (SQLite), scheduler, worker registry, heartbeats, status
-# publisher, the client, and a synthetic engine for tests and benchmarks (testing/).
+# shepherd_service: job store (SQLite), the master in parts (src/: transport, access policy,
+# worker registry, scheduler, job lifecycle, handlers, message router, status publisher; see
+# docs/service.md "Inside the master"), the client, and a synthetic engine for tests and
+# benchmarks (testing/).
 set(SHEPHERD_SERVICE_ENGINE_LIBS)
 if(TARGET shepherd_engine)
   list(APPEND SHEPHERD_SERVICE_ENGINE_LIBS shepherd_engine)
@@ -11,6 +13,9 @@ shepherd_library(shepherd_wire
   PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings cppzmq)
 shepherd_library(shepherd_service
   SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
+          src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
+          src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
+          src/request_handlers.cc src/message_router.cc
           src/client.cc src/server_security.cc testing/synthetic_engine.cc
   PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_sim cppzmq SQLite::SQLite3
               absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog

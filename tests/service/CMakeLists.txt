@@ -8,7 +8,11 @@ shepherd_test(service_master_test SOURCES master_test.cc LIBS ${SHEPHERD_SERVICE
               TIMEOUT 120)
 shepherd_test(service_worker_results_test SOURCES worker_results_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
-shepherd_test(service_dispatch_test SOURCES dispatch_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
+# The master's parts on their own (private headers of master/service/src), no sockets or sleeps.
+foreach(part scheduler worker_registry message_table)
+  shepherd_test(service_${part}_test SOURCES ${part}_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
+  target_include_directories(service_${part}_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
+endforeach()
 shepherd_test(service_limits_test SOURCES limits_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
 shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}

@@ -25,12 +25,6 @@ constexpr const char* kStatusZapDomain = "shepherd-status";  // the status PUB s
 constexpr std::int64_t kRescanIntervalMs = 1000;
 constexpr std::int64_t kRefusalLogIntervalMs = 60000;
 
-std::int64_t SteadyMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 // The peer's IP address of a connected socket ("203.0.113.7"); empty when it cannot be told.
 std::string PeerOf(int fd) {
   sockaddr_storage addr{};
@@ -141,8 +135,9 @@ absl::StatusOr<std::map<std::string, AllowedKey>> LoadAllowedKeys(const std::str
 }
 
 absl::StatusOr<std::unique_ptr<ServerSecurity>> ServerSecurity::Start(
-    zmq::context_t& context, const CurveServerKeys& keys, const std::vector<Socket>& sockets) {
-  std::unique_ptr<ServerSecurity> security(new ServerSecurity());
+    zmq::context_t& context, const CurveServerKeys& keys, const std::vector<Socket>& sockets,
+    const Clock& clock) {
+  std::unique_ptr<ServerSecurity> security(new ServerSecurity(clock));
   if (!keys.enabled()) {
     for (const Socket& s : sockets) {
       if (!IsLoopbackEndpoint(s.endpoint)) {
@@ -179,7 +174,7 @@ absl::StatusOr<std::unique_ptr<ServerSecurity>> ServerSecurity::Start(
   if (!allowed.ok()) return allowed.status();
   security->allowed_dir_ = keys.allowed_keys_dir;
   security->allowed_ = std::move(*allowed);
-  security->last_scan_ms_ = SteadyMs();
+  security->last_scan_ms_ = clock.NowMillis();
   if (security->allowed_.empty()) {
     spdlog::warn("master: no *.pub file in {}: every worker and client will be refused",
                  keys.allowed_keys_dir);
@@ -286,7 +281,7 @@ void ServerSecurity::AnswerZap(std::vector<zmq::message_t>& request) {
   }
   char key[41];
   zmq_z85_encode(key, static_cast<const std::uint8_t*>(request[6].data()), 32);
-  const std::int64_t now = SteadyMs();
+  const std::int64_t now = clock_.NowMillis();
   if (now - last_scan_ms_ >= kRescanIntervalMs) {
     // Keys added to or removed from the folder count from the next connection on.
     last_scan_ms_ = now;
@@ -365,7 +360,7 @@ void ServerSecurity::OnMonitorEvent(Monitor& m, std::vector<zmq::message_t>& eve
 }
 
 void ServerSecurity::LogRefused(const std::string& group, const std::string& message) {
-  const std::int64_t now = SteadyMs();
+  const std::int64_t now = clock_.NowMillis();
   if (refusals_.size() > 10000) refusals_.clear();  // bounded, whatever connects
   Refusal& r = refusals_[group];
   if (r.last_logged_ms != 0 && now - r.last_logged_ms < kRefusalLogIntervalMs) {

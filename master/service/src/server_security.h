@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/common/clock.h"
 #include "shepherd/service/master.h"
 #include "zmq.hpp"
 
@@ -50,10 +51,12 @@ class ServerSecurity {
   // socket a CURVE server; call it before the sockets bind. Without: logs a warning for each
   // endpoint that is not loopback and returns an object that does nothing.
   // Errors: InvalidArgument naming curve.secret_key_file / curve.allowed_keys_dir, or
-  // FailedPrecondition when libzmq has no CURVE.
+  // FailedPrecondition when libzmq has no CURVE. `clock` (it must outlive the object) times
+  // the rescans of the allowed folder and the rate of refusal log lines.
   static absl::StatusOr<std::unique_ptr<ServerSecurity>> Start(zmq::context_t& context,
                                                                const CurveServerKeys& keys,
-                                                               const std::vector<Socket>& sockets);
+                                                               const std::vector<Socket>& sockets,
+                                                               const Clock& clock = SystemClock());
   // Stops the thread. Destroy it after the sockets are closed (so that no handshake can
   // happen without the ZAP handler).
   ~ServerSecurity();
@@ -66,7 +69,7 @@ class ServerSecurity {
     std::string pending_failure;  // a handshake failed; its DISCONNECTED event names the fd
   };
 
-  ServerSecurity() = default;
+  explicit ServerSecurity(const Clock& clock) : clock_(clock) {}
   void Serve();
   void AnswerZap(std::vector<zmq::message_t>& request);
   void OnMonitorEvent(Monitor& monitor, std::vector<zmq::message_t>& event);
@@ -74,6 +77,7 @@ class ServerSecurity {
   // so that a refused peer's reconnects (every 100 ms) do not flood the log.
   void LogRefused(const std::string& group, const std::string& message);
 
+  const Clock& clock_;
   std::string allowed_dir_;
   std::map<std::string, AllowedKey> allowed_;  // public key -> name and role
   std::int64_t last_scan_ms_ = 0;

@@ -44,6 +44,31 @@ absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode*
   return e;
 }
 
+Sender SenderToMaster(proto::Envelope::BodyCase body) {
+  using E = proto::Envelope;
+  switch (body) {
+    case E::kHello:
+    case E::kWorkRequest:
+    case E::kResultBatch:
+    case E::kHeartbeat:
+      return Sender::kWorker;
+    case E::kSubmitJob:
+    case E::kListJobs:
+    case E::kGetJobStatus:
+    case E::kGetJobResult:
+    case E::kGetJobEvaluations:
+    case E::kCancelJob:
+    case E::kListWorkers:
+      return Sender::kClient;
+    case E::kGoodbye:
+    case E::kError:
+    case E::kGetMasterInfo:
+      return Sender::kAnyPeer;
+    default:  // Welcome, EvaluationBatch, ResultAck, the replies, BODY_NOT_SET
+      return Sender::kNoPeer;
+  }
+}
+
 proto::Envelope MakeError(proto::ErrorCode code, absl::string_view message,
                           std::uint64_t request_id) {
   proto::Envelope e = NewEnvelope(request_id);

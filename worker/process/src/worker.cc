@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "shepherd/common/clock.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/service/wire.h"
 #include "shepherd/worker/synthetic.h"
@@ -27,11 +28,7 @@ using service::Encode;
 using service::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
 
-std::int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+std::int64_t NowMs() { return SystemClock().NowMillis(); }
 
 std::string DefaultWorkerId() {
   char host[256] = {0};

@@ -60,7 +60,7 @@ class Master {
   static absl::StatusOr<std::unique_ptr<Master>> Create(MasterOptions options);
   ~Master();
 
-  // Serves until `stop` is true (checked at least every 50 ms); checkpoints every running job
+  // Serves until `stop` is true (checked at least every 100 ms); checkpoints every running job
   // before returning. Error: the job store failed (the master cannot keep its promises).
   absl::Status Run(const std::atomic<bool>& stop);
 

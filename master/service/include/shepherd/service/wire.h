@@ -31,6 +31,12 @@ std::string Encode(const proto::Envelope& envelope);
 // too large, not an Envelope, wrong version, no body.
 absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code);
 
+// Who may send a message to the master: the protocol's one table of senders (wire.cc). The
+// master refuses a worker message from a client key and a client message from a worker key
+// (docs/security.md); it accepts no message of kNoPeer (replies and what only it sends).
+enum class Sender { kWorker, kClient, kAnyPeer, kNoPeer };
+Sender SenderToMaster(proto::Envelope::BodyCase body);
+
 proto::Envelope MakeError(proto::ErrorCode code, absl::string_view message,
                           std::uint64_t request_id = 0);
 

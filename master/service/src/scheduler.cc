@@ -1,0 +1,128 @@
+#include "src/scheduler.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "shepherd/service/wire.h"
+
+namespace shepherd::service {
+
+void JobQueue::Add(engine::EvaluationTask task) {
+  const std::uint64_t id = task.id;
+  outstanding[id] = Outstanding{std::move(task), {}};
+  queue.push_back(id);
+}
+
+Outstanding* JobQueue::NextQueued() {
+  while (!queue.empty()) {
+    auto o = outstanding.find(queue.front());
+    if (o != outstanding.end() && o->second.worker.empty()) return &o->second;
+    queue.pop_front();  // stale: finished or already running elsewhere
+  }
+  return nullptr;
+}
+
+bool JobQueue::Unassign(std::uint64_t id, const std::string& worker) {
+  auto o = outstanding.find(id);
+  if (o == outstanding.end() || o->second.worker != worker) return false;
+  o->second.worker.clear();
+  --in_flight;
+  queue.push_front(id);
+  return true;
+}
+
+void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<Worker*>& workers,
+                         BatchSink& sink) {
+  if (workers.empty()) return;
+  // The jobs with queued evaluations (stale ids at the front dropped).
+  std::vector<JobQueue*> ready;
+  for (JobQueue* job : jobs) {
+    if (job->NextQueued() != nullptr) ready.push_back(job);
+  }
+  if (ready.empty()) return;
+  std::vector<Worker*> order;
+  for (Worker* w : workers) {
+    if (w->credit > 0) order.push_back(w);
+  }
+  if (order.empty()) return;
+  std::rotate(order.begin(), order.begin() + (cursor_++ % order.size()), order.end());
+  std::map<std::pair<Worker*, JobQueue*>, proto::Envelope> batches;
+  std::set<Worker*> blocked;  // a send failed: nothing more for it this round
+  // Gives the batch's evaluations back: in their place at the front of the job's queue.
+  auto take_back = [&](Worker& w, JobQueue& job, proto::Envelope& e) {
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    for (int i = batch->evaluations_size() - 1; i >= 0; --i) {
+      const std::uint64_t id = batch->evaluations(i).evaluation_id();
+      job.outstanding[id].worker.clear();
+      w.in_flight.erase({job.job_id, id});
+      job.queue.push_front(id);
+    }
+    const std::int64_t n = batch->evaluations_size();
+    job.in_flight -= n;
+    job.dispatched -= n;
+    w.credit += n;
+  };
+  auto send = [&](Worker& w, JobQueue& job, proto::Envelope& e) {
+    if (blocked.count(&w) || !sink.SendBatch(w, e)) {
+      take_back(w, job, e);
+      blocked.insert(&w);
+    }
+  };
+  const auto threads = [](const Worker* x) {
+    return std::max<std::int64_t>(1, x->info.threads());
+  };
+  for (;;) {
+    Worker* w = nullptr;
+    for (Worker* c : order) {
+      if (c->credit <= 0 || blocked.count(c)) continue;
+      // c less loaded than w: in_flight/threads compared without division.
+      if (w == nullptr || static_cast<std::int64_t>(c->in_flight.size()) * threads(w) <
+                              static_cast<std::int64_t>(w->in_flight.size()) * threads(c)) {
+        w = c;
+      }
+    }
+    if (w == nullptr) break;
+    JobQueue* job = nullptr;
+    Outstanding* next = nullptr;
+    for (JobQueue* j : ready) {
+      if (job != nullptr && j->in_flight >= job->in_flight) continue;
+      if (Outstanding* o = j->NextQueued()) {
+        job = j;
+        next = o;
+      }
+    }
+    if (job == nullptr) break;
+    job->queue.pop_front();
+    proto::Envelope& e = batches[{w, job}];
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    if (batch->evaluations_size() == 0) {
+      e = NewEnvelope();
+      batch = e.mutable_evaluation_batch();
+      batch->set_job_id(job->job_id);
+      batch->set_batch_id(next_batch_id_++);
+      *batch->mutable_simulation() = job->simulation;
+    }
+    next->worker = w->identity;
+    const engine::EvaluationTask& t = next->task;
+    proto::Evaluation* ev = batch->add_evaluations();
+    ev->set_evaluation_id(t.id);
+    ev->set_candidate(t.candidate);
+    ev->set_controller(t.controller);
+    ev->set_instance_index(t.instance_index);
+    ev->set_instance(t.instance);
+    ev->set_seed(t.seed);
+    w->in_flight.insert({job->job_id, t.id});
+    ++job->in_flight;
+    ++job->dispatched;
+    --w->credit;
+    if (batch->evaluations_size() >= max_batch_) {
+      send(*w, *job, e);
+      batches.erase({w, job});
+    }
+  }
+  for (auto& [key, e] : batches) send(*key.first, *key.second, e);
+}
+
+}  // namespace shepherd::service

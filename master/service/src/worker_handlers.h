@@ -1,0 +1,60 @@
+// What the master does with its workers' messages and for its workers: Hello (join, replacing
+// an old connection of the same worker), work requests (credit), result batches (journaled by
+// the job lifecycle, acknowledged), goodbyes and silence (the worker's evaluations go back to
+// the front of their queues), heartbeats, and sending the scheduler's batches.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "shepherd/common/clock.h"
+#include "shepherd/protocol.pb.h"
+#include "shepherd/service/master.h"
+#include "src/job_lifecycle.h"
+#include "src/scheduler.h"
+#include "src/status_publisher.h"
+#include "src/transport.h"
+#include "src/worker_registry.h"
+
+namespace shepherd::service {
+
+class WorkerHandlers final : private BatchSink {
+ public:
+  // Every reference must outlive the object.
+  WorkerHandlers(const MasterOptions& options, const Clock& clock, Transport& transport,
+                 WorkerRegistry& workers, JobLifecycle& jobs, Scheduler& scheduler,
+                 StatusPublisher& publisher)
+      : options_(options), clock_(clock), transport_(transport), workers_(workers), jobs_(jobs),
+        scheduler_(scheduler), publisher_(publisher) {}
+
+  void OnHello(const std::string& identity, const proto::Hello& hello);
+  void OnWorkRequest(Worker& w, const proto::WorkRequest& request);
+  void OnResults(Worker& w, const proto::ResultBatch& batch);
+  // Removes the worker (logged, published); what it held goes back to its jobs' queues.
+  void Remove(const std::string& identity, const std::string& why);
+
+  // Removes the workers silent past the deadline at `now`; true if there were any.
+  bool RemoveSilent(std::int64_t now);
+  // Sends a heartbeat to every worker sent nothing for an interval at `now`.
+  void SendHeartbeats(std::int64_t now);
+  // Sends the acknowledgements no batch carried this round.
+  void FlushAcks();
+  // Runs the scheduler over the running jobs and the workers.
+  void Dispatch();
+
+ private:
+  // Sends to the worker and notes when (heartbeats are due an interval after the last send).
+  bool SendToWorker(Worker& w, const proto::Envelope& e);
+  // BatchSink: the batch carries the worker's pending acknowledgements.
+  bool SendBatch(Worker& w, proto::Envelope& batch) override;
+
+  const MasterOptions& options_;
+  const Clock& clock_;
+  Transport& transport_;
+  WorkerRegistry& workers_;
+  JobLifecycle& jobs_;
+  Scheduler& scheduler_;
+  StatusPublisher& publisher_;
+};
+
+}  // namespace shepherd::service
