@@ -1,4 +1,5 @@
-# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces.
+# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
+# statistics.
 shepherd_library(shepherd_common
-  SOURCES src/rng.cc src/seeds.cc src/log.cc src/parameter_space.cc
+  SOURCES src/rng.cc src/seeds.cc src/log.cc src/parameter_space.cc src/statistics.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog)

@@ -1,3 +1,3 @@
 shepherd_test(common_test
-  SOURCES rng_test.cc seeds_test.cc parameter_space_test.cc
+  SOURCES rng_test.cc seeds_test.cc parameter_space_test.cc statistics_test.cc
   LIBS shepherd_common)

@@ -1,4 +1,4 @@
-shepherd_test(engine_statistics_test SOURCES statistics_test.cc LIBS shepherd_engine)
+shepherd_test(engine_elimination_test SOURCES elimination_test.cc LIBS shepherd_engine)
 shepherd_test(engine_evolution_test SOURCES evolution_test.cc LIBS shepherd_engine)
 shepherd_test(engine_sampling_test SOURCES sampling_test.cc LIBS shepherd_engine)
 shepherd_test(engine_frace_test SOURCES frace_test.cc LIBS shepherd_engine)

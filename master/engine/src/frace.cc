@@ -1,5 +1,5 @@
-// Iterated F-race (SPEC 6; irace 3.5's irace_run and race with its defaults: elitist,
-// soft restart, Friedman test, no capping).
+// Iterated F-race (SPEC 6; irace 3.5's irace_run with its defaults: elitist, soft restart):
+// the iterations, each one race (race.h) among the elites and newly sampled configurations.
 //
 // The engine is a state machine: Advance() runs the algorithm until it needs evaluations (one
 // race step: every alive configuration lacking a result on the step's instance) and then
@@ -11,17 +11,18 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
+#include "race.h"
 #include "shepherd/common/parameter_space.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/frace.h"
 #include "shepherd/engine/sampling.h"
-#include "shepherd/engine/statistics.h"
 
 namespace shepherd::engine {
 
@@ -29,34 +30,9 @@ extern const std::string_view kPistacchioSpaceText;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct Options {
-  int iterations = 0;  // 0: derived, and more are added while budget is left
-  int min_survivors = 0;
-  int first_test = 5;
-  int each_test = 1;
-  int mu = 5;
-  double confidence = 0.95;
-  int elitist_new_instances = 1;
-  int elitist_limit = 2;
-  int max_configurations = 1024;
-  double soft_restart_threshold = 1e-4;  // 10^-digits
-};
-
 struct InstanceRow {
   int instance = 0;        // index into EngineConfig.instances
   std::uint64_t seed = 0;
-};
-
-struct Candidate {
-  std::uint64_t id = 0;
-  Configuration config;
-  std::uint64_t parent = 0;  // 0: sampled uniformly
-  std::vector<double> costs;  // per global instance row, NaN where not evaluated
-  double Cost(int row) const {
-    return row < static_cast<int>(costs.size()) ? costs[row] : kNaN;
-  }
 };
 
 struct PendingTask {
@@ -196,10 +172,10 @@ class FRaceEngine : public Engine {
     s.iteration = iteration_;
     s.planned_iterations = nb_iterations_;
     s.min_survivors = options_.min_survivors;
-    s.step = race_.task + 1;
-    s.members = race_.members;
-    s.alive = race_.alive;
-    s.protected_steps = race_.is_elite;
+    s.step = race_.step();
+    s.members = race_.members();
+    s.alive = race_.alive();
+    s.protected_steps = race_.protected_steps();
     s.elites = elites_;
     s.soft_restarts = soft_restarts_;
     return s;
@@ -279,8 +255,8 @@ class FRaceEngine : public Engine {
   }
 
   EvaluationTask MakeTask(const PendingTask& t) const {
-    const Candidate& c = candidates_[race_.members[t.member] - 1];
-    const int row = race_.instances[race_.task];
+    const Candidate& c = candidates_[race_.members()[t.member] - 1];
+    const int row = race_.current_row();
     EvaluationTask out;
     out.id = t.id;
     out.candidate = c.id;
@@ -413,258 +389,59 @@ class FRaceEngine : public Engine {
     return out;
   }
 
-  // ---- One race (irace's race) ----
+  // ---- The race of an iteration ----
 
-  struct Race {
-    std::vector<std::uint64_t> members;
-    std::vector<bool> alive;
-    std::vector<int> is_elite;  // stored results an elite has not yet reached
-    std::vector<int> instances;  // global rows in race order
-    int task = -1;               // index of the current step in `instances`
-    std::int64_t max_experiments = 0;
-    std::int64_t used = 0;
-    int no_elimination = 0;
-    int old_instances = 0;       // rows seen before this race
-    std::vector<int> executing_elites;  // members evaluated at this step that were elites
-  };
-
+  // The race's instances: in the first race every row; later the new instance first, then
+  // the old ones in a random order, then the rest.
   void StartRace(std::vector<std::uint64_t> members, std::int64_t budget) {
-    race_ = Race();
-    race_.members = std::move(members);
-    race_.alive.assign(race_.members.size(), true);
-    race_.is_elite.assign(race_.members.size(), 0);
-    race_.max_experiments = budget;
-    race_.old_instances = seen_instances_;
     const std::int64_t wanted = CeilDiv(remaining_budget_, options_.min_survivors);
     if (static_cast<std::int64_t>(instances_.size()) - seen_instances_ < wanted) AddInstances(wanted);
     const int total = static_cast<int>(instances_.size());
+    std::vector<int> order;
     if (first_race_) {
-      for (int r = 0; r < total; ++r) race_.instances.push_back(r);
+      for (int r = 0; r < total; ++r) order.push_back(r);
     } else {
-      // The new instance first, then the old ones in a random order, then the rest.
       const int fresh_end = std::min(total, seen_instances_ + options_.elitist_new_instances);
-      for (int r = seen_instances_; r < fresh_end; ++r) race_.instances.push_back(r);
+      for (int r = seen_instances_; r < fresh_end; ++r) order.push_back(r);
       std::vector<int> old(seen_instances_);
       std::iota(old.begin(), old.end(), 0);
       for (int i = seen_instances_ - 1; i > 0; --i) std::swap(old[i], old[rng_.UniformInt(0, i)]);
-      race_.instances.insert(race_.instances.end(), old.begin(), old.end());
-      for (int r = fresh_end; r < total; ++r) race_.instances.push_back(r);
-      for (size_t m = 0; m < race_.members.size(); ++m) {
-        const Candidate& c = Get(race_.members[m]);
-        int stored = 0;
-        for (int r : race_.instances) stored += std::isnan(c.Cost(r)) ? 0 : 1;
-        race_.is_elite[m] = stored;
-      }
+      order.insert(order.end(), old.begin(), old.end());
+      for (int r = fresh_end; r < total; ++r) order.push_back(r);
     }
+    race_ = Race(std::move(members), std::move(order), budget, seen_instances_, candidates_);
     in_race_ = true;
-  }
-
-  bool AnyElite() const {
-    return std::any_of(race_.is_elite.begin(), race_.is_elite.end(), [](int e) { return e > 0; });
-  }
-
-  // Every instance seen before the race has a result of some alive configuration.
-  bool AllEliteInstancesEvaluated() const {
-    for (int r = 0; r < race_.old_instances; ++r) {
-      bool any = false;
-      for (size_t m = 0; m < race_.members.size() && !any; ++m) {
-        any = race_.alive[m] && !std::isnan(candidates_[race_.members[m] - 1].Cost(r));
-      }
-      if (!any) return false;
-    }
-    return true;
-  }
-
-  void DecrementElites(const std::vector<int>& executed) {
-    for (size_t m = 0; m < race_.is_elite.size(); ++m) {
-      if (race_.is_elite[m] > 0 &&
-          std::find(executed.begin(), executed.end(), static_cast<int>(m)) == executed.end()) {
-        --race_.is_elite[m];
-      }
-    }
   }
 
   // Moves the race to its next step and creates that step's tasks, or ends the race.
   void NextStep() {
-    for (;;) {
-      ++race_.task;
-      if (race_.task >= static_cast<int>(race_.instances.size())) return EndRace();
-      const int current = race_.task + 1;  // irace's 1-based current.task
-      const int row = race_.instances[race_.task];
-      std::vector<int> alive, execute;
-      for (size_t m = 0; m < race_.members.size(); ++m) {
-        if (race_.alive[m]) alive.push_back(static_cast<int>(m));
-      }
-      execute = alive;
-      if (AnyElite()) {
-        execute.clear();
-        for (int m : alive) {
-          if (std::isnan(Get(race_.members[m]).Cost(row))) execute.push_back(m);
-        }
-        if (execute.empty()) {
-          DecrementElites({});
-          continue;
-        }
-      }
-      const auto n_alive = static_cast<int>(alive.size());
-      const auto n_execute = static_cast<std::int64_t>(execute.size());
-      if (current > options_.first_test) {
-        if (n_alive <= options_.min_survivors && AllEliteInstancesEvaluated()) return EndRace();
-        if ((current - 1) % options_.each_test == 0 &&
-            race_.used + n_execute * options_.each_test > race_.max_experiments &&
-            AllEliteInstancesEvaluated()) {
-          return EndRace();
-        }
-      }
-      if (options_.elitist_limit != 0 && race_.no_elimination >= options_.elitist_limit &&
-          AllEliteInstancesEvaluated()) {
-        return EndRace();
-      }
-      // Never beyond the iteration's budget (irace's checks make this rare).
-      if (race_.used + n_execute > race_.max_experiments) return EndRace();
-      race_.executing_elites.clear();
-      for (int m : execute) {
-        if (race_.is_elite[m] > 0) race_.executing_elites.push_back(m);
-      }
-      batch_.clear();
-      batch_results_ = 0;
-      for (int m : execute) batch_.push_back({next_task_id_++, m, false, 0.0});
-      tasks_created_ += n_execute;
-      return;
-    }
+    const std::optional<std::vector<int>> execute = race_.NextStep(options_, candidates_);
+    if (!execute) return EndRace();
+    batch_.clear();
+    batch_results_ = 0;
+    for (int m : *execute) batch_.push_back({next_task_id_++, m, false, 0.0});
+    tasks_created_ += static_cast<std::int64_t>(execute->size());
   }
 
-  // All results of the step are in: store them, test, eliminate.
+  // All results of the step are in: store them, then the race tests and eliminates.
   void FinishStep() {
-    const int row = race_.instances[race_.task];
+    const int row = race_.current_row();
     for (const PendingTask& t : batch_) {
-      Candidate& c = Get(race_.members[t.member]);
+      Candidate& c = Get(race_.members()[t.member]);
       if (static_cast<int>(c.costs.size()) <= row) c.costs.resize(row + 1, kNaN);
       c.costs[row] = t.cost;
     }
-    race_.used += static_cast<std::int64_t>(batch_.size());
+    const auto evaluated = static_cast<std::int64_t>(batch_.size());
     batch_.clear();
     batch_results_ = 0;
-    DecrementElites(race_.executing_elites);
-    const int current = race_.task + 1;
-    std::vector<int> alive;
-    for (size_t m = 0; m < race_.members.size(); ++m) {
-      if (race_.alive[m]) alive.push_back(static_cast<int>(m));
-    }
-    std::vector<bool> survives = race_.alive;
-    if (current >= options_.first_test && current % options_.each_test == 0 && alive.size() > 1) {
-      std::vector<std::vector<double>> rows;
-      for (int t = 0; t <= race_.task; ++t) {
-        std::vector<double> values;
-        for (int m : alive) values.push_back(Get(race_.members[m]).Cost(race_.instances[t]));
-        rows.push_back(std::move(values));
-      }
-      const RaceTestResult test = RaceTest(rows, options_.confidence);
-      for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];
-    }
-    for (size_t m = 0; m < race_.members.size(); ++m) {
-      race_.alive[m] = survives[m] || race_.is_elite[m] > 0;
-    }
-    const auto n_alive_after = std::count(race_.alive.begin(), race_.alive.end(), true);
-    if (!AnyElite() && current > options_.first_test && current % options_.each_test == 0) {
-      race_.no_elimination =
-          n_alive_after == static_cast<std::ptrdiff_t>(alive.size()) ? race_.no_elimination + 1 : 0;
-    }
-  }
-
-  // irace's overall.ranks: configurations with more instances rank first; within a group of
-  // equal counts, Friedman rank sums over the rows they all have.
-  std::vector<double> OverallRanks(const std::vector<int>& members) const {
-    std::vector<int> rows;
-    for (int r : race_.instances) {
-      for (std::uint64_t id : race_.members) {
-        if (!std::isnan(candidates_[id - 1].Cost(r))) {
-          rows.push_back(r);
-          break;
-        }
-      }
-    }
-    std::vector<double> ranks(members.size(), std::numeric_limits<double>::infinity());
-    if (members.size() == 1) {
-      ranks[0] = 1;
-      return ranks;
-    }
-    std::vector<int> counts(members.size());
-    for (size_t i = 0; i < members.size(); ++i) {
-      for (int r : rows) counts[i] += std::isnan(candidates_[race_.members[members[i]] - 1].Cost(r)) ? 0 : 1;
-    }
-    std::vector<int> distinct = counts;
-    std::sort(distinct.rbegin(), distinct.rend());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    double last = 0;
-    for (int k : distinct) {
-      std::vector<size_t> group;
-      for (size_t i = 0; i < members.size(); ++i) {
-        if (counts[i] == k) group.push_back(i);
-      }
-      std::vector<double> r(group.size(), 1.0);
-      if (group.size() > 1) {
-        std::fill(r.begin(), r.end(), 0.0);
-        for (int row : rows) {
-          std::vector<double> values;
-          bool complete = true;
-          for (size_t g : group) {
-            const double v = candidates_[race_.members[members[g]] - 1].Cost(row);
-            if (std::isnan(v)) complete = false;
-            values.push_back(v);
-          }
-          if (!complete) continue;
-          const std::vector<double> rr = AverageRanks(values);
-          for (size_t g = 0; g < group.size(); ++g) r[g] += rr[g];
-        }
-      }
-      double top = 0;
-      for (size_t g = 0; g < group.size(); ++g) {
-        ranks[group[g]] = r[g] + last;
-        top = std::max(top, ranks[group[g]]);
-      }
-      last = top;
-    }
-    return ranks;
+    race_.FinishStep(evaluated, options_, candidates_);
   }
 
   void EndRace() {
     in_race_ = false;
-    std::vector<int> alive;
-    for (size_t m = 0; m < race_.members.size(); ++m) {
-      if (race_.alive[m]) alive.push_back(static_cast<int>(m));
-    }
-    const std::vector<double> ranks = OverallRanks(alive);
-    for (int r : race_.instances) {
-      for (std::uint64_t id : race_.members) {
-        if (!std::isnan(Get(id).Cost(r))) {
-          seen_instances_ = std::max(seen_instances_, r + 1);
-          break;
-        }
-      }
-    }
-    // irace's extractElites: drop duplicated configurations (keeping the oldest), then the
-    // best min(alive, minimum survivors) by rank, ties by id.
-    std::vector<std::pair<std::uint64_t, double>> by_id;
-    for (size_t a = 0; a < alive.size(); ++a) by_id.push_back({race_.members[alive[a]], ranks[a]});
-    std::sort(by_id.begin(), by_id.end());
-    std::vector<std::pair<std::uint64_t, double>> unique;
-    for (const auto& [id, rank] : by_id) {
-      const Configuration& c = Get(id).config;
-      const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const auto& u) {
-        const Configuration& o = Get(u.first).config;
-        for (size_t i = 0; i < c.size(); ++i) {
-          if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
-        }
-        return true;
-      });
-      if (!duplicate) unique.push_back({id, rank});
-    }
-    std::stable_sort(unique.begin(), unique.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    const size_t n_elites = std::min(unique.size(), std::min(alive.size(), static_cast<size_t>(options_.min_survivors)));
-    elites_.clear();
-    for (size_t i = 0; i < n_elites; ++i) elites_.push_back(unique[i].first);
-    remaining_budget_ -= race_.used;
+    seen_instances_ = std::max(seen_instances_, race_.RowsWithResults(candidates_));
+    elites_ = race_.Elites(options_, candidates_);
+    remaining_budget_ -= race_.used();
     if (first_race_) {
       for (std::uint64_t e : elites_) models_[e] = InitialModel(space_, Get(e).config);
     }
@@ -673,7 +450,7 @@ class FRaceEngine : public Engine {
 
   proto::EngineConfig config_;
   ParameterSpace space_;
-  Options options_;
+  FRaceOptions options_;
   Rng rng_;
   int n_param_ = 0;
   int nb_iterations_ = 0;

@@ -10,7 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "shepherd/engine/statistics.h"
+#include "shepherd/common/statistics.h"
 #include "shepherd/experiment/spec.h"
 #include "shepherd/experiment/svg.h"
 #include "shepherd/sim/scenario.h"
@@ -465,7 +465,7 @@ absl::StatusOr<FriedmanSummary> FriedmanAcrossScenarios(const ResultsTables& tab
   if (f.scenarios.empty()) {
     return absl::FailedPreconditionError("no scenario in which every method was assessed");
   }
-  const engine::FriedmanResult r = engine::FriedmanTest(f.values, confidence);
+  const FriedmanResult r = FriedmanTest(f.values, confidence);
   f.rank_sums = r.rank_sums;
   f.statistic = r.statistic;
   f.p_value = r.p_value;

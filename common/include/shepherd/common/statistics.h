@@ -1,6 +1,6 @@
-// The statistics of Iterated F-race, as irace 3.5 computes them (R's stats package):
-// distribution functions, the Friedman test with the Conover post-hoc, the paired Wilcoxon
-// signed-rank test, and the race's elimination step built on them.
+// Statistics as R's stats package computes them (the ones irace 3.5 and the report use):
+// distribution functions, the Friedman test with the Conover post-hoc and the paired Wilcoxon
+// signed-rank test. The race's elimination step built on them is shepherd/engine/elimination.h.
 //
 // Pure functions, thread-safe. Matrices are row-major vectors of rows (one row per instance,
 // one column per configuration); callers pass only complete rows.
@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace shepherd::engine {
+namespace shepherd {
 
 // Regularized lower incomplete gamma P(a, x) and upper Q(a, x) = 1 - P(a, x); a > 0, x >= 0.
 double RegularizedGammaP(double a, double x);
@@ -54,18 +54,4 @@ struct WilcoxonResult {
 // conf.int = TRUE)). Requires at least one non-zero difference.
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y);
 
-// One elimination test of a race (irace's aux_friedman): `rows` holds the results of the
-// alive configurations only (columns). With two columns: if one is no worse on every row,
-// the other is dropped; otherwise the Wilcoxon test drops the one the estimate ranks second
-// when p < 1 - confidence. With more: Friedman; if p < 1 - confidence, keep the best rank sum
-// and those within the Conover critical difference of it (in rank-sum order, stopping at the
-// first outside). Returns which columns survive and the index of the best column.
-struct RaceTestResult {
-  std::vector<bool> survives;
-  int best = 0;
-  bool dropped_any = false;
-  double p_value = 1.0;
-};
-RaceTestResult RaceTest(const std::vector<std::vector<double>>& rows, double confidence);
-
-}  // namespace shepherd::engine
+}  // namespace shepherd

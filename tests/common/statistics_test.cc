@@ -1,12 +1,12 @@
 // Reference values computed with R 4.2 (stats::friedman.test, wilcox.test, pchisq, qt, pt,
-// psignrank) and irace 3.5's own aux2.friedman / aux_friedman on the same data.
-#include "shepherd/engine/statistics.h"
+// psignrank).
+#include "shepherd/common/statistics.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace shepherd::engine {
+namespace shepherd {
 namespace {
 
 TEST(DistributionsTest, ChiSquareUpperTailMatchesR) {
@@ -65,23 +65,6 @@ TEST(FriedmanTest, ConoverCriticalDifferenceMatchesR) {
   EXPECT_NEAR(f.p_value, 0.013215965403284265, 1e-12);
   EXPECT_EQ(f.rank_sums, (std::vector<double>{21.5, 18, 18, 25.5, 37}));
   EXPECT_NEAR(f.critical_difference, 10.70700445168737, 1e-10);
-}
-
-TEST(RaceTestTest, FriedmanEliminationMatchesIrace) {
-  // irace:::aux2.friedman(z, 1:5, rep(TRUE, 5), 0.95): best 2, alive T T T T F.
-  const RaceTestResult r = RaceTest(kRaceData, 0.95);
-  EXPECT_EQ(r.best, 1);
-  EXPECT_TRUE(r.dropped_any);
-  EXPECT_EQ(r.survives, (std::vector<bool>{true, true, true, true, false}));
-}
-
-TEST(RaceTestTest, NoEliminationWhenNotSignificant) {
-  const std::vector<std::vector<double>> y = {{1, 2, 3, 4}, {2, 2, 3, 1}, {5, 3, 3, 1}, {1, 1, 1, 1},
-                                              {4, 2, 3, 2}, {3, 1, 2, 2}, {2, 3, 4, 1}};
-  const RaceTestResult r = RaceTest(y, 0.95);
-  EXPECT_FALSE(r.dropped_any);
-  EXPECT_EQ(r.survives, (std::vector<bool>(4, true)));
-  EXPECT_EQ(r.best, 3);
 }
 
 const std::vector<double> kX4 = {1.1, 2.3, 0.4, 3.9, 2.2, 1.7, 0.9, 4.4, 2.8, 1.5, 3.3, 0.2};
@@ -146,24 +129,5 @@ TEST(WilcoxonTest, LargeSampleMatchesR) {
   EXPECT_LT(w.estimate, 0);  // R's estimate: -0.279
 }
 
-TEST(RaceTestTest, TwoSurvivorsUseWilcoxonAsIrace) {
-  // irace:::aux_friedman(cbind(x4, y4), ...): best 2, nobody dropped, p = 0.2334.
-  std::vector<std::vector<double>> rows;
-  for (size_t i = 0; i < kX4.size(); ++i) rows.push_back({kX4[i], kY4[i]});
-  const RaceTestResult r = RaceTest(rows, 0.95);
-  EXPECT_EQ(r.best, 1);
-  EXPECT_FALSE(r.dropped_any);
-  EXPECT_NEAR(r.p_value, 0.23339843750000019, 1e-14);
-}
-
-TEST(RaceTestTest, TwoSurvivorsOneDominatingDropsTheOther) {
-  // irace drops the dominated one without a test: alive TRUE FALSE.
-  std::vector<std::vector<double>> rows;
-  for (int i = 1; i <= 6; ++i) rows.push_back({double(i), i + 0.5});
-  const RaceTestResult r = RaceTest(rows, 0.95);
-  EXPECT_EQ(r.best, 0);
-  EXPECT_EQ(r.survives, (std::vector<bool>{true, false}));
-}
-
 }  // namespace
-}  // namespace shepherd::engine
+}  // namespace shepherd

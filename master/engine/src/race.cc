@@ -1,0 +1,233 @@
+#include "race.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "shepherd/common/statistics.h"
+#include "shepherd/engine/elimination.h"
+
+namespace shepherd::engine {
+
+Race::Race(std::vector<std::uint64_t> members, std::vector<int> instances, std::int64_t budget,
+           int old_instances, const std::vector<Candidate>& candidates)
+    : members_(std::move(members)),
+      instances_(std::move(instances)),
+      max_experiments_(budget),
+      old_instances_(old_instances) {
+  alive_.assign(members_.size(), true);
+  is_elite_.assign(members_.size(), 0);
+  // New configurations have no results, so only elites get a count.
+  for (size_t m = 0; m < members_.size(); ++m) {
+    const Candidate& c = candidates[members_[m] - 1];
+    int stored = 0;
+    for (int r : instances_) stored += std::isnan(c.Cost(r)) ? 0 : 1;
+    is_elite_[m] = stored;
+  }
+}
+
+bool Race::AnyElite() const {
+  return std::any_of(is_elite_.begin(), is_elite_.end(), [](int e) { return e > 0; });
+}
+
+// Every instance seen before the race has a result of some alive configuration.
+bool Race::AllEliteInstancesEvaluated(const std::vector<Candidate>& candidates) const {
+  for (int r = 0; r < old_instances_; ++r) {
+    bool any = false;
+    for (size_t m = 0; m < members_.size() && !any; ++m) {
+      any = alive_[m] && !std::isnan(candidates[members_[m] - 1].Cost(r));
+    }
+    if (!any) return false;
+  }
+  return true;
+}
+
+void Race::DecrementElites(const std::vector<int>& executed) {
+  for (size_t m = 0; m < is_elite_.size(); ++m) {
+    if (is_elite_[m] > 0 &&
+        std::find(executed.begin(), executed.end(), static_cast<int>(m)) == executed.end()) {
+      --is_elite_[m];
+    }
+  }
+}
+
+std::vector<int> Race::AliveMembers() const {
+  std::vector<int> alive;
+  for (size_t m = 0; m < members_.size(); ++m) {
+    if (alive_[m]) alive.push_back(static_cast<int>(m));
+  }
+  return alive;
+}
+
+std::optional<std::vector<int>> Race::NextStep(const FRaceOptions& options,
+                                               const std::vector<Candidate>& candidates) {
+  for (;;) {
+    ++task_;
+    if (task_ >= static_cast<int>(instances_.size())) return std::nullopt;
+    const int current = task_ + 1;  // irace's 1-based current.task
+    const int row = instances_[task_];
+    const std::vector<int> alive = AliveMembers();
+    std::vector<int> execute = alive;
+    if (AnyElite()) {
+      execute.clear();
+      for (int m : alive) {
+        if (std::isnan(candidates[members_[m] - 1].Cost(row))) execute.push_back(m);
+      }
+      if (execute.empty()) {
+        DecrementElites({});
+        continue;
+      }
+    }
+    const auto n_alive = static_cast<int>(alive.size());
+    const auto n_execute = static_cast<std::int64_t>(execute.size());
+    if (current > options.first_test) {
+      if (n_alive <= options.min_survivors && AllEliteInstancesEvaluated(candidates)) {
+        return std::nullopt;
+      }
+      if ((current - 1) % options.each_test == 0 &&
+          used_ + n_execute * options.each_test > max_experiments_ &&
+          AllEliteInstancesEvaluated(candidates)) {
+        return std::nullopt;
+      }
+    }
+    if (options.elitist_limit != 0 && no_elimination_ >= options.elitist_limit &&
+        AllEliteInstancesEvaluated(candidates)) {
+      return std::nullopt;
+    }
+    // Never beyond the iteration's budget (irace's checks make this rare).
+    if (used_ + n_execute > max_experiments_) return std::nullopt;
+    executing_elites_.clear();
+    for (int m : execute) {
+      if (is_elite_[m] > 0) executing_elites_.push_back(m);
+    }
+    return execute;
+  }
+}
+
+void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
+                      const std::vector<Candidate>& candidates) {
+  used_ += evaluated;
+  DecrementElites(executing_elites_);
+  const int current = task_ + 1;
+  const std::vector<int> alive = AliveMembers();
+  std::vector<bool> survives = alive_;
+  if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
+    std::vector<std::vector<double>> rows;
+    for (int t = 0; t <= task_; ++t) {
+      std::vector<double> values;
+      for (int m : alive) values.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
+      rows.push_back(std::move(values));
+    }
+    const RaceTestResult test = RaceTest(rows, options.confidence);
+    for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];
+  }
+  for (size_t m = 0; m < members_.size(); ++m) {
+    alive_[m] = survives[m] || is_elite_[m] > 0;
+  }
+  const auto n_alive_after = std::count(alive_.begin(), alive_.end(), true);
+  if (!AnyElite() && current > options.first_test && current % options.each_test == 0) {
+    no_elimination_ =
+        n_alive_after == static_cast<std::ptrdiff_t>(alive.size()) ? no_elimination_ + 1 : 0;
+  }
+}
+
+// irace's overall.ranks: configurations with more instances rank first; within a group of
+// equal counts, Friedman rank sums over the rows they all have.
+std::vector<double> Race::OverallRanks(const std::vector<int>& members,
+                                       const std::vector<Candidate>& candidates) const {
+  std::vector<int> rows;
+  for (int r : instances_) {
+    for (std::uint64_t id : members_) {
+      if (!std::isnan(candidates[id - 1].Cost(r))) {
+        rows.push_back(r);
+        break;
+      }
+    }
+  }
+  std::vector<double> ranks(members.size(), std::numeric_limits<double>::infinity());
+  if (members.size() == 1) {
+    ranks[0] = 1;
+    return ranks;
+  }
+  std::vector<int> counts(members.size());
+  for (size_t i = 0; i < members.size(); ++i) {
+    for (int r : rows) counts[i] += std::isnan(candidates[members_[members[i]] - 1].Cost(r)) ? 0 : 1;
+  }
+  std::vector<int> distinct = counts;
+  std::sort(distinct.rbegin(), distinct.rend());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  double last = 0;
+  for (int k : distinct) {
+    std::vector<size_t> group;
+    for (size_t i = 0; i < members.size(); ++i) {
+      if (counts[i] == k) group.push_back(i);
+    }
+    std::vector<double> r(group.size(), 1.0);
+    if (group.size() > 1) {
+      std::fill(r.begin(), r.end(), 0.0);
+      for (int row : rows) {
+        std::vector<double> values;
+        bool complete = true;
+        for (size_t g : group) {
+          const double v = candidates[members_[members[g]] - 1].Cost(row);
+          if (std::isnan(v)) complete = false;
+          values.push_back(v);
+        }
+        if (!complete) continue;
+        const std::vector<double> rr = AverageRanks(values);
+        for (size_t g = 0; g < group.size(); ++g) r[g] += rr[g];
+      }
+    }
+    double top = 0;
+    for (size_t g = 0; g < group.size(); ++g) {
+      ranks[group[g]] = r[g] + last;
+      top = std::max(top, ranks[group[g]]);
+    }
+    last = top;
+  }
+  return ranks;
+}
+
+std::vector<std::uint64_t> Race::Elites(const FRaceOptions& options,
+                                        const std::vector<Candidate>& candidates) const {
+  const std::vector<int> alive = AliveMembers();
+  const std::vector<double> ranks = OverallRanks(alive, candidates);
+  // irace's extractElites: drop duplicated configurations (keeping the oldest), then the
+  // best min(alive, minimum survivors) by rank, ties by id.
+  std::vector<std::pair<std::uint64_t, double>> by_id;
+  for (size_t a = 0; a < alive.size(); ++a) by_id.push_back({members_[alive[a]], ranks[a]});
+  std::sort(by_id.begin(), by_id.end());
+  std::vector<std::pair<std::uint64_t, double>> unique;
+  for (const auto& [id, rank] : by_id) {
+    const Configuration& c = candidates[id - 1].config;
+    const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const auto& u) {
+      const Configuration& o = candidates[u.first - 1].config;
+      for (size_t i = 0; i < c.size(); ++i) {
+        if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
+      }
+      return true;
+    });
+    if (!duplicate) unique.push_back({id, rank});
+  }
+  std::stable_sort(unique.begin(), unique.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  const size_t n_elites = std::min(unique.size(), std::min(alive.size(), static_cast<size_t>(options.min_survivors)));
+  std::vector<std::uint64_t> elites;
+  for (size_t i = 0; i < n_elites; ++i) elites.push_back(unique[i].first);
+  return elites;
+}
+
+int Race::RowsWithResults(const std::vector<Candidate>& candidates) const {
+  int rows = 0;
+  for (int r : instances_) {
+    for (std::uint64_t id : members_) {
+      if (!std::isnan(candidates[id - 1].Cost(r))) {
+        rows = std::max(rows, r + 1);
+        break;
+      }
+    }
+  }
+  return rows;
+}
+
+}  // namespace shepherd::engine
