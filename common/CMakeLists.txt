@@ -1,5 +1,7 @@
 # shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
 # statistics.
 shepherd_library(shepherd_common
-  SOURCES src/rng.cc src/seeds.cc src/log.cc src/parameter_space.cc src/statistics.cc
+  SOURCES src/rng.cc src/seeds.cc src/log.cc src/statistics.cc
+          src/parameter_space.cc src/irace_format.cc src/irace_text.cc src/condition.cc
+          src/condition_parser.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog)

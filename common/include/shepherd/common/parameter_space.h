@@ -2,7 +2,8 @@
 //
 // Used by Iterated F-race (master side) to sample and race configurations, and by the
 // controllers (worker side) to map a configuration of Pistacchio's space to a state machine.
-// One parser of the irace format lives here; nothing else parses it.
+// One parser of the irace format lives here (common/src/irace_format.cc); nothing else parses
+// it.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +28,7 @@ bool IsInactive(ParameterValue v);
 // A configuration assigns a value (or kInactive) to every parameter, in the space's order.
 using Configuration = std::vector<ParameterValue>;
 
-class Condition;  // a parsed irace condition (R expression subset), see parameter_space.cc
+class Condition;  // a parsed irace condition (R expression subset), see common/src/condition.h
 
 struct Parameter {
   std::string name;         // e.g. "S0"

@@ -1,0 +1,171 @@
+#include "condition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "irace_text.h"
+
+namespace shepherd {
+namespace irace {
+
+int Truth(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::kLogical: return v.logical ? 1 : 0;
+    case Value::Kind::kNumber: return v.number != 0.0 ? 1 : 0;
+    default: return -1;
+  }
+}
+
+double AsNumber(const Value& v) {
+  if (v.kind == Value::Kind::kNumber) return v.number;
+  if (v.kind == Value::Kind::kLogical) return v.logical ? 1.0 : 0.0;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
+std::string AsString(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::kString: return v.text;
+    case Value::Kind::kNumber: return FormatNumberR(v.number);
+    case Value::Kind::kLogical: return v.logical ? "TRUE" : "FALSE";
+    default: return "NA";
+  }
+}
+
+// R comparison of two scalars: -1/0/+1, or nullopt-like 2 for NA.
+int Compare(const Value& a, const Value& b) {
+  if (a.is_na() || b.is_na()) return 2;
+  if (a.kind == Value::Kind::kString || b.kind == Value::Kind::kString) {
+    const std::string x = AsString(a), y = AsString(b);
+    return x < y ? -1 : (x == y ? 0 : 1);
+  }
+  const double x = AsNumber(a), y = AsNumber(b);
+  return x < y ? -1 : (x == y ? 0 : 1);
+}
+
+}  // namespace
+}  // namespace irace
+
+using irace::AsNumber;
+using irace::Compare;
+using irace::Truth;
+using irace::Value;
+using Op = Condition::Op;
+
+Value Condition::Evaluate(const std::vector<Parameter>& params,
+                          const Configuration& config) const {
+  switch (op) {
+    case Op::kNumber: return Value::Number(number);
+    case Op::kString: return Value::String(text);
+    case Op::kLogical: return Value::Logical(number != 0.0);
+    case Op::kNa: return Value::Na();
+    case Op::kVariable: {
+      if (variable < 0 || variable >= static_cast<int>(config.size())) return Value::Na();
+      const double v = config[variable];
+      if (IsInactive(v)) return Value::Na();
+      const Parameter& p = params[variable];
+      if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+        const int k = static_cast<int>(v);
+        if (k < 0 || k >= static_cast<int>(p.values.size())) return Value::Na();
+        return Value::String(p.values[k]);
+      }
+      return Value::Number(v);
+    }
+    case Op::kCall: {
+      std::vector<Value> a;
+      for (const auto& arg : args) a.push_back(arg->Evaluate(params, config));
+      if (text == "c") {
+        Value v;
+        v.kind = Value::Kind::kVector;
+        for (auto& x : a) {
+          if (x.kind == Value::Kind::kVector) {
+            for (auto& y : x.items) v.items.push_back(y);
+          } else {
+            v.items.push_back(x);
+          }
+        }
+        return v;
+      }
+      std::vector<double> xs;
+      for (const auto& x : a) {
+        const double d = AsNumber(x);
+        if (std::isnan(d)) return Value::Na();
+        xs.push_back(d);
+      }
+      if (text == "min") return Value::Number(*std::min_element(xs.begin(), xs.end()));
+      if (text == "max") return Value::Number(*std::max_element(xs.begin(), xs.end()));
+      if (text == "floor") return Value::Number(std::floor(xs[0]));
+      if (text == "ceiling") return Value::Number(std::ceil(xs[0]));
+      if (text == "trunc") return Value::Number(std::trunc(xs[0]));
+      if (text == "round") {
+        // R rounds half to even (IEC 60559).
+        const double scale = xs.size() > 1 ? std::pow(10.0, xs[1]) : 1.0;
+        return Value::Number(std::nearbyint(xs[0] * scale) / scale);
+      }
+      return Value::Na();
+    }
+    case Op::kNot: {
+      const int t = Truth(args[0]->Evaluate(params, config));
+      return t < 0 ? Value::Na() : Value::Logical(t == 0);
+    }
+    case Op::kNegate: {
+      const double x = AsNumber(args[0]->Evaluate(params, config));
+      return Value::Number(-x);
+    }
+    case Op::kAnd:
+    case Op::kOr: {
+      const int a = Truth(args[0]->Evaluate(params, config));
+      const int b = Truth(args[1]->Evaluate(params, config));
+      if (op == Op::kAnd) {
+        if (a == 0 || b == 0) return Value::Logical(false);
+        if (a < 0 || b < 0) return Value::Na();
+        return Value::Logical(true);
+      }
+      if (a == 1 || b == 1) return Value::Logical(true);
+      if (a < 0 || b < 0) return Value::Na();
+      return Value::Logical(false);
+    }
+    case Op::kEq: case Op::kNe: case Op::kLt: case Op::kLe: case Op::kGt: case Op::kGe: {
+      const int c = Compare(args[0]->Evaluate(params, config), args[1]->Evaluate(params, config));
+      if (c == 2) return Value::Na();
+      switch (op) {
+        case Op::kEq: return Value::Logical(c == 0);
+        case Op::kNe: return Value::Logical(c != 0);
+        case Op::kLt: return Value::Logical(c < 0);
+        case Op::kLe: return Value::Logical(c <= 0);
+        case Op::kGt: return Value::Logical(c > 0);
+        default: return Value::Logical(c >= 0);
+      }
+    }
+    case Op::kIn: {
+      const Value x = args[0]->Evaluate(params, config);
+      const Value set = args[1]->Evaluate(params, config);
+      std::vector<Value> items = set.kind == Value::Kind::kVector ? set.items
+                                                                   : std::vector<Value>{set};
+      for (const auto& item : items) {
+        if (x.is_na() && item.is_na()) return Value::Logical(true);
+        if (Compare(x, item) == 0) return Value::Logical(true);
+      }
+      return Value::Logical(false);
+    }
+    case Op::kAdd: case Op::kSub: case Op::kMul: case Op::kDiv: case Op::kMod: {
+      const double a = AsNumber(args[0]->Evaluate(params, config));
+      const double b = AsNumber(args[1]->Evaluate(params, config));
+      if (std::isnan(a) || std::isnan(b)) return Value::Na();
+      switch (op) {
+        case Op::kAdd: return Value::Number(a + b);
+        case Op::kSub: return Value::Number(a - b);
+        case Op::kMul: return Value::Number(a * b);
+        case Op::kDiv: return Value::Number(a / b);
+        default: return Value::Number(b == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                             : a - std::floor(a / b) * b);
+      }
+    }
+  }
+  return Value::Na();
+}
+
+}  // namespace shepherd

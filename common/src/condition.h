@@ -1,0 +1,108 @@
+// The expression language of irace parameters files: conditions and dependent domains, a
+// small subset of R parsed into an expression tree (class Condition) and evaluated with R's
+// semantics where they matter here: comparisons between a string and a number compare as
+// strings (categorical values are strings in irace), NA propagates, `&` and `|` are
+// three-valued, `x %in% c(...)` is never NA.
+//
+// Private to shepherd_common (parameter_space.cc, irace_format.cc).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "shepherd/common/parameter_space.h"
+
+namespace shepherd {
+namespace irace {
+
+// A value of the expression language: NA, a number, a string, a logical, or (only as the
+// result of c(...)) a vector of scalars.
+struct Value {
+  enum class Kind { kNa, kNumber, kString, kLogical, kVector } kind = Kind::kNa;
+  double number = 0.0;
+  std::string text;
+  bool logical = false;
+  std::vector<Value> items;
+
+  static Value Na() { return {}; }
+  static Value Number(double x) {
+    Value v;
+    if (std::isnan(x)) return v;
+    v.kind = Kind::kNumber;
+    v.number = x;
+    return v;
+  }
+  static Value String(std::string s) {
+    Value v;
+    v.kind = Kind::kString;
+    v.text = std::move(s);
+    return v;
+  }
+  static Value Logical(bool b) {
+    Value v;
+    v.kind = Kind::kLogical;
+    v.logical = b;
+    return v;
+  }
+  bool is_na() const { return kind == Kind::kNa; }
+};
+
+// Truth value of v for & | !: numbers are true when non-zero; strings are not logical (NA).
+// Returns -1 for NA, 0 false, 1 true.
+int Truth(const Value& v);
+// Numeric view of a scalar (logicals are 0/1); NaN when not numeric.
+double AsNumber(const Value& v);
+
+}  // namespace irace
+
+// An expression node of the language. Named Condition in the public header (Parameter holds
+// its conditions and dependent bounds as trees of it): conditions are its main use.
+class Condition {
+ public:
+  enum class Op {
+    kNumber, kString, kLogical, kNa, kVariable, kCall,
+    kNot, kNegate,
+    kAnd, kOr, kEq, kNe, kLt, kLe, kGt, kGe, kIn, kAdd, kSub, kMul, kDiv, kMod,
+  };
+  Op op = Op::kNa;
+  double number = 0.0;
+  std::string text;  // string literal, variable or function name
+  int variable = -1;  // index into the space's parameters once resolved
+  std::vector<std::unique_ptr<Condition>> args;
+
+  // Names of the variables used, in order of first appearance.
+  void CollectVariables(std::vector<std::string>& out) const {
+    if (op == Op::kVariable && std::find(out.begin(), out.end(), text) == out.end()) {
+      out.push_back(text);
+    }
+    for (const auto& a : args) a->CollectVariables(out);
+  }
+
+  // Resolves variable names to parameter indexes (names must exist).
+  void Resolve(const std::map<std::string, int, std::less<>>& index) {
+    if (op == Op::kVariable) variable = index.at(text);
+    for (auto& a : args) a->Resolve(index);
+  }
+
+  // The value of the expression for `config`, variables read through `params` (an inactive
+  // parameter is NA; a categorical or ordinal value is its text). Needs Resolve() first.
+  irace::Value Evaluate(const std::vector<Parameter>& params, const Configuration& config) const;
+};
+
+namespace irace {
+
+// Parses one expression (R's precedence, from loosest to tightest: | ||, & &&, !,
+// comparisons, + -, * /, %in% %%, unary minus, calls and atoms). Variables stay names until
+// Condition::Resolve. Errors say what is wrong, without position.
+absl::StatusOr<std::unique_ptr<Condition>> ParseCondition(std::string_view text);
+
+}  // namespace irace
+}  // namespace shepherd
