@@ -10,13 +10,10 @@
 // Not thread-safe; different World objects are independent.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
-#include <vector>
 
-#include "shepherd/common/rng.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/sim/robot_io.h"
@@ -37,7 +34,7 @@ std::span<const double> ProximityAngles();
 // The proximity reading for an obstacle at distance d (m) along a ray, before noise.
 double ProximityValue(double d);
 
-// Whether Box2D's per-step profiling timer is switched off (see world.cc); for tests.
+// Whether Box2D's per-step profiling timer is switched off (see box2d_timer.cc); for tests.
 bool Box2dTimerDisabled();
 
 class World {
@@ -53,14 +50,14 @@ class World {
   int AddRobot(Role role, Vec2 position, double heading, std::uint64_t noise_seed,
                Led led = Led::kOff);
 
-  int num_robots() const { return static_cast<int>(robots_.size()); }
-  const ArenaModel& arena() const { return arena_; }
-  const SimulationSettings& settings() const { return settings_; }
+  int num_robots() const;
+  const ArenaModel& arena() const;
+  const SimulationSettings& settings() const;
 
   // Computes every robot's readings for this control step (draws sensor noise, advances the
   // ground filter). Allocates nothing after the first call.
   void Sense();
-  const Readings& readings(int id) const { return robots_[id].readings; }
+  const Readings& readings(int id) const;
 
   // Sets robot `id`'s wheel targets (clamped to +-kMaxWheelSpeed) and LED.
   void SetActuators(int id, const Actuators& actuators);
@@ -69,10 +66,10 @@ class World {
   // settings.physics_substeps Box2D steps with velocities set from the wheels at each.
   void Advance();
 
-  Vec2 position(int id) const { return robots_[id].position; }
+  Vec2 position(int id) const;
   double heading(int id) const;  // rad, in (-pi, pi]
-  Led led(int id) const { return robots_[id].led; }
-  Role role(int id) const { return robots_[id].role; }
+  Led led(int id) const;
+  Role role(int id) const;
   RobotSnapshot Snapshot(int id) const;
   // Whether Box2D has put the robot's body to sleep (it stood still with nothing moving it).
   bool IsAsleep(int id) const;
@@ -82,54 +79,9 @@ class World {
   double MaxOverlap() const;
 
  private:
-  struct Robot {
-    Role role = Role::kShepherd;
-    Vec2 position{};
-    double cos_heading = 1.0, sin_heading = 0.0;
-    Led led = Led::kOff;
-    double target_left = 0.0, target_right = 0.0;  // m/s, clamped
-    Rng noise;
-    Readings readings;
-    std::array<double, kGroundHistorySteps * kNumGround> ground_history{};
-    int ground_cursor = 0;
-  };
-  struct Physics;  // the Box2D world and bodies (world.cc)
-
-  void ReadPoses();
-  void BuildGrid();
-  void FindNeighbours();
-  void VisitPair(int i, int j);
-  void SenseRobot(int id);
-  // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
-  // and robots.
-  double RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
-                    std::span<const int> near) const;
-
-  ArenaModel arena_;
-  SimulationSettings settings_;
-  std::vector<Wall> walls_;
-  double wall_free_radius2_ = 0.0;  // inside this radius (squared) no ray reaches a wall
-  double base_floor_value_ = 0.5;
-  std::vector<Robot> robots_;
-  std::unique_ptr<Physics> physics_;
-  bool started_ = false;
-
-  // Uniform grid of robot centres for neighbour queries, rebuilt at each Sense().
-  double grid_origin_x_ = 0.0, grid_origin_y_ = 0.0, grid_cell_ = 1.0;
-  int grid_width_ = 1, grid_height_ = 1;
-  std::vector<int> cell_of_robot_;
-  std::vector<int> cell_start_;  // size cells + 1
-  std::vector<int> cell_items_;  // robot ids sorted by cell
-  std::vector<std::array<int, 2>> forward_cells_;  // (dx, dy) of the cells a cell pairs with
-
-  // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
-  static constexpr int kMaxNear = 24;
-  double camera_range2_ = 0.0;
-  std::vector<Vec2> positions_;
-  std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
-  std::vector<std::array<ColorSignal, kNumColors>> cameras_;
-  std::vector<int> near_count_;
-  std::vector<int> near_;  // kMaxNear slots a robot: robots that may cut its rays
+  // The robots, the physics, the neighbour grid and the sensors (world_state.h).
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace shepherd::sim

@@ -1,0 +1,61 @@
+// The RM 3.3 sensors of every robot (SPEC 1): eight proximity rays against the walls and the
+// nearby robots, three ground sensors with the 5-step majority filter, and the omnidirectional
+// camera's coloured blobs. Private to shepherd_sim (World::Sense is the way in).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "neighbour_grid.h"
+#include "robot_state.h"
+#include "shepherd/sim/arena.h"
+#include "shepherd/sim/episode.h"
+
+namespace shepherd::sim {
+
+class Sensors {
+ public:
+  // `arena` must outlive this object.
+  Sensors(const ArenaModel& arena, const SimulationSettings& settings);
+
+  // Makes room for one more robot (before the first Sense).
+  void AddRobot();
+
+  // Every robot's readings for this control step from the robots' current poses and LEDs
+  // (draws sensor noise, advances the ground filter). Allocates nothing after the first call.
+  void Sense(std::vector<RobotState>& robots);
+
+  const std::vector<Wall>& walls() const { return walls_; }
+
+ private:
+  // The neighbour pass: for a pair of robots, who may cut whose rays, and what each camera
+  // sees of the other's LED.
+  void VisitPair(int i, int j);
+  void FindNeighbours();
+  void SenseRobot(RobotState& self, int id);
+  // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
+  // and robots.
+  double RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
+                    std::span<const int> near) const;
+
+  const ArenaModel& arena_;
+  bool noise_;
+  std::vector<Wall> walls_;
+  double wall_free_radius2_ = 0.0;  // inside this radius (squared) no ray reaches a wall
+  double base_floor_value_ = 0.5;
+  double camera_range2_ = 0.0;
+  NeighbourGrid grid_;
+
+  // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
+  static constexpr int kMaxNear = 24;
+  const RobotState* robots_ = nullptr;  // during Sense
+  std::vector<Vec2> positions_;
+  std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
+  std::vector<std::array<ColorSignal, kNumColors>> cameras_;
+  std::vector<int> near_count_;
+  std::vector<int> near_;  // kMaxNear slots a robot: robots that may cut its rays
+};
+
+}  // namespace shepherd::sim

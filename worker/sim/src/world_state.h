@@ -1,0 +1,29 @@
+// World's private state (world.h): the robots, their bodies and their sensors. Private to
+// shepherd_sim.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "physics.h"
+#include "robot_state.h"
+#include "sensors.h"
+#include "shepherd/sim/world.h"
+
+namespace shepherd::sim {
+
+struct World::State {
+  State(ArenaModel arena_model, const SimulationSettings& simulation)
+      : arena(std::move(arena_model)),
+        settings(simulation),
+        physics(arena, settings),
+        sensors(arena, settings) {}
+
+  ArenaModel arena;
+  SimulationSettings settings;
+  std::vector<RobotState> robots;
+  Physics physics;
+  Sensors sensors;  // refers to `arena`
+};
+
+}  // namespace shepherd::sim
