@@ -1,4 +1,5 @@
-# shepherd_engine: Iterated F-race, evolution, statistics. Knows nothing of the network.
+# shepherd_engine: Iterated F-race and evolution (the statistics they use are in common). Knows
+# nothing of the network.
 # Pistacchio's design space (configs/pistacchio/parameters.txt) is compiled in, so that an engine
 # never depends on the working directory.
 set(SHEPHERD_PISTACCHIO_SPACE ${PROJECT_SOURCE_DIR}/configs/pistacchio/parameters.txt)
