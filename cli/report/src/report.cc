@@ -10,10 +10,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "shepherd/engine/statistics.h"
+#include "shepherd/common/scenario.h"
+#include "shepherd/common/statistics.h"
 #include "shepherd/report/method.h"
 #include "shepherd/report/svg.h"
-#include "shepherd/common/scenario.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -465,7 +465,7 @@ absl::StatusOr<FriedmanSummary> FriedmanAcrossScenarios(const ResultsTables& tab
   if (f.scenarios.empty()) {
     return absl::FailedPreconditionError("no scenario in which every method was assessed");
   }
-  const engine::FriedmanResult r = engine::FriedmanTest(f.values, confidence);
+  const FriedmanResult r = FriedmanTest(f.values, confidence);
   f.rank_sums = r.rank_sums;
   f.statistic = r.statistic;
   f.p_value = r.p_value;
