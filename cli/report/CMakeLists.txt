@@ -4,4 +4,4 @@
 shepherd_library(shepherd_report
   SOURCES src/method.cc src/results.cc src/svg.cc src/report.cc
   PUBLIC_LIBS shepherd_common absl::status absl::statusor
-  PRIVATE_LIBS shepherd_engine absl::strings absl::str_format)
+  PRIVATE_LIBS absl::strings absl::str_format)
