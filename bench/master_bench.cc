@@ -24,9 +24,9 @@
 #include <thread>
 #include <vector>
 
+#include "shepherd/client/client.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/service/client.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/common/scenario.h"
@@ -115,7 +115,7 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
     s.pids.push_back(Spawn(wargs, s.dir + "/worker" + std::to_string(w) + ".log"));
   }
   // Let the workers connect, so that the timed part is the job only.
-  service::Client client(s.listen, 3000);
+  client::Client client(s.listen, 3000);
   for (int i = 0; i < 500; ++i) {
     proto::Envelope req;
     req.mutable_list_workers();
@@ -134,7 +134,7 @@ struct JobRun {
 };
 
 JobRun RunJob(const Service& s, const proto::JobSpec& spec) {
-  service::Client client(s.listen, 10000);
+  client::Client client(s.listen, 10000);
   proto::Envelope submit;
   *submit.mutable_submit_job()->mutable_spec() = spec;
   const auto start = std::chrono::steady_clock::now();

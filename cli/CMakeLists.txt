@@ -1,7 +1,9 @@
 # The client side: the `shepherd` command-line client (one NAME_command.cc per subcommand, each
 # defining an AddNameCommand(CLI::App&) declared in commands.h) and the libraries only clients
-# use: local runs (local/), experiments (experiment/), the report (report/) and the replay
-# viewer (replay/). None of them runs in shepherd-master (docs/architecture.md).
+# use: the client of a master (client/), local runs (local/), experiments (experiment/), the
+# report (report/) and the replay viewer (replay/). None of them runs in shepherd-master
+# (docs/architecture.md).
+add_subdirectory(client)
 add_subdirectory(local)
 add_subdirectory(report)
 add_subdirectory(replay)
@@ -9,7 +11,10 @@ add_subdirectory(experiment)
 
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
+# shepherd_service only for shepherd/service/job_spec.h (the job file reader of submit and run),
+# until that moves to common: it is what still links SQLite into this binary.
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
-                      shepherd_engine shepherd_local shepherd_service shepherd_experiment
-                      shepherd_report shepherd_replay CLI11::CLI11 spdlog::spdlog)
+                      shepherd_engine shepherd_local shepherd_client shepherd_service
+                      shepherd_experiment shepherd_report shepherd_replay CLI11::CLI11
+                      spdlog::spdlog)
 shepherd_defaults(shepherd)

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
 
@@ -14,10 +15,8 @@ void AddCancelCommand(CLI::App& app) {
   cmd->add_option("JOB", *job, "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    proto::Envelope req;
-    req.mutable_cancel_job()->set_job_id(*job);
-    const proto::JobStatus s = CallOrExit(client, req).job_status();
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    const proto::JobStatus s = ValueOrExit(client.Cancel(*job));
     if (options->json) {
       std::cout << ToJson(s) << std::endl;
     } else {

@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "CLI/CLI.hpp"
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 
 namespace shepherd::cli {
 
@@ -27,6 +29,13 @@ namespace shepherd::cli {
 [[noreturn]] inline void ExitWithError(const absl::Status& status, int code = 1) {
   // Debian's abseil has its own string_view type.
   ExitWithError(std::string_view(status.message().data(), status.message().size()), code);
+}
+
+// The value of `result`; its error as one line and exit code 1 otherwise.
+template <typename T>
+T ValueOrExit(absl::StatusOr<T> result) {
+  if (!result.ok()) ExitWithError(result.status());
+  return *std::move(result);
 }
 
 }  // namespace shepherd::cli

@@ -17,19 +17,15 @@ void AddJobsCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, last] {
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    auto jobs = service::FetchJobs(client);
-    if (!jobs.ok()) ExitWithError(jobs.status());
-    if (*last > 0 && jobs->jobs_size() > *last) {
-      jobs->mutable_jobs()->DeleteSubrange(0, jobs->jobs_size() - *last);
-    }
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    const proto::ListJobsReply jobs = ValueOrExit(client.Jobs(static_cast<std::size_t>(*last)));
     if (options->json) {
-      std::cout << ToJson(*jobs) << std::endl;
+      std::cout << ToJson(jobs) << std::endl;
       return;
     }
     std::cout << absl::StrFormat("%-5s %-10s %-20s %15s %12s  %s\n", "ID", "STATE", "NAME",
                                  "EVALUATIONS", "BEST COST", "OWNER");
-    for (const proto::JobStatus& j : jobs->jobs()) {
+    for (const proto::JobStatus& j : jobs.jobs()) {
       std::cout << absl::StrFormat(
           "%-5d %-10s %-20s %15s %12s  %s\n", j.job_id(), JobStateName(j.state()), j.name(),
           absl::StrFormat("%d/%d", j.results(), j.budget()),

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "fsm_dot.h"
 #include "service_cli.h"
@@ -26,19 +27,15 @@ void AddResultCommand(CLI::App& app) {
                   "stdout)");
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job, dot_path, evaluations_path] {
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    proto::Envelope req;
-    req.mutable_get_job_result()->set_job_id(*job);
-    const proto::JobResult result = CallOrExit(client, req).job_result();
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    const proto::JobResult result = ValueOrExit(client.Result(*job));
     if (!dot_path->empty()) {
       if (!result.has_best()) ExitWithError("--dot: job has no design yet");
       WriteFsmDotOrExit(result.best().controller(), *dot_path);
       if (*dot_path == "-") return;  // stdout holds the graph alone
     }
     if (!evaluations_path->empty()) {
-      auto rows = service::FetchJobEvaluations(client, *job);
-      if (!rows.ok()) ExitWithError(rows.status());
-      const std::string csv = service::EvaluationsCsv(*job, *rows);
+      const std::string csv = client::EvaluationsCsv(*job, ValueOrExit(client.Evaluations(*job)));
       if (*evaluations_path == "-") {
         std::cout << csv;
         return;  // stdout holds the CSV alone

@@ -164,14 +164,10 @@ void AddRunCommand(CLI::App& app) {
     }
     proto::JobResult result;
     try {
-      service::Client client(listen, 5000);
-      proto::Envelope req;
-      *req.mutable_submit_job()->mutable_spec() = *spec;
-      const std::uint64_t job = CallOrExit(client, req).submit_job_reply().job_id();
+      client::Client client(listen, 5000);
+      const std::uint64_t job = ValueOrExit(client.Submit(*spec)).job_id();
       WatchJob(client, job, false);
-      proto::Envelope get;
-      get.mutable_get_job_result()->set_job_id(job);
-      result = CallOrExit(client, get).job_result();
+      result = ValueOrExit(client.Result(job));
     } catch (...) {
       StopAll(children);
       throw;

@@ -6,14 +6,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "cli_util.h"
 #include "google/protobuf/util/json_util.h"
-#include "shepherd/status.pb.h"
-#include "zmq.hpp"
-#include "zmq_addon.hpp"
+#include "shepherd/client/status_watch.h"
 
 namespace shepherd::cli {
 
@@ -41,19 +41,11 @@ void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::stri
 
 service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
                                          const std::string& curve_key) {
-  auto keys = service::LoadCurveClientKeys(curve_master_key, curve_key);
-  if (!keys.ok()) ExitWithError(keys.status());
-  return *keys;
+  return ValueOrExit(service::LoadCurveClientKeys(curve_master_key, curve_key));
 }
 
 service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options) {
   return CurveKeysOrExit(options.curve_master_key, options.curve_key);
-}
-
-proto::Envelope CallOrExit(service::Client& client, proto::Envelope request) {
-  auto reply = client.Call(std::move(request));
-  if (!reply.ok()) ExitWithError(reply.status());
-  return *reply;
 }
 
 std::string ToJson(const google::protobuf::Message& message) {
@@ -103,25 +95,15 @@ bool Finished(proto::JobState s) {
   return s == proto::JOB_DONE || s == proto::JOB_FAILED || s == proto::JOB_CANCELLED;
 }
 
-proto::JobStatus QueryStatus(service::Client& client, std::uint64_t job_id) {
-  proto::Envelope req;
-  req.mutable_get_job_status()->set_job_id(job_id);
-  return CallOrExit(client, req).job_status();
+proto::JobStatus QueryStatus(client::Client& client, std::uint64_t job_id) {
+  return ValueOrExit(client.Status(job_id));
 }
 
 }  // namespace
 
-proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool json) {
-  auto status_endpoint = service::StatusEndpoint(client);
-  if (!status_endpoint.ok()) ExitWithError(status_endpoint.status());
-  zmq::context_t context{1};
-  zmq::socket_t sub(context, zmq::socket_type::sub);
-  sub.set(zmq::sockopt::linger, 0);
-  if (absl::Status st = service::ApplyCurveClient(sub.handle(), client.curve()); !st.ok()) {
-    ExitWithError(st);
-  }
-  sub.set(zmq::sockopt::subscribe, job_id ? absl::StrCat("job.", job_id, ".") : "job.");
-  sub.connect(*status_endpoint);
+proto::JobStatus WatchJob(client::Client& client, std::uint64_t job_id, bool json) {
+  std::unique_ptr<client::StatusWatch> watch =
+      ValueOrExit(client::StatusWatch::Open(client, job_id));
   const bool tty = isatty(STDERR_FILENO);
   std::map<std::uint64_t, proto::JobStatus> last;
   auto draw = [&](const proto::JobStatus& s, bool final_line) {
@@ -145,22 +127,12 @@ proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool js
   auto last_event = std::chrono::steady_clock::now();
   auto last_draw = std::chrono::steady_clock::now() - std::chrono::hours(1);
   for (;;) {
-    zmq::pollitem_t items[] = {{sub.handle(), 0, ZMQ_POLLIN, 0}};
-    zmq::poll(items, 1, std::chrono::milliseconds(500));
+    const std::optional<proto::JobStatus> event =
+        ValueOrExit(watch->Next(std::chrono::milliseconds(500)));
     const auto now = std::chrono::steady_clock::now();
-    if (items[0].revents & ZMQ_POLLIN) {
-      std::vector<zmq::message_t> parts;
-      if (!zmq::recv_multipart(sub, std::back_inserter(parts), zmq::recv_flags::dontwait) ||
-          parts.size() != 2) {
-        continue;
-      }
-      proto::StatusEvent event;
-      if (!event.ParseFromArray(parts[1].data(), static_cast<int>(parts[1].size())) ||
-          !event.has_job()) {
-        continue;
-      }
+    if (event) {
       last_event = now;
-      const proto::JobStatus& s = event.job();
+      const proto::JobStatus& s = *event;
       const bool done = Finished(s.state());
       // Redraw at most 10 times a second on a terminal, once a second otherwise.
       const auto gap = tty || json ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
@@ -179,9 +151,7 @@ proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool js
         draw(current, Finished(current.state()));
         if (Finished(current.state())) return current;
       } else {
-        proto::Envelope req;
-        req.mutable_list_jobs()->set_limit(1);  // only: is the master still there?
-        CallOrExit(client, req);
+        (void)ValueOrExit(client.JobsPage(0, 1));  // only: is the master still there?
       }
     }
   }

@@ -9,7 +9,7 @@
 #include "CLI/CLI.hpp"
 #include "google/protobuf/message.h"
 #include "shepherd/protocol.pb.h"
-#include "shepherd/service/client.h"
+#include "shepherd/client/client.h"
 
 namespace shepherd::cli {
 
@@ -33,9 +33,6 @@ service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
                                          const std::string& curve_key);
 service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options);
 
-// One request to the master; on error prints one line and exits non-zero (ExitWithError).
-proto::Envelope CallOrExit(service::Client& client, proto::Envelope request);
-
 // The message as one line of JSON (proto field names, defaults included).
 std::string ToJson(const google::protobuf::Message& message);
 
@@ -46,11 +43,10 @@ std::string MethodName(proto::Method method);     // "pistacchio", "evocmy", ...
 std::string ProgressLine(const proto::JobStatus& status, int width = 30);
 
 // Follows job `job_id` (0: every job) on the master's status socket (with the client's CURVE
-// keys), drawing the progress
-// bar on stderr (or printing each event as JSON on stdout with `json`), until the job ends
-// (never, with job_id 0). Returns the job's final status. Exits with an error line when the
-// master becomes unreachable.
-proto::JobStatus WatchJob(service::Client& client, std::uint64_t job_id, bool json);
+// keys), drawing the progress bar on stderr (or printing each event as JSON on stdout with
+// `json`), until the job ends (never, with job_id 0). Returns the job's final status. Exits
+// with an error line when the master becomes unreachable.
+proto::JobStatus WatchJob(client::Client& client, std::uint64_t job_id, bool json);
 
 // Prints the best design, its cost and the evaluations CSV of a finished job.
 void PrintResult(const proto::JobResult& result, bool json);

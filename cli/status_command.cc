@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "absl/strings/str_format.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
 
@@ -15,10 +16,8 @@ void AddStatusCommand(CLI::App& app) {
   cmd->add_option("JOB", *job, "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    proto::Envelope req;
-    req.mutable_get_job_status()->set_job_id(*job);
-    const proto::JobStatus s = CallOrExit(client, req).job_status();
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    const proto::JobStatus s = ValueOrExit(client.Status(*job));
     if (options->json) {
       std::cout << ToJson(s) << std::endl;
       return;

@@ -18,14 +18,12 @@ void AddSubmitCommand(CLI::App& app) {
   cmd->callback([options, file] {
     auto spec = service::LoadJobSpecFile(*file);
     if (!spec.ok()) ExitWithError(spec.status());
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    proto::Envelope req;
-    *req.mutable_submit_job()->mutable_spec() = *spec;
-    proto::Envelope reply = CallOrExit(client, req);
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    const proto::SubmitJobReply reply = ValueOrExit(client.Submit(*spec));
     if (options->json) {
-      std::cout << ToJson(reply.submit_job_reply()) << std::endl;
+      std::cout << ToJson(reply) << std::endl;
     } else {
-      std::cout << reply.submit_job_reply().job_id() << std::endl;
+      std::cout << reply.job_id() << std::endl;
     }
   });
 }

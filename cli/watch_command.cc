@@ -14,7 +14,7 @@ void AddWatchCommand(CLI::App& app) {
   cmd->add_option("JOB", *job, "job id (default: every job, until interrupted)");
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
-    service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     WatchJob(client, *job, options->json);
   });
 }

@@ -1,4 +1,7 @@
-# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces.
+# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
+# the evaluations CSV.
 shepherd_library(shepherd_common
   SOURCES src/rng.cc src/scenario.cc src/seeds.cc src/log.cc src/parameter_space.cc
-  PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog)
+          src/evaluations_csv.cc
+  PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
+  PRIVATE_LIBS absl::str_format)

@@ -1,7 +1,8 @@
 # Multi-process tests: they start and stop their own shepherd-master, shepherd-worker and
 # shepherd processes on loopback.
 shepherd_test(e2e_service_test SOURCES service_e2e_test.cc
-              LIBS shepherd_service shepherd_local shepherd_worker_lib cppzmq LABELS "e2e;slow" TIMEOUT 600)
+              LIBS shepherd_service shepherd_client shepherd_local shepherd_worker_lib cppzmq
+              LABELS "e2e;slow" TIMEOUT 600)
 add_dependencies(e2e_service_test shepherd-master shepherd-worker)
 shepherd_test(e2e_cli_test SOURCES cli_e2e_test.cc LIBS shepherd_service LABELS "e2e;slow"
               TIMEOUT 300)

@@ -5,9 +5,9 @@
 
 #include "gtest/gtest.h"
 #include "process.h"
+#include "shepherd/client/client.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/local/local_runner.h"
-#include "shepherd/service/client.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/service/wire.h"
@@ -75,7 +75,7 @@ std::vector<Row> Stored(const std::string& state_dir, std::uint64_t job) {
   return rows;
 }
 
-std::uint64_t Submit(service::Client& client, const proto::JobSpec& spec) {
+std::uint64_t Submit(client::Client& client, const proto::JobSpec& spec) {
   proto::Envelope req;
   *req.mutable_submit_job()->mutable_spec() = spec;
   auto reply = client.Call(req);
@@ -83,14 +83,14 @@ std::uint64_t Submit(service::Client& client, const proto::JobSpec& spec) {
   return reply.ok() ? reply->submit_job_reply().job_id() : 0;
 }
 
-proto::JobStatus Status(service::Client& client, std::uint64_t job) {
+proto::JobStatus Status(client::Client& client, std::uint64_t job) {
   proto::Envelope req;
   req.mutable_get_job_status()->set_job_id(job);
   auto reply = client.Call(req);
   return reply.ok() ? reply->job_status() : proto::JobStatus();
 }
 
-proto::JobStatus WaitDone(service::Client& client, std::uint64_t job,
+proto::JobStatus WaitDone(client::Client& client, std::uint64_t job,
                           std::chrono::seconds timeout = 120s) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   proto::JobStatus s;
@@ -141,7 +141,7 @@ TEST_F(ServiceE2eTest, OneWorkerGivesTheInProcessResult) {
   MasterEndpoints ep;
   auto master = StartMaster(dir, "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep);
   auto worker = StartWorker(ep.listen, 2, dir + "/worker.log");
-  service::Client client(ep.listen, 3000);
+  client::Client client(ep.listen, 3000);
   const std::uint64_t job = Submit(client, *spec_);
   proto::JobStatus s = WaitDone(client, job);
   worker->Kill(SIGTERM);
@@ -159,7 +159,7 @@ TEST_F(ServiceE2eTest, ThreeWorkersGiveTheInProcessResult) {
   for (int i = 0; i < 3; ++i) {
     workers.push_back(StartWorker(ep.listen, 1, dir + "/worker" + std::to_string(i) + ".log"));
   }
-  service::Client client(ep.listen, 3000);
+  client::Client client(ep.listen, 3000);
   const std::uint64_t job = Submit(client, *spec_);
   proto::JobStatus s = WaitDone(client, job);
   for (auto& w : workers) w->Kill(SIGTERM);
@@ -174,7 +174,7 @@ TEST_F(ServiceE2eTest, KilledWorkerAndLateWorker) {
   MasterEndpoints ep;
   auto master = StartMaster(dir, "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep);
   auto doomed = StartWorker(ep.listen, 2, dir + "/doomed.log");
-  service::Client client(ep.listen, 3000);
+  client::Client client(ep.listen, 3000);
   const std::uint64_t job = Submit(client, *spec_);
   while (Status(client, job).results() < 40) std::this_thread::sleep_for(10ms);
   doomed->Kill(SIGKILL);  // with evaluations in flight
@@ -205,7 +205,7 @@ TEST_F(ServiceE2eTest, KilledMasterResumesOnItsStateDirectory) {
   auto w2 = StartWorker(listen, 1, dir + "/w2.log");
   std::uint64_t job = 0;
   {
-    service::Client client(listen, 3000);
+    client::Client client(listen, 3000);
     job = Submit(client, *spec_);
     while (Status(client, job).results() < 70) std::this_thread::sleep_for(5ms);
   }
@@ -216,7 +216,7 @@ TEST_F(ServiceE2eTest, KilledMasterResumesOnItsStateDirectory) {
   EXPECT_LT(journaled, 200);
   std::this_thread::sleep_for(300ms);  // the workers notice nothing in particular
   auto again = StartMaster(dir, listen, status, &ep);
-  service::Client client(listen, 3000);
+  client::Client client(listen, 3000);
   proto::JobStatus s = WaitDone(client, job);
   // Only the evaluations that were not journaled were dispatched again.
   EXPECT_LE(s.dispatched(), 200 - journaled);
@@ -268,7 +268,7 @@ TEST(PistacchioE2eTest, ThreeWorkersGiveTheInProcessRace) {
   for (int i = 0; i < 3; ++i) {
     workers.push_back(StartWorker(ep.listen, 1, dir + "/worker" + std::to_string(i) + ".log"));
   }
-  service::Client client(ep.listen, 3000);
+  client::Client client(ep.listen, 3000);
   const std::uint64_t job = Submit(client, spec);
   proto::JobStatus s = WaitDone(client, job, 600s);
   for (auto& w : workers) w->Kill(SIGTERM);
@@ -303,7 +303,7 @@ TEST_F(ServiceE2eTest, HostileInputOnEverySocket) {
   MasterEndpoints ep;
   auto master = StartMaster(dir, "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep);
   auto worker = StartWorker(ep.listen, 2, dir + "/worker.log");
-  service::Client client(ep.listen, 3000);
+  client::Client client(ep.listen, 3000);
   const std::uint64_t job = Submit(client, *spec_);
   // Not ZeroMQ at all, on both sockets.
   for (const std::string& endpoint : {ep.listen, ep.status}) {

@@ -1,4 +1,4 @@
-set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_worker_lib cppzmq)
+set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_client shepherd_worker_lib cppzmq)
 shepherd_test(service_job_store_test SOURCES job_store_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_job_spec_test SOURCES job_spec_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_synthetic_engine_test SOURCES synthetic_engine_test.cc

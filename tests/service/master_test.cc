@@ -93,7 +93,7 @@ TEST(MasterTest, EvaluationsArePagedOverTheConnection) {
   EXPECT_EQ(all.rows_size(), 120);
   EXPECT_FALSE(all.more());
 
-  auto fetched = FetchJobEvaluations(client, job, 7);  // 18 pages
+  auto fetched = client.Evaluations(job, 7);  // 18 pages
   ASSERT_TRUE(fetched.ok()) << fetched.status();
   ASSERT_EQ(fetched->size(), 120u);
   proto::Envelope get;
@@ -102,9 +102,9 @@ TEST(MasterTest, EvaluationsArePagedOverTheConnection) {
   ASSERT_TRUE(result.ok()) << result.status();
   std::ifstream in(result->job_result().evaluations_csv());
   const std::string on_master((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(EvaluationsCsv(job, *fetched), on_master);
+  EXPECT_EQ(shepherd::client::EvaluationsCsv(job, *fetched), on_master);
 
-  auto unknown = FetchJobEvaluations(client, job + 100);
+  auto unknown = client.Evaluations(job + 100);
   EXPECT_TRUE(absl::IsNotFound(unknown.status())) << unknown.status();
 }
 
@@ -135,7 +135,7 @@ TEST(MasterTest, JobsAreListedInPages) {
   EXPECT_EQ(page(26, 10).jobs_size(), 0);
   EXPECT_EQ(page(0, 0).jobs_size(), 25);  // the master's page: 1 000 jobs
 
-  auto all = FetchJobs(client, 4);  // 7 pages
+  auto all = client.Jobs(0, 4);  // 7 pages
   ASSERT_TRUE(all.ok()) << all.status();
   ASSERT_EQ(all->jobs_size(), 25);
   for (int i = 0; i < 25; ++i) EXPECT_EQ(all->jobs(i).job_id(), static_cast<std::uint64_t>(i + 1));

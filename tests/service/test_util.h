@@ -14,13 +14,20 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "shepherd/client/client.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/engine.h"
-#include "shepherd/service/client.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/master.h"
 #include "shepherd/worker/synthetic.h"
 #include "shepherd/worker/worker.h"
+
+namespace shepherd::service {
+
+// The service tests talk to the master through the client library, as the CLI does.
+using Client = ::shepherd::client::Client;
+
+}  // namespace shepherd::service
 
 namespace shepherd::service::test {
 

@@ -8,7 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 
-#include "shepherd/service/client.h"
+#include "shepherd/client/client.h"
 
 namespace shepherd::experiment {
 
@@ -29,9 +29,9 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
 namespace {
 
 // The job's evaluations, read from the master over the connection (any machine).
-absl::Status FetchEvaluations(service::Client& client, std::uint64_t job_id,
+absl::Status FetchEvaluations(client::Client& client, std::uint64_t job_id,
                               const PlannedRun& run, std::vector<EvaluationRow>& rows) {
-  auto fetched = service::FetchJobEvaluations(client, job_id);
+  auto fetched = client.Evaluations(job_id);
   if (!fetched.ok()) return fetched.status();
   rows.reserve(rows.size() + fetched->size());
   for (const proto::EvaluationRow& f : *fetched) {
@@ -59,26 +59,19 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
                             MasterDesign& out) {
   auto curve = service::LoadCurveClientKeys(curve_master_key, curve_key);
   if (!curve.ok()) return curve.status();
-  service::Client client(endpoint, timeout_ms, *curve);
-  proto::Envelope submit;
-  *submit.mutable_submit_job()->mutable_spec() = JobSpecFor(e, run);
-  auto reply = client.Call(submit);
-  if (!reply.ok()) return reply.status();
-  if (!reply->has_submit_job_reply()) return absl::InternalError("the master did not answer SubmitJob");
-  const std::uint64_t job_id = reply->submit_job_reply().job_id();
+  client::Client client(endpoint, timeout_ms, *curve);
+  auto submitted = client.Submit(JobSpecFor(e, run));
+  if (!submitted.ok()) return submitted.status();
+  const std::uint64_t job_id = submitted->job_id();
   auto last_line = std::chrono::steady_clock::now();
   while (true) {
     if (stop != nullptr && stop->load()) {
-      proto::Envelope cancel;
-      cancel.mutable_cancel_job()->set_job_id(job_id);
-      (void)client.Call(cancel);
+      (void)client.Cancel(job_id);
       return absl::CancelledError("stopped");
     }
-    proto::Envelope ask;
-    ask.mutable_get_job_status()->set_job_id(job_id);
-    auto status = client.Call(ask);
+    auto status = client.Status(job_id);
     if (!status.ok()) return status.status();
-    const proto::JobStatus& s = status->job_status();
+    const proto::JobStatus& s = *status;
     if (s.state() == proto::JOB_DONE) {
       out.controller = s.best().controller();
       out.estimated_cost = s.best().estimated_cost();

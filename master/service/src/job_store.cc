@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_format.h"
 #include "google/protobuf/text_format.h"
+#include "shepherd/common/evaluations_csv.h"
 
 namespace shepherd::service {
 namespace {
@@ -446,12 +446,14 @@ absl::Status JobStore::WriteEvaluationsCsv(std::uint64_t job_id, const std::stri
   {
     std::ofstream out(tmp, std::ios::trunc);
     if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", tmp));
-    out << "job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,"
-           "wall_seconds\n";
+    out << EvaluationsCsvHeader();
+    std::string line;
     for (const EvaluationRecord& r : *records) {
-      out << absl::StrFormat("%d,%d,%d,%d,%s,%d,%.17g,%.17g,%s,%.6f\n", r.job_id,
-                             r.evaluation_id, r.candidate, r.instance_index, r.instance, r.seed,
-                             r.cost, r.score, r.worker, r.wall_seconds);
+      line.clear();
+      AppendEvaluationsCsvRow({r.job_id, r.evaluation_id, r.candidate, r.instance_index,
+                               r.instance, r.seed, r.cost, r.score, r.worker, r.wall_seconds},
+                              line);
+      out << line;
     }
     if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", tmp));
   }
