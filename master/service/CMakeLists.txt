@@ -1,9 +1,9 @@
 # shepherd_service: job store (SQLite), the master in parts (src/: transport, access policy,
 # worker registry, scheduler, job lifecycle, handlers, message router, status publisher; see
-# docs/service.md "Inside the master"), the client, and a synthetic engine for tests and
+# docs/service.md "Inside the master") and a synthetic engine for tests and
 # benchmarks (testing/).
 # shepherd_wire: the protocol's framing rules and the CURVE keys of clients, shared with the
-# worker (which needs nothing else of the service).
+# worker and the client library (cli/client), which need nothing else of the service.
 shepherd_library(shepherd_wire
   SOURCES src/wire.cc src/curve.cc
   PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings cppzmq)
@@ -12,7 +12,7 @@ shepherd_library(shepherd_service
           src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
           src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
           src/request_handlers.cc src/message_router.cc
-          src/client.cc src/server_security.cc testing/synthetic_engine.cc
+          src/server_security.cc testing/synthetic_engine.cc
   PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_engine cppzmq SQLite::SQLite3
               absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)
 target_include_directories(shepherd_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
