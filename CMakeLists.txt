@@ -57,5 +57,8 @@ if(SHEPHERD_FUZZ)
 endif()
 if(SHEPHERD_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
+endif()
+# bench/ also holds synthetic_target, which a test runs: added for the tests too.
+if(SHEPHERD_BUILD_BENCH OR SHEPHERD_BUILD_TESTS)
   add_subdirectory(bench)
 endif()

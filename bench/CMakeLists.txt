@@ -1,18 +1,27 @@
 # Benchmarks: their own targets, never run by ctest. See docs/performance.md.
-# sim_bench: the simulator's episode cost against bare Box2D (docs/performance.md).
-add_executable(sim_bench sim_bench.cc)
-target_link_libraries(sim_bench PRIVATE benchmark::benchmark shepherd_sim shepherd_control
-                      shepherd_eval shepherd_common)
-shepherd_defaults(sim_bench)
-
-# master_bench: the service's overhead, scaling and throughput with real processes.
-add_executable(master_bench master_bench.cc)
-target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service shepherd_engine
-                      shepherd_common)
-shepherd_defaults(master_bench)
+# synthetic_target is also a prerequisite of a test (tests/e2e/tune_cli_test.cc): it is built
+# whenever the tests or the benchmarks are (the top-level CMakeLists adds this folder for both).
 
 # synthetic_target: noisy synthetic tuning problems with irace's target-runner convention, for
 # comparing `shepherd tune` with irace (bench/synthetic/, docs/engines.md).
 add_executable(synthetic_target synthetic_target.cc)
 target_link_libraries(synthetic_target PRIVATE shepherd_common)
 shepherd_defaults(synthetic_target)
+
+if(NOT SHEPHERD_BUILD_BENCH)
+  return()
+endif()
+
+# sim_bench: the simulator's episode cost against bare Box2D (docs/performance.md).
+add_executable(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE benchmark::benchmark shepherd_sim shepherd_sim_testing
+                      shepherd_control shepherd_eval shepherd_common)
+shepherd_defaults(sim_bench)
+
+# master_bench: the service's overhead, scaling and throughput with real processes
+# (shepherd-master-testing for the synthetic engine).
+add_executable(master_bench master_bench.cc)
+target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service shepherd_engine
+                      shepherd_common)
+add_dependencies(master_bench shepherd-master shepherd-master-testing shepherd-worker)
+shepherd_defaults(master_bench)

@@ -7,7 +7,8 @@
 //       real simulations, one worker of T threads (default 1, the worst case: fewest results a
 //       message); the CPU lines hold for any T, the wall-time lines only for T = 1: the share of wall time that is not
 //       simulation (protocol, ZeroMQ, journal, engine), and the same evaluations run directly
-// The shepherd-master and shepherd-worker binaries are taken from this build tree.
+// The shepherd-master (shepherd-master-testing for --engine synthetic) and shepherd-worker
+// binaries are taken from this build tree.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -91,11 +92,13 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
               .string();
   fs::remove_all(s.dir);
   fs::create_directories(s.dir);
-  std::vector<std::string> args = {(BuildDir() / "master/shepherd-master").string(),
+  // The synthetic engine is test code: only shepherd-master-testing has it.
+  const char* master =
+      synthetic_engine ? "master/shepherd-master-testing" : "master/shepherd-master";
+  std::vector<std::string> args = {(BuildDir() / master).string(),
                                    "--listen", "tcp://127.0.0.1:*", "--status",
                                    "tcp://127.0.0.1:*", "--state-dir", s.dir, "--log-level",
                                    "warn"};
-  if (synthetic_engine) args.push_back("--synthetic-engine");
   s.pids.push_back(Spawn(args, s.dir + "/master.log"));
   for (int i = 0; i < 500 && s.listen.empty(); ++i) {
     std::ifstream in(s.dir + "/master.endpoints");

@@ -10,7 +10,7 @@
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 
 namespace shepherd::sim {
 namespace {

@@ -36,7 +36,7 @@ struct RunOptions {
   std::string state_dir;
   std::string log_level = "warn";
   bool zero_cost = false;
-  bool synthetic_engine = false;
+  std::string master_binary;  // empty: shepherd-master, found as FindBinary says
 };
 
 // `name` next to this executable, in the build tree's sibling folder, or on PATH.
@@ -112,13 +112,15 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--json", o->service.json, "print the result as JSON");
   cmd->add_flag("--zero-cost", o->zero_cost, "workers use the synthetic evaluator (testing)")
       ->group("");
-  cmd->add_flag("--synthetic-engine", o->synthetic_engine,
-                "the master uses the synthetic engine (testing)")
+  cmd->add_option("--master-binary", o->master_binary,
+                  "the master executable to start instead of shepherd-master (testing: "
+                  "shepherd-master-testing, whose jobs run the synthetic engine)")
       ->group("");
   cmd->callback([o] {
     auto spec = service::LoadJobSpecFile(o->job_file);
     if (!spec.ok()) ExitWithError(spec.status());
-    const std::string master_bin = FindBinary("shepherd-master", "master");
+    const std::string master_bin =
+        o->master_binary.empty() ? FindBinary("shepherd-master", "master") : o->master_binary;
     const std::string worker_bin = FindBinary("shepherd-worker", "worker");
     // The embedded master is open (loopback only, docs/security.md): its workers must not
     // pick up CURVE keys meant for another master from the environment.
@@ -138,7 +140,6 @@ void AddRunCommand(CLI::App& app) {
     std::vector<std::string> master_args = {master_bin, "--listen", "tcp://127.0.0.1:*",
                                             "--status", "tcp://127.0.0.1:*", "--state-dir",
                                             o->state_dir, "--log-level", o->log_level};
-    if (o->synthetic_engine) master_args.push_back("--synthetic-engine");
     pid_t master = Spawn(master_args);
     children.push_back(master);
     std::string listen;

@@ -1,8 +1,15 @@
 # Master side: the design engines (no network), the service (job store, scheduler, worker
 # registry, status publisher) and the master process. Nothing here that shepherd-master does
-# not run: local runs, experiments, the report and the replay live on the client side (cli/).
+# not run: local runs, experiments, the report and the replay live on the client side (cli/);
+# the synthetic engine and shepherd-master-testing live apart, in service/testing.
 add_subdirectory(engine)
 add_subdirectory(service)
+add_subdirectory(service/testing)
+# shepherd_master_main: the master process's command line and lifetime, as MasterMain(engines).
+shepherd_library(shepherd_master_main
+  SOURCES master_main.cc
+  PUBLIC_LIBS shepherd_service
+  PRIVATE_LIBS shepherd_common CLI11::CLI11)
 add_executable(shepherd-master main.cc)
-target_link_libraries(shepherd-master PRIVATE shepherd_service CLI11::CLI11)
+target_link_libraries(shepherd-master PRIVATE shepherd_master_main)
 shepherd_defaults(shepherd-master)

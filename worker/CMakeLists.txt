@@ -1,5 +1,6 @@
 # Worker side: the simulator, the controllers, the evaluator, and the worker process.
 add_subdirectory(sim)
+add_subdirectory(sim/testing)  # test code: shepherd_sim_testing
 add_subdirectory(control)
 add_subdirectory(eval)
 add_subdirectory(process)

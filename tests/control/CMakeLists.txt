@@ -6,4 +6,4 @@ shepherd_test(control_fsm_test
   LIBS shepherd_control)
 shepherd_test(control_behaviours_world_test
   SOURCES behaviours_world_test.cc
-  LIBS shepherd_control shepherd_sim)
+  LIBS shepherd_control shepherd_sim shepherd_sim_testing)

@@ -8,7 +8,7 @@
 #include "gtest/gtest.h"
 #include "shepherd/control/fsm.h"
 #include "shepherd/control/fsm_string.h"
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::control {

@@ -53,8 +53,8 @@ TEST(CliE2eTest, EmptyListsAreAnswersNotErrors) {
   // (an empty reply once came back as "envelope without a message body").
   const std::string dir = TempDir("empty");
   MasterEndpoints ep;
-  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
-                            {"--synthetic-engine"});
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep, {},
+                            SyntheticMasterBinary());
   const std::string m = " --master " + ep.listen;
   CommandResult jobs = RunCli("jobs" + m);
   EXPECT_EQ(jobs.exit_code, 0) << jobs.output;
@@ -67,8 +67,8 @@ TEST(CliE2eTest, EmptyListsAreAnswersNotErrors) {
 TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   const std::string dir = TempDir("live");
   MasterEndpoints ep;
-  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
-                            {"--synthetic-engine"});
+  auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep, {},
+                            SyntheticMasterBinary());
   const std::string m = " --master " + ep.listen;
   const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
 
@@ -173,7 +173,7 @@ TEST(CliE2eTest, ASubmitOverALimitGivesOneLineAndNonZeroExit) {
   const std::string dir = TempDir("limit");
   MasterEndpoints ep;
   auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
-                            {"--synthetic-engine", "--max-open-jobs-per-client", "1"});
+                            {"--max-open-jobs-per-client", "1"}, SyntheticMasterBinary());
   const std::string m = " --master " + ep.listen;
   const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
   CommandResult first = RunCli("submit " + job_file + m);
@@ -197,7 +197,7 @@ TEST(CliE2eTest, OverIpcTheLimitIsPerUserNotPerProcess) {
   MasterEndpoints ep;
   auto master = StartMaster(dir + "/state", "ipc://" + dir + "/master.sock",
                             "ipc://" + dir + "/status.sock", &ep,
-                            {"--synthetic-engine", "--max-open-jobs-per-client", "1"});
+                            {"--max-open-jobs-per-client", "1"}, SyntheticMasterBinary());
   const std::string m = " --master " + ep.listen;
   const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
   CommandResult first = RunCli("submit " + job_file + m);
@@ -235,7 +235,7 @@ TEST(CliE2eTest, RunStartsAndStopsItsOwnService) {
   const std::string dir = TempDir("run");
   const std::string job_file = WriteFile(dir + "/job.txtpb", kJob);
   CommandResult r = RunCli("run " + job_file + " --workers 2 --threads 1 --state-dir " + dir +
-                           "/state --zero-cost --synthetic-engine");
+                           "/state --zero-cost --master-binary " + SyntheticMasterBinary());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("best design: synthetic"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("cost: "), std::string::npos);

@@ -63,8 +63,9 @@ TEST(CurveE2eTest, KeygenMasterWorkerAndClients) {
 
   MasterEndpoints ep;
   auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
-                            {"--synthetic-engine", "--curve-secret-key", keys + "/master.key",
-                             "--curve-allowed-dir", allowed});
+                            {"--curve-secret-key", keys + "/master.key", "--curve-allowed-dir",
+                             allowed},
+                            SyntheticMasterBinary());
   ASSERT_FALSE(ep.listen.empty());
   auto worker = StartWorker(ep.listen, 2, dir + "/worker.log",
                             {"--zero-cost", "--curve-master-key", keys + "/master.pub",
@@ -143,8 +144,9 @@ TEST(CurveE2eTest, KeysInWorkersAndClientsFoldersKeepTheirRoles) {
   std::filesystem::copy_file(keys + "/carol.pub", allowed + "/clients/carol.pub");
   MasterEndpoints ep;
   auto master = StartMaster(dir + "/state", "tcp://127.0.0.1:*", "tcp://127.0.0.1:*", &ep,
-                            {"--synthetic-engine", "--curve-secret-key", keys + "/master.key",
-                             "--curve-allowed-dir", allowed});
+                            {"--curve-secret-key", keys + "/master.key", "--curve-allowed-dir",
+                             allowed},
+                            SyntheticMasterBinary());
   ASSERT_FALSE(ep.listen.empty());
   const std::string curve = " --curve-master-key " + keys + "/master.pub --curve-key " + keys;
   auto node = StartWorker(ep.listen, 2, dir + "/node.log",

@@ -1,5 +1,5 @@
-// Child processes for the multi-process tests: the shepherd-master, shepherd-worker and
-// shepherd binaries of this build (found through SHEPHERD_BINARY_DIR, set by shepherd_test).
+// Child processes for the multi-process tests: the shepherd-master (or shepherd-master-testing),
+// shepherd-worker and shepherd binaries of this build (found through SHEPHERD_BINARY_DIR, set by shepherd_test).
 #pragma once
 
 #include <fcntl.h>
@@ -30,6 +30,8 @@ inline std::string BinaryDir() {
   return dir ? dir : ".";
 }
 inline std::string MasterBinary() { return BinaryDir() + "/master/shepherd-master"; }
+// shepherd-master with the synthetic engine for every job (test code, not in shepherd-master).
+inline std::string SyntheticMasterBinary() { return BinaryDir() + "/master/shepherd-master-testing"; }
 inline std::string WorkerBinary() { return BinaryDir() + "/worker/shepherd-worker"; }
 inline std::string CliBinary() { return BinaryDir() + "/cli/shepherd"; }
 inline std::string SourceDir() {
@@ -111,15 +113,17 @@ struct MasterEndpoints {
   std::string listen, status;
 };
 
-// Starts shepherd-master on `state_dir` and waits until it has bound its sockets.
+// Starts `binary` (shepherd-master unless said otherwise) on `state_dir` and waits until it
+// has bound its sockets.
 inline std::unique_ptr<Process> StartMaster(const std::string& state_dir,
                                             const std::string& listen, const std::string& status,
                                             MasterEndpoints* endpoints,
-                                            std::vector<std::string> extra = {}) {
+                                            std::vector<std::string> extra = {},
+                                            const std::string& binary = MasterBinary()) {
   std::filesystem::create_directories(state_dir);
   const auto file = std::filesystem::path(state_dir) / "master.endpoints";
   std::filesystem::remove(file);
-  std::vector<std::string> args = {MasterBinary(), "--listen", listen, "--status", status,
+  std::vector<std::string> args = {binary, "--listen", listen, "--status", status,
                                    "--state-dir", state_dir, "--heartbeat-ms", "200",
                                    "--checkpoint-ms", "100", "--log-level", "info"};
   args.insert(args.end(), extra.begin(), extra.end());

@@ -1,9 +1,8 @@
-set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_worker_lib cppzmq)
+set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_service_testing shepherd_worker_lib cppzmq)
 shepherd_test(service_job_store_test SOURCES job_store_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_job_spec_test SOURCES job_spec_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_synthetic_engine_test SOURCES synthetic_engine_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
-target_include_directories(service_synthetic_engine_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
 shepherd_test(service_master_test SOURCES master_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
 shepherd_test(service_worker_results_test SOURCES worker_results_test.cc

@@ -1,4 +1,4 @@
-#include "testing/synthetic_engine.h"
+#include "shepherd/service/testing/synthetic_engine.h"
 
 #include "gtest/gtest.h"
 #include "shepherd/service/engine_factory.h"

@@ -19,6 +19,7 @@
 #include "shepherd/service/client.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/master.h"
+#include "shepherd/service/testing/synthetic_engine.h"
 #include "shepherd/worker/synthetic.h"
 #include "shepherd/worker/worker.h"
 

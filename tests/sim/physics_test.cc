@@ -9,7 +9,7 @@
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/sim/missions.h"
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sim {

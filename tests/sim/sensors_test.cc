@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sim {

@@ -4,7 +4,7 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/control/sheep.h"
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sim {

@@ -2,6 +2,6 @@
 # No ZeroMQ, no protobuf: it links Box2D and common only.
 shepherd_library(shepherd_sim
   SOURCES src/arena.cc src/world.cc src/placement.cc src/missions.cc
-          src/episode.cc src/scenes.cc
+          src/episode.cc
   PUBLIC_LIBS shepherd_common absl::status absl::statusor
   PRIVATE_LIBS box2d::box2d)

@@ -1,4 +1,4 @@
-#include "testing/synthetic_engine.h"
+#include "shepherd/service/testing/synthetic_engine.h"
 
 #include <cmath>
 #include <limits>
@@ -221,3 +221,11 @@ absl::StatusOr<std::unique_ptr<engine::Engine>> RestoreSyntheticEngine(
 }
 
 }  // namespace shepherd::service::testing
+
+namespace shepherd::service {
+
+EngineFactory SyntheticEngineFactory() {
+  return {testing::CreateSyntheticEngine, testing::RestoreSyntheticEngine};
+}
+
+}  // namespace shepherd::service

@@ -1,6 +1,6 @@
 // How the master makes and restores engines. The default uses the design engines
-// (engine::CreateEngine / RestoreEngine); the synthetic one (testing/synthetic_engine.h) serves
-// benchmarks and tests of the service without the real engines' cost.
+// (engine::CreateEngine / RestoreEngine); tests and benchmarks of the service pass another one
+// (the synthetic engine of shepherd_service_testing, shepherd/service/testing/synthetic_engine.h).
 #pragma once
 
 #include <functional>
@@ -18,9 +18,7 @@ struct EngineFactory {
       restore;
 };
 
-// engine::CreateEngine / RestoreEngine; Unimplemented errors when the engines are not built in.
+// engine::CreateEngine / RestoreEngine.
 EngineFactory DefaultEngineFactory();
-// testing::SyntheticEngine for every job, whatever its method.
-EngineFactory SyntheticEngineFactory();
 
 }  // namespace shepherd::service

@@ -1,5 +1,6 @@
 // Scenes shared by the tests and the benchmarks: hand-placed worlds and the scaled arenas
 // for larger swarms. One place, so that tests and benchmarks measure the same things.
+// Test code: target shepherd_sim_testing, linked by tests/ and bench/ only.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "shepherd/sim/scenes.h"
+#include "shepherd/sim/testing/scenes.h"
 
 #include <cmath>
 
