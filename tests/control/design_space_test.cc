@@ -1,8 +1,15 @@
 #include "shepherd/control/design_space.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -23,9 +30,136 @@ std::string ReadSourceFile(const std::string& relative) {
   return s.str();
 }
 
-TEST(DesignSpaceTest, ShippedFileIsTheCompiledOne) {
-  EXPECT_EQ(ReadSourceFile("configs/pistacchio/parameters.txt"), PistacchioParametersText());
+// SPEC 4's grammar of Pistacchio machines, written here independently of parameters.txt: the
+// parameters in FSM-string order, their types, domains and when each is active.
+struct ExpectedParameter {
+  std::string name;
+  ParameterType type;
+  std::vector<std::string> values;  // categorical
+  double lower = 0, upper = 0;      // integer / real; upper < lower: NumStates - 2
+  // Whether the parameter is active, given the (active) values so far by name; a categorical
+  // value is its text, a number its value.
+  std::function<bool(const std::map<std::string, std::string>&)> active;
+};
+
+std::vector<ExpectedParameter> Spec4Grammar() {
+  using Values = std::map<std::string, std::string>;
+  auto num = [](const Values& v, const std::string& name) {
+    auto it = v.find(name);
+    return it == v.end() ? -1.0 : std::stod(it->second);
+  };
+  auto is = [](const Values& v, const std::string& name, std::initializer_list<const char*> any) {
+    auto it = v.find(name);
+    if (it == v.end()) return false;
+    for (const char* a : any) {
+      if (it->second == a) return true;
+    }
+    return false;
+  };
+  const std::vector<std::string> behaviours = {"0", "1", "6", "8", "9"};  // SPEC 4 behaviours
+  const std::vector<std::string> conditions = {"0", "1", "2", "5", "7"};  // SPEC 4 conditions
+  const std::vector<std::string> colours = {"4", "5", "6"};
+  const std::vector<std::string> emitted = {"0", "4", "5", "6"};
+  std::vector<ExpectedParameter> g;
+  g.push_back({"NumStates", ParameterType::kInteger, {}, 1, 4, [](const Values&) { return true; }});
+  for (int i = 0; i < 4; ++i) {
+    const std::string s = std::to_string(i);
+    const std::string state = "S" + s, out = "N" + s;
+    // State i exists when the machine has more than i states; only machines of 2 or more states
+    // have transitions.
+    auto exists = [=](const Values& v) { return num(v, "NumStates") > i; };
+    auto has_transitions = [=](const Values& v) { return num(v, "NumStates") > std::max(1, i); };
+    g.push_back({state, ParameterType::kCategorical, behaviours, 0, 0, exists});
+    g.push_back({"RWM" + s, ParameterType::kInteger, {}, 1, 100,
+                 [=](const Values& v) { return is(v, state, {"0"}); }});
+    g.push_back({"ANG" + s, ParameterType::kReal, {}, -90, 90,
+                 [=](const Values& v) { return is(v, state, {"6"}); }});
+    g.push_back({"CLR" + s, ParameterType::kCategorical, colours, 0, 0,
+                 [=](const Values& v) { return is(v, state, {"8", "9"}); }});
+    g.push_back({"CLE" + s, ParameterType::kCategorical, emitted, 0, 0, exists});
+    g.push_back({out, ParameterType::kInteger, {}, 1, 4, has_transitions});
+    for (int j = 0; j < 4; ++j) {
+      const std::string x = s + "x" + std::to_string(j);
+      auto used = [=](const Values& v) { return num(v, out) > j; };
+      g.push_back({"N" + x, ParameterType::kInteger, {}, 0, -1, used});
+      g.push_back({"C" + x, ParameterType::kCategorical, conditions, 0, 0, used});
+      g.push_back({"P" + x, ParameterType::kReal, {}, 0, 1, used});
+      g.push_back({"L" + x, ParameterType::kCategorical, colours, 0, 0,
+                   [=](const Values& v) { return is(v, "C" + x, {"7"}); }});
+    }
+  }
+  return g;
 }
+
+std::string Lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// `space` has exactly Spec4Grammar(): names and switches in order, types, domains, and the
+// activity of every parameter over random machines drawn from the grammar itself.
+void ExpectSpec4Grammar(const ParameterSpace& space) {
+  const std::vector<ExpectedParameter> grammar = Spec4Grammar();
+  ASSERT_EQ(space.size(), static_cast<int>(grammar.size()));
+  for (std::size_t k = 0; k < grammar.size(); ++k) {
+    const ExpectedParameter& e = grammar[k];
+    const Parameter& p = space.parameters()[space.file_order()[k]];
+    SCOPED_TRACE(e.name);
+    EXPECT_EQ(p.name, e.name);
+    // The FSM string's switches: --nstates, then the lowercase names (--s0, --n0x1, ...).
+    EXPECT_EQ(p.switch_text, e.name == "NumStates" ? "--nstates " : "--" + Lowercase(e.name) + " ");
+    EXPECT_EQ(p.type, e.type);
+    EXPECT_FALSE(p.fixed);
+    EXPECT_FALSE(p.log_scale);
+    if (e.type == ParameterType::kCategorical) {
+      EXPECT_EQ(p.values, e.values);
+    } else if (e.upper < e.lower) {
+      EXPECT_EQ(p.lower_text, "0");
+      EXPECT_NE(p.upper_expr, nullptr);  // NumStates - 2, checked per machine below
+    } else {
+      EXPECT_EQ(p.lower, e.lower);
+      EXPECT_EQ(p.upper, e.upper);
+    }
+  }
+  std::mt19937_64 rng(20240517);
+  for (int round = 0; round < 3000; ++round) {
+    std::map<std::string, std::string> values;
+    Configuration config(space.size(), kInactive);
+    for (const ExpectedParameter& e : grammar) {
+      const int i = space.IndexOf(e.name);
+      ASSERT_GE(i, 0) << e.name;
+      const bool active = e.active(values);
+      ASSERT_EQ(space.IsActive(i, config), active) << e.name << " in " << space.ToCommandLine(config);
+      if (!active) continue;
+      if (e.type == ParameterType::kCategorical) {
+        const std::size_t v = rng() % e.values.size();
+        config[i] = static_cast<double>(v);
+        values[e.name] = e.values[v];
+        continue;
+      }
+      const double lower = e.upper < e.lower ? 0 : e.lower;
+      const double upper = e.upper < e.lower ? std::stod(values.at("NumStates")) - 2 : e.upper;
+      EXPECT_EQ(space.Lower(i, config), lower) << e.name;
+      EXPECT_EQ(space.Upper(i, config), upper) << e.name;
+      // Integers anywhere in the domain; reals on a grid of quarters that includes both ends.
+      const double step = e.type == ParameterType::kInteger ? 1.0 : 0.25;
+      const auto steps = static_cast<std::uint64_t>((upper - lower) / step);
+      config[i] = lower + step * static_cast<double>(rng() % (steps + 1));
+      values[e.name] = std::to_string(config[i]);
+    }
+    ASSERT_TRUE(space.Validate(config).ok()) << space.Validate(config);
+  }
+}
+
+TEST(DesignSpaceTest, ShippedFileHasSpec4Grammar) {
+  const char* root = std::getenv("SHEPHERD_SOURCE_DIR");
+  ASSERT_NE(root, nullptr) << "run through ctest (SHEPHERD_SOURCE_DIR)";
+  auto parsed = ParameterSpace::ParseIrace(ReadSourceFile("configs/pistacchio/parameters.txt"));
+  ASSERT_TRUE(parsed.ok()) << parsed.status();
+  ExpectSpec4Grammar(*parsed);
+}
+
+TEST(DesignSpaceTest, CompiledSpaceHasSpec4Grammar) { ExpectSpec4Grammar(PistacchioSpace()); }
 
 TEST(DesignSpaceTest, SpaceHasSpecsShape) {
   const ParameterSpace& space = PistacchioSpace();

@@ -19,7 +19,8 @@ class TuneCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     target_ = BinaryDir() + "/bench/synthetic_target";
-    if (!std::filesystem::exists(target_)) GTEST_SKIP() << "build synthetic_target (bench) first";
+    // Built with the tests (bench/CMakeLists.txt, a dependency of this test): missing is a failure.
+    ASSERT_TRUE(std::filesystem::exists(target_)) << target_ << " not built";
     dir_ = std::filesystem::temp_directory_path() /
            ("shepherd-tune-" + std::to_string(getpid()) + "-" +
             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));

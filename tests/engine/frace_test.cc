@@ -285,7 +285,8 @@ TEST(FRaceTest, CorruptStateIsRejected) {
 }
 
 TEST(FRaceTest, PistacchioSpaceDesigns) {
-  if (PistacchioSpaceText().empty()) GTEST_SKIP() << "configs/pistacchio/parameters.txt not built in";
+  // Compiled in by master/engine/CMakeLists.txt: empty would be a broken build, not a reason to skip.
+  ASSERT_FALSE(PistacchioSpaceText().empty()) << "configs/pistacchio/parameters.txt not compiled in";
   auto space = ParameterSpace::ParseIrace(PistacchioSpaceText());
   ASSERT_TRUE(space.ok()) << space.status();
   proto::EngineConfig c;

@@ -37,10 +37,11 @@ CliRun Shepherd(const std::string& args) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // ctest sets SHEPHERD_BINARY_DIR and builds shepherd first (a dependency of this test).
     const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
-    if (bin == nullptr || !std::filesystem::exists(std::string(bin) + "/cli/shepherd")) {
-      GTEST_SKIP() << "no shepherd binary (run through ctest)";
-    }
+    ASSERT_NE(bin, nullptr) << "SHEPHERD_BINARY_DIR is not set (run through ctest)";
+    ASSERT_TRUE(std::filesystem::exists(std::string(bin) + "/cli/shepherd"))
+        << "no shepherd binary in " << bin;
   }
 };
 

@@ -60,13 +60,13 @@ void Stop(pid_t pid) {
 }
 
 TEST(Master, SameResultsAsLocal) {
+  // ctest sets SHEPHERD_BINARY_DIR and builds both binaries first (dependencies of this test).
   const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
-  if (bin == nullptr) GTEST_SKIP() << "SHEPHERD_BINARY_DIR is not set (run through ctest)";
+  ASSERT_NE(bin, nullptr) << "SHEPHERD_BINARY_DIR is not set (run through ctest)";
   const std::string master_bin = std::string(bin) + "/master/shepherd-master";
   const std::string worker_bin = std::string(bin) + "/worker/shepherd-worker";
-  if (!std::filesystem::exists(master_bin) || !std::filesystem::exists(worker_bin)) {
-    GTEST_SKIP() << "build shepherd-master and shepherd-worker first";
-  }
+  ASSERT_TRUE(std::filesystem::exists(master_bin)) << master_bin << " not built";
+  ASSERT_TRUE(std::filesystem::exists(worker_bin)) << worker_bin << " not built";
   auto e = ParseExperiment(kSpec, "tiny.txtpb");
   ASSERT_TRUE(e.ok()) << e.status();
   const auto dir = testing::TempFolder("master");
