@@ -11,3 +11,5 @@ shepherd_test(eval_irace_e2e_test
   LIBS shepherd_eval
   LABELS "slow;e2e"
   TIMEOUT 300)
+shepherd_test_needs(eval_irace_e2e_test IRACE)
+add_dependencies(eval_irace_e2e_test shepherd)  # its target runner runs `shepherd evaluate`

@@ -20,8 +20,6 @@
 namespace shepherd {
 namespace {
 
-constexpr char kIrace[] = "/usr/lib/R/site-library/irace/bin/irace";
-
 std::string Env(const char* name, const char* fallback) {
   const char* v = std::getenv(name);
   return v ? v : fallback;
@@ -42,8 +40,11 @@ std::vector<std::string> Lines(const std::string& text) {
 }
 
 TEST(IraceEndToEndTest, IraceTunesAnFsmThroughShepherdEvaluate) {
-  ASSERT_EQ(access(kIrace, X_OK), 0)
-      << "irace not found at " << kIrace << ": run scripts/install-deps.sh --with-extras";
+  // Found at configure time (tests/CMakeLists.txt; the test is labelled "irace").
+  const std::string irace = Env("SHEPHERD_IRACE", "");
+  ASSERT_FALSE(irace.empty()) << "irace not found at configure time: run "
+                                 "scripts/install-deps.sh --with-extras, then cmake again";
+  ASSERT_EQ(access(irace.c_str(), X_OK), 0) << irace << " is not executable";
   const std::string source = Env("SHEPHERD_SOURCE_DIR", ".");
   const std::string binary = Env("SHEPHERD_BINARY_DIR", "build") + "/cli/shepherd";
   ASSERT_EQ(access(binary.c_str(), X_OK), 0) << binary << " not built";
@@ -71,7 +72,7 @@ TEST(IraceEndToEndTest, IraceTunesAnFsmThroughShepherdEvaluate) {
       << "maxExperiments = 100\nnbIterations = 2\nminNbSurvival = 2\nfirstTest = 4\n"
       << "nbConfigurations = 10\nseed = 12345\n";
   }
-  const std::string command = "cd " + dir + " && SHEPHERD_BIN=" + binary + " " + kIrace +
+  const std::string command = "cd " + dir + " && SHEPHERD_BIN=" + binary + " " + irace +
                               " --scenario scenario.txt > irace.log 2>&1";
   const int status = std::system(command.c_str());
   const std::string log = ReadFile(dir + "/irace.log");

@@ -1,7 +1,7 @@
 // The replay page in a real browser: headless Chromium (Debian's chromium, installed by
 // scripts/install-deps.sh --with-extras) opens the page at a fixed step and takes a screenshot;
 // the screenshot must show the arena's floor, its white discs and every robot in its LED
-// colour. Skipped when Chromium is not installed.
+// colour. Without Chromium it fails (never skips): label "chromium", see tests/CMakeLists.txt.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,16 +17,18 @@
 namespace shepherd::experiment {
 namespace {
 
-std::string FindChromium() {
-  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
-    if (std::filesystem::exists(path)) return path;
-  }
-  return "";
+// Found at configure time (tests/CMakeLists.txt, SHEPHERD_CHROMIUM; the test is labelled
+// "chromium"): a machine without it fails this test rather than skipping it.
+std::string Chromium() {
+  const char* path = std::getenv("SHEPHERD_CHROMIUM");
+  return path != nullptr && std::filesystem::exists(path) ? path : "";
 }
 
 TEST(Browser, ScreenshotShowsTheArenaAndTheRobots) {
-  const std::string chromium = FindChromium();
-  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh --with-extras)";
+  const std::string chromium = Chromium();
+  ASSERT_FALSE(chromium.empty())
+      << "chromium not found at configure time (scripts/install-deps.sh --with-extras, then "
+         "re-run cmake; `ctest -LE chromium` leaves this test out)";
   auto scenario = shepherd::ParseScenario("herding-c1");
   ASSERT_TRUE(scenario.ok());
   // Shepherds that stop and show magenta; the sheep show yellow until they reach white floor.
