@@ -24,12 +24,14 @@ struct MasterDesign {
 // run creates), the experiment's engine options and simulation settings.
 proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
 
-// Submits the run's job to `endpoint`, polls it every second (progress lines to `progress`),
-// and reads its result; the master's evaluations CSV must be readable from here (same machine
-// or shared folder). `stop` set: the job is cancelled and Cancelled returned. Both key files
-// given: the connection uses CURVE (service/curve.h); both empty: it does not.
-// Errors: Unavailable (no master), the job's failure, an unreadable evaluations file or key
-// file; Unimplemented in a build without the service.
+// Submits the run's job to `endpoint`, polls its status every 500 ms (a progress line to
+// `progress`, if given, at most every 10 s) until it ends, then reads its best design and
+// every evaluation over the same connection (pages of GetJobEvaluations: the master may be on
+// any machine; no file of its is read). `stop` set: the job is cancelled and Cancelled
+// returned. Both key files given: the connection uses CURVE (service/curve.h); both empty: it
+// does not. Errors: those of service::Client::Call (Unavailable: no master or no reply; the
+// master's refusal of the job, e.g. InvalidArgument), Internal naming the job's final state and
+// error when it failed or was cancelled on the master, an unreadable key file.
 absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
                             const std::string& curve_master_key, const std::string& curve_key,
                             const Experiment& e, const PlannedRun& run,

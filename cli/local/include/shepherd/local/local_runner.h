@@ -35,8 +35,6 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
 TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir = "");
 
 // The simulator: eval::Evaluate(controller, ParseScenario(instance), seed, settings).
-// Unavailable (returns an evaluator that fails with Unimplemented) when built without
-// shepherd_eval.
 TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings = {});
 
 }  // namespace shepherd::local
