@@ -416,10 +416,9 @@ TEST(LimitsTest, AWorkerThatDoesNotReadKeepsOnlyWhatFitsInItsQueue) {
   std::this_thread::sleep_for(500ms);
   worker::WorkerOptions wo = test::FastWorkerOptions(master.endpoint(), 2, 1);
   wo.evaluate = [](const proto::Evaluation& e, const proto::SimulationSettings&)
-      -> absl::StatusOr<worker::EvaluationOutput> {
+      -> absl::StatusOr<eval::EvaluationOutcome> {
     const std::string controller = e.controller().substr(0, e.controller().find(" #"));
-    auto out = worker::SyntheticEvaluate(controller, e.instance(), e.seed());
-    return worker::EvaluationOutput{out.cost, out.score, 0.0};
+    return worker::SyntheticEvaluate(controller, e.instance(), e.seed());
   };
   std::int64_t held_by_stuck = -1, ran = 0;
   {

@@ -118,11 +118,10 @@ inline worker::WorkerOptions FastWorkerOptions(const std::string& endpoint, int 
   // The synthetic cost, with a random delay so that results arrive in a scrambled order.
   auto rng = std::make_shared<std::atomic<std::uint64_t>>(shuffle_seed * 7919 + 1);
   o.evaluate = [rng](const proto::Evaluation& e, const proto::SimulationSettings&)
-      -> absl::StatusOr<worker::EvaluationOutput> {
+      -> absl::StatusOr<eval::EvaluationOutcome> {
     std::uint64_t r = rng->fetch_add(0x9E3779B97F4A7C15ull) * 0xBF58476D1CE4E5B9ull;
     std::this_thread::sleep_for(std::chrono::microseconds((r >> 40) % 3000));
-    auto out = worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
-    return worker::EvaluationOutput{out.cost, out.score, 0.0};
+    return worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
   return o;
 }

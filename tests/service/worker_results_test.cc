@@ -108,10 +108,9 @@ worker::WorkerOptions OneThreadWorker(const std::string& endpoint, int linger_ms
   o.prefetch = 8;
   o.result_linger_ms = linger_ms;
   o.evaluate = [](const proto::Evaluation& e, const proto::SimulationSettings&)
-      -> absl::StatusOr<worker::EvaluationOutput> {
+      -> absl::StatusOr<eval::EvaluationOutcome> {
     std::this_thread::sleep_for(3ms);  // long enough for results to pile up
-    auto out = worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
-    return worker::EvaluationOutput{out.cost, out.score, 0.0};
+    return worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
   return o;
 }

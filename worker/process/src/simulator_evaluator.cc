@@ -9,7 +9,7 @@ namespace shepherd::worker {
 
 EvaluateFn SimulatorEvaluator() {
   return [](const proto::Evaluation& e,
-            const proto::SimulationSettings& s) -> absl::StatusOr<EvaluationOutput> {
+            const proto::SimulationSettings& s) -> absl::StatusOr<eval::EvaluationOutcome> {
     eval::EvaluationRequest request;
     auto scenario = shepherd::ParseScenario(e.instance());
     if (!scenario.ok()) return scenario.status();
@@ -26,9 +26,7 @@ EvaluateFn SimulatorEvaluator() {
     if (s.has_position_iterations()) out.position_iterations = s.position_iterations();
     if (s.has_noise()) out.noise = s.noise();
     if (s.has_camera_range()) out.camera_range = s.camera_range();
-    auto outcome = eval::Evaluate(request);
-    if (!outcome.ok()) return outcome.status();
-    return EvaluationOutput{outcome->cost, outcome->score, outcome->wall_seconds};
+    return eval::Evaluate(request);
   };
 }
 

@@ -22,8 +22,8 @@ double UnitFromBits(std::uint64_t bits) {
 
 }  // namespace
 
-SyntheticOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
-                                   std::uint64_t seed) {
+eval::EvaluationOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
+                                          std::uint64_t seed) {
   const std::uint64_t text_hash = Fnv1a(instance, Fnv1a(controller));
   const double noise = 0.05 * (UnitFromBits(MixBits(seed ^ text_hash)) - 0.5);
   double base = 0.0;
@@ -35,7 +35,7 @@ SyntheticOutcome SyntheticEvaluate(std::string_view controller, std::string_view
   } else {
     base = UnitFromBits(MixBits(text_hash));
   }
-  SyntheticOutcome out;
+  eval::EvaluationOutcome out;
   out.cost = base + noise;
   out.score = -out.cost;
   return out;

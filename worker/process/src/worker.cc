@@ -58,9 +58,8 @@ struct Done {
 
 EvaluateFn ZeroCostEvaluator() {
   return [](const proto::Evaluation& e,
-            const proto::SimulationSettings&) -> absl::StatusOr<EvaluationOutput> {
-    SyntheticOutcome o = SyntheticEvaluate(e.controller(), e.instance(), e.seed());
-    return EvaluationOutput{o.cost, o.score, 0.0};
+            const proto::SimulationSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
+    return SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
 }
 
@@ -132,7 +131,7 @@ proto::EvaluationResult Worker::Impl::RunOne(std::uint64_t job_id, const proto::
   r.set_evaluation_id(ev.evaluation_id());
   r.set_seed(ev.seed());
   const auto start = std::chrono::steady_clock::now();
-  absl::StatusOr<EvaluationOutput> out = evaluate_(ev, sim);
+  absl::StatusOr<eval::EvaluationOutcome> out = evaluate_(ev, sim);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (out.ok()) {

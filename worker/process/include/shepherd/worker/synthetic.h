@@ -6,17 +6,15 @@
 #include <cstdint>
 #include <string_view>
 
-namespace shepherd::worker {
+#include "shepherd/eval/evaluate.h"
 
-struct SyntheticOutcome {
-  double cost = 0.0;
-  double score = 0.0;
-};
+namespace shepherd::worker {
 
 // For a controller "synthetic X Y Z" (what the synthetic test engine proposes): a smooth bowl
 // with its minimum at (0.3, 0.6, 0.5) plus seed-dependent noise; for any other controller a
-// hash of the text, in [0, 1), plus the same noise. score = -cost. Thread-safe, pure.
-SyntheticOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
+// hash of the text, in [0, 1), plus the same noise. score = -cost, wall_seconds = 0 (the
+// outcome eval::Evaluate would give, without simulating). Thread-safe, pure.
+eval::EvaluationOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
                                    std::uint64_t seed);
 
 }  // namespace shepherd::worker

@@ -14,23 +14,19 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "shepherd/eval/evaluate.h"
 #include "shepherd/job.pb.h"
 #include "shepherd/protocol.pb.h"
 #include "shepherd/service/curve.h"
 
 namespace shepherd::worker {
 
-struct EvaluationOutput {
-  double cost = 0.0;
-  double score = 0.0;
-  double wall_seconds = 0.0;
-};
-
-// Runs one evaluation. Called from the evaluation threads concurrently: must be thread-safe.
-using EvaluateFn = std::function<absl::StatusOr<EvaluationOutput>(
+// Runs one evaluation: eval::Evaluate's outcome (wall_seconds 0: the worker measures the call).
+// Called from the evaluation threads concurrently: must be thread-safe.
+using EvaluateFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
     const proto::Evaluation&, const proto::SimulationSettings&)>;
 
-// The simulator (eval::Evaluate) when built in; otherwise an Unimplemented error.
+// The simulator: eval::Evaluate on the evaluation's scenario (its `instance`), seed and settings.
 EvaluateFn SimulatorEvaluator();
 // The synthetic evaluator (synthetic.h): instant, a pure function of the request.
 EvaluateFn ZeroCostEvaluator();
