@@ -22,6 +22,6 @@ shepherd_defaults(sim_bench)
 # (shepherd-master-testing for the synthetic engine).
 add_executable(master_bench master_bench.cc)
 target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service shepherd_engine
-                      shepherd_common)
+                      shepherd_eval shepherd_common)  # eval: the overhead's direct runs
 add_dependencies(master_bench shepherd-master shepherd-master-testing shepherd-worker)
 shepherd_defaults(master_bench)
