@@ -5,7 +5,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 
 namespace shepherd::cli {
 namespace {
@@ -17,9 +17,9 @@ struct KeygenOptions {
 };
 
 void RunKeygen(const KeygenOptions& o) {
-  auto keys = service::GenerateCurveKeyPair();
+  auto keys = shepherd::GenerateCurveKeyPair();
   if (!keys.ok()) ExitWithError(keys.status());
-  if (absl::Status st = service::WriteCurveKeyFiles(o.out, o.name, *keys, o.force); !st.ok()) {
+  if (absl::Status st = shepherd::WriteCurveKeyFiles(o.out, o.name, *keys, o.force); !st.ok()) {
     ExitWithError(st);
   }
   const std::string base = o.out + "/" + o.name;

@@ -39,12 +39,12 @@ void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::stri
       ->envname("SHEPHERD_CURVE_KEY");
 }
 
-service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
+shepherd::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
                                          const std::string& curve_key) {
-  return ValueOrExit(service::LoadCurveClientKeys(curve_master_key, curve_key));
+  return ValueOrExit(shepherd::LoadCurveClientKeys(curve_master_key, curve_key));
 }
 
-service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options) {
+shepherd::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options) {
   return CurveKeysOrExit(options.curve_master_key, options.curve_key);
 }
 

@@ -29,9 +29,9 @@ void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::stri
 
 // The CURVE keys of the options (none when neither flag is given); a bad key file prints one
 // line and exits non-zero.
-service::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
+shepherd::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
                                          const std::string& curve_key);
-service::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options);
+shepherd::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options);
 
 // The message as one line of JSON (proto field names, defaults included).
 std::string ToJson(const google::protobuf::Message& message);

@@ -6,3 +6,4 @@ shepherd_library(shepherd_common
           src/condition_parser.cc src/evaluations_csv.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
   PRIVATE_LIBS absl::str_format)
+add_subdirectory(curve)

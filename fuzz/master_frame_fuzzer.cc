@@ -29,7 +29,7 @@
 
 #include "fuzz_check.h"
 #include "shepherd/service/master.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "zmq.hpp"
 

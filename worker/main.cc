@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";
     return EXIT_FAILURE;
   }
-  auto curve = shepherd::service::LoadCurveClientKeys(curve_master_key, curve_key);
+  auto curve = shepherd::LoadCurveClientKeys(curve_master_key, curve_key);
   if (!curve.ok()) {
     std::cerr << "shepherd-worker: " << curve.status().message() << "\n";
     return EXIT_FAILURE;

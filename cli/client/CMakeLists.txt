@@ -4,5 +4,5 @@
 # common.
 shepherd_library(shepherd_client
   SOURCES src/client.cc src/status_watch.cc
-  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_wire cppzmq absl::status absl::statusor
+  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_wire shepherd_curve cppzmq absl::status absl::statusor
   PRIVATE_LIBS absl::strings)

@@ -2,17 +2,12 @@
 # worker registry, scheduler, job lifecycle, handlers, message router, status publisher; see
 # docs/service.md "Inside the master"). Its test code (the synthetic engine) is
 # shepherd_service_testing (testing/).
-# shepherd_wire: the protocol's framing rules and the CURVE keys of clients, shared with the
-# worker and the client library (cli/client), which need nothing else of the service.
-shepherd_library(shepherd_wire
-  SOURCES src/wire.cc src/curve.cc
-  PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings cppzmq)
 shepherd_library(shepherd_service
   SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
           src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
           src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
           src/request_handlers.cc src/message_router.cc
           src/server_security.cc
-  PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_engine cppzmq SQLite::SQLite3
-              absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)
+  PUBLIC_LIBS shepherd_wire shepherd_curve shepherd_proto shepherd_common shepherd_engine cppzmq
+              SQLite::SQLite3 absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)
 target_include_directories(shepherd_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "shepherd/client/status_watch.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "test_util.h"
 
 namespace shepherd::client {
@@ -181,7 +181,7 @@ TEST(ClientTest, WorkersAndMasterInfo) {
   Client client(master.endpoint(), 2000);
   auto info = client.MasterInfo();
   ASSERT_TRUE(info.ok()) << info.status();
-  EXPECT_EQ(info->protocol_version(), service::kProtocolVersion);
+  EXPECT_EQ(info->protocol_version(), wire::kProtocolVersion);
   auto status_endpoint = client.StatusEndpoint();
   ASSERT_TRUE(status_endpoint.ok()) << status_endpoint.status();
   EXPECT_EQ(*status_endpoint, master.status_endpoint());

@@ -10,7 +10,7 @@
 #include "shepherd/local/local_runner.h"
 #include "shepherd/service/job_spec.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "shepherd/worker/worker.h"
 #include "zmq.hpp"
 
@@ -325,17 +325,17 @@ TEST_F(ServiceE2eTest, HostileInputOnEverySocket) {
   zmq::socket_t dealer(context, zmq::socket_type::dealer);
   dealer.set(zmq::sockopt::linger, 0);
   dealer.connect(ep.listen);
-  proto::Envelope old = service::NewEnvelope(1);
+  proto::Envelope old = wire::NewEnvelope(1);
   old.set_version(2);
   old.mutable_list_jobs();
-  proto::Envelope hello = service::NewEnvelope(1);
+  proto::Envelope hello = wire::NewEnvelope(1);
   hello.mutable_hello()->set_worker_id("x");
-  const std::string truncated = service::Encode(hello).substr(0, 5);
+  const std::string truncated = wire::Encode(hello).substr(0, 5);
   const std::vector<std::pair<std::string, proto::ErrorCode>> cases = {
       {"garbage\x01\x02", proto::ERROR_MALFORMED},
       {truncated, proto::ERROR_MALFORMED},
-      {std::string(service::kMaxMessageBytes + 10, 'q'), proto::ERROR_TOO_LARGE},
-      {service::Encode(old), proto::ERROR_VERSION},
+      {std::string(wire::kMaxMessageBytes + 10, 'q'), proto::ERROR_TOO_LARGE},
+      {wire::Encode(old), proto::ERROR_VERSION},
   };
   for (const auto& [frame, code] : cases) {
     dealer.send(zmq::buffer(frame), zmq::send_flags::none);
@@ -353,7 +353,7 @@ TEST_F(ServiceE2eTest, HostileInputOnEverySocket) {
     zmq::socket_t huge(context, zmq::socket_type::dealer);
     huge.set(zmq::sockopt::linger, 0);
     huge.connect(ep.listen);
-    huge.send(zmq::buffer(std::string(service::kHardMaxMessageBytes + 1, 'h')),
+    huge.send(zmq::buffer(std::string(wire::kHardMaxMessageBytes + 1, 'h')),
               zmq::send_flags::none);
     std::this_thread::sleep_for(200ms);
   }

@@ -1,7 +1,7 @@
 // CURVE security of the service (docs/security.md), in one process: key files, a master whose
 // sockets are CURVE servers with a ZAP handler, workers and clients with allowed, unknown or no
 // keys, the status socket, and the bytes on the wire seen through a recording TCP proxy.
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

@@ -9,7 +9,7 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/service/master.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "test_util.h"
 #include "zmq.hpp"
 
@@ -109,9 +109,9 @@ class RawPeer {
 };
 
 std::string ListJobsFrame(std::uint64_t request_id) {
-  proto::Envelope e = NewEnvelope(request_id);
+  proto::Envelope e = wire::NewEnvelope(request_id);
   e.mutable_list_jobs();
-  return Encode(e);
+  return wire::Encode(e);
 }
 
 TEST(LimitsTest, AFloodFromOneClientIsRefusedPastItsLimitAndOthersAreServed) {
@@ -232,7 +232,7 @@ TEST(LimitsTest, OversizedFramesAreRefusedWithoutHoldingMemory) {
   const std::uint64_t job = test::Submit(other, test::SyntheticJob(100000, 3));
   RawPeer big(master.endpoint());
   // Just over the protocol's cap: read, refused with ERROR_TOO_LARGE, and freed.
-  const std::string over(kMaxMessageBytes + (64 << 10), 'x');
+  const std::string over(wire::kMaxMessageBytes + (64 << 10), 'x');
   auto exchange = [&] {
     big.Send(over);
     auto reply = big.Receive(3000ms);
@@ -251,7 +251,7 @@ TEST(LimitsTest, OversizedFramesAreRefusedWithoutHoldingMemory) {
   ASSERT_TRUE(ListJobs(other).ok());
 
   // Far over the cap: libzmq drops the connection before allocating; nothing is answered.
-  big.Send(std::string(kMaxMessageBytes + (2 << 20), 'y'));
+  big.Send(std::string(wire::kMaxMessageBytes + (2 << 20), 'y'));
   EXPECT_FALSE(big.Receive(1000ms).has_value());
   auto jobs = ListJobs(other);
   ASSERT_TRUE(jobs.ok()) << jobs.status();
@@ -401,15 +401,15 @@ TEST(LimitsTest, AWorkerThatDoesNotReadKeepsOnlyWhatFitsInItsQueue) {
   std::atomic<bool> stop{false};
   std::thread stuck([&] {
     RawPeer peer(master.endpoint(), /*small_queues=*/true);
-    proto::Envelope hello = NewEnvelope();
+    proto::Envelope hello = wire::NewEnvelope();
     hello.mutable_hello()->set_worker_id("stuck");
     hello.mutable_hello()->set_threads(1);
     hello.mutable_hello()->set_slots(1000000);
-    peer.Send(Encode(hello));
-    proto::Envelope beat = NewEnvelope();
+    peer.Send(wire::Encode(hello));
+    proto::Envelope beat = wire::NewEnvelope();
     beat.mutable_heartbeat();
     while (!stop) {
-      peer.Send(Encode(beat));
+      peer.Send(wire::Encode(beat));
       std::this_thread::sleep_for(30ms);
     }
   });

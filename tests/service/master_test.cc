@@ -5,7 +5,7 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "test_util.h"
 #include "zmq.hpp"
 
@@ -254,35 +254,35 @@ TEST(MasterTest, HostileFramesAreAnsweredAndTheJobIsUnaffected) {
   RawPeer peer(master.endpoint());
 
   EXPECT_EQ(peer.Exchange({"\xff\xfe garbage \x01"}), proto::ERROR_MALFORMED);
-  std::string valid = Encode([] {
-    proto::Envelope e = NewEnvelope(5);
+  std::string valid = wire::Encode([] {
+    proto::Envelope e = wire::NewEnvelope(5);
     e.mutable_list_jobs();
     return e;
   }());
-  proto::Envelope full = NewEnvelope(1);
+  proto::Envelope full = wire::NewEnvelope(1);
   full.mutable_hello()->set_worker_id(std::string(300, 'w'));
-  std::string truncated = Encode(full).substr(0, 40);
+  std::string truncated = wire::Encode(full).substr(0, 40);
   EXPECT_EQ(peer.Exchange({truncated}), proto::ERROR_MALFORMED);
   EXPECT_EQ(peer.Exchange({std::string()}), proto::ERROR_MALFORMED);
-  EXPECT_EQ(peer.Exchange({std::string(kMaxMessageBytes + 1, 'x')}), proto::ERROR_TOO_LARGE);
-  proto::Envelope old = NewEnvelope(1);
+  EXPECT_EQ(peer.Exchange({std::string(wire::kMaxMessageBytes + 1, 'x')}), proto::ERROR_TOO_LARGE);
+  proto::Envelope old = wire::NewEnvelope(1);
   old.set_version(99);
   old.mutable_list_jobs();
-  EXPECT_EQ(peer.Exchange({Encode(old)}), proto::ERROR_VERSION);
+  EXPECT_EQ(peer.Exchange({wire::Encode(old)}), proto::ERROR_VERSION);
   EXPECT_EQ(peer.Exchange({valid, valid}), proto::ERROR_MALFORMED);
-  proto::Envelope wrong_way = NewEnvelope(1);
+  proto::Envelope wrong_way = wire::NewEnvelope(1);
   wrong_way.mutable_evaluation_batch()->set_job_id(job);
-  EXPECT_EQ(peer.Exchange({Encode(wrong_way)}), proto::ERROR_MALFORMED);
+  EXPECT_EQ(peer.Exchange({wire::Encode(wrong_way)}), proto::ERROR_MALFORMED);
   // Results from a stranger are refused, not journaled.
-  proto::Envelope forged = NewEnvelope(1);
+  proto::Envelope forged = wire::NewEnvelope(1);
   proto::EvaluationResult* r = forged.mutable_result_batch()->add_results();
   r->set_job_id(job);
   r->set_evaluation_id(1);
   r->set_cost(-1e9);
-  EXPECT_EQ(peer.Exchange({Encode(forged)}), proto::ERROR_UNKNOWN_WORKER);
-  proto::Envelope bad_hello = NewEnvelope(1);
+  EXPECT_EQ(peer.Exchange({wire::Encode(forged)}), proto::ERROR_UNKNOWN_WORKER);
+  proto::Envelope bad_hello = wire::NewEnvelope(1);
   bad_hello.mutable_hello()->set_threads(-3);
-  EXPECT_EQ(peer.Exchange({Encode(bad_hello)}), proto::ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(peer.Exchange({wire::Encode(bad_hello)}), proto::ERROR_INVALID_ARGUMENT);
 
   proto::JobStatus s = test::WaitForJob(client, job, 30s);
   EXPECT_EQ(s.state(), proto::JOB_DONE);

@@ -1,7 +1,7 @@
 // The protocol's table of senders (wire.h) and the master's routes agree: every message a
 // peer may send is routed, no message only the master sends is.
 #include "gtest/gtest.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "src/message_router.h"
 
 namespace shepherd::service {
@@ -14,7 +14,7 @@ TEST(MessageTableTest, EveryMessageAPeerMaySendIsRoutedAndNoOther) {
   int routed = 0;
   for (int i = 0; i < body->field_count(); ++i) {
     const auto message = static_cast<proto::Envelope::BodyCase>(body->field(i)->number());
-    const bool from_peer = SenderToMaster(message) != Sender::kNoPeer;
+    const bool from_peer = wire::SenderToMaster(message) != wire::Sender::kNoPeer;
     EXPECT_EQ(MessageRouter::Routes(message), from_peer) << body->field(i)->name();
     routed += from_peer;
   }
@@ -23,15 +23,15 @@ TEST(MessageTableTest, EveryMessageAPeerMaySendIsRoutedAndNoOther) {
 }
 
 TEST(MessageTableTest, SendersOfTheWorkerAndClientMessages) {
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kHello), Sender::kWorker);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kResultBatch), Sender::kWorker);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kHeartbeat), Sender::kWorker);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kSubmitJob), Sender::kClient);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kCancelJob), Sender::kClient);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kGoodbye), Sender::kAnyPeer);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kGetMasterInfo), Sender::kAnyPeer);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kEvaluationBatch), Sender::kNoPeer);
-  EXPECT_EQ(SenderToMaster(proto::Envelope::kJobStatus), Sender::kNoPeer);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kHello), wire::Sender::kWorker);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kResultBatch), wire::Sender::kWorker);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kHeartbeat), wire::Sender::kWorker);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kSubmitJob), wire::Sender::kClient);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kCancelJob), wire::Sender::kClient);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kGoodbye), wire::Sender::kAnyPeer);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kGetMasterInfo), wire::Sender::kAnyPeer);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kEvaluationBatch), wire::Sender::kNoPeer);
+  EXPECT_EQ(wire::SenderToMaster(proto::Envelope::kJobStatus), wire::Sender::kNoPeer);
 }
 
 }  // namespace

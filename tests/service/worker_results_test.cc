@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "gtest/gtest.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "test_util.h"
 #include "zmq.hpp"
 #include "zmq_addon.hpp"
@@ -37,7 +37,7 @@ class FakeMaster {
       EXPECT_EQ(parts.size(), 2u);
       identity_ = parts[0].to_string();
       proto::ErrorCode code;
-      auto e = Decode(parts[1].to_string_view(), &code);
+      auto e = wire::Decode(parts[1].to_string_view(), &code);
       EXPECT_TRUE(e.ok()) << e.status();
       if (!e.ok() || e->has_heartbeat()) continue;
       return *e;
@@ -46,7 +46,7 @@ class FakeMaster {
   }
 
   void Send(const proto::Envelope& e) {
-    const std::string payload = Encode(e);
+    const std::string payload = wire::Encode(e);
     router_.send(zmq::buffer(identity_), zmq::send_flags::sndmore);
     router_.send(zmq::buffer(payload));
   }
@@ -55,7 +55,7 @@ class FakeMaster {
   int Greet() {
     auto hello = Receive(5s);
     EXPECT_TRUE(hello && hello->has_hello());
-    proto::Envelope welcome = NewEnvelope();
+    proto::Envelope welcome = wire::NewEnvelope();
     welcome.mutable_welcome()->set_heartbeat_interval_ms(1000);
     welcome.mutable_welcome()->set_liveness(10);
     Send(welcome);
@@ -63,7 +63,7 @@ class FakeMaster {
   }
 
   void SendBatch(int evaluations) {
-    proto::Envelope e = NewEnvelope();
+    proto::Envelope e = wire::NewEnvelope();
     proto::EvaluationBatch* b = e.mutable_evaluation_batch();
     b->set_job_id(1);
     b->set_batch_id(1);

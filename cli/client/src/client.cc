@@ -5,7 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/evaluations_csv.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "zmq.hpp"
 
 namespace shepherd::client {
@@ -20,31 +20,31 @@ absl::Status NoAnswer(const char* request) {
 struct Client::Sockets {
   zmq::context_t context{1};
   zmq::socket_t socket{context, zmq::socket_type::dealer};
-  std::unique_ptr<service::HandshakeWatch> watch;  // destroyed before the socket and the context
+  std::unique_ptr<shepherd::HandshakeWatch> watch;  // destroyed before the socket and the context
 };
 
-Client::Client(std::string master_endpoint, int timeout_ms, service::CurveClientKeys curve)
+Client::Client(std::string master_endpoint, int timeout_ms, shepherd::CurveClientKeys curve)
     : endpoint_(std::move(master_endpoint)), timeout_ms_(timeout_ms), curve_(std::move(curve)),
       sockets_(std::make_unique<Sockets>()) {}
 
 Client::~Client() = default;
 
 absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
-  request.set_version(service::kProtocolVersion);
+  request.set_version(wire::kProtocolVersion);
   request.set_request_id(next_request_id_++);
   try {
     if (request.request_id() == 1) {
       sockets_->socket.set(zmq::sockopt::linger, 0);
-      sockets_->socket.set(zmq::sockopt::maxmsgsize, service::kHardMaxMessageBytes);
-      if (absl::Status st = service::ApplyCurveClient(sockets_->socket.handle(), curve_);
+      sockets_->socket.set(zmq::sockopt::maxmsgsize, wire::kHardMaxMessageBytes);
+      if (absl::Status st = shepherd::ApplyCurveClient(sockets_->socket.handle(), curve_);
           !st.ok()) {
         return st;
       }
-      sockets_->watch = std::make_unique<service::HandshakeWatch>(
+      sockets_->watch = std::make_unique<shepherd::HandshakeWatch>(
           sockets_->context.handle(), sockets_->socket.handle(), curve_.enabled());
       sockets_->socket.connect(endpoint_);
     }
-    std::string payload = service::Encode(request);
+    std::string payload = wire::Encode(request);
     sockets_->socket.send(zmq::buffer(payload), zmq::send_flags::dontwait);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
     for (;;) {
@@ -61,7 +61,7 @@ absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
         (void)sockets_->socket.recv(more);
       }
       proto::ErrorCode code;
-      auto envelope = service::Decode(reply.to_string_view(), &code);
+      auto envelope = wire::Decode(reply.to_string_view(), &code);
       if (!envelope.ok()) {
         return absl::InternalError(
             absl::StrCat("bad reply from the master: ", envelope.status().message()));
@@ -217,7 +217,7 @@ absl::StatusOr<proto::MasterInfo> Client::MasterInfo() {
 absl::StatusOr<std::string> Client::StatusEndpoint() {
   auto info = MasterInfo();
   if (!info.ok()) return info.status();
-  return service::ResolveAdvertised(info->status_endpoint(), endpoint_);
+  return wire::ResolveAdvertised(info->status_endpoint(), endpoint_);
 }
 
 std::string EvaluationsCsv(std::uint64_t job_id, const std::vector<proto::EvaluationRow>& rows) {

@@ -27,7 +27,7 @@ absl::StatusOr<std::unique_ptr<StatusWatch>> StatusWatch::Open(Client& client,
   auto socket = std::make_unique<Socket>();
   try {
     socket->sub.set(zmq::sockopt::linger, 0);
-    if (absl::Status st = service::ApplyCurveClient(socket->sub.handle(), client.curve());
+    if (absl::Status st = shepherd::ApplyCurveClient(socket->sub.handle(), client.curve());
         !st.ok()) {
       return st;
     }

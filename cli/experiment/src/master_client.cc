@@ -57,7 +57,7 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
                             const Experiment& e, const PlannedRun& run,
                             const std::atomic<bool>* stop, std::ostream* progress,
                             MasterDesign& out) {
-  auto curve = service::LoadCurveClientKeys(curve_master_key, curve_key);
+  auto curve = shepherd::LoadCurveClientKeys(curve_master_key, curve_key);
   if (!curve.ok()) return curve.status();
   client::Client client(endpoint, timeout_ms, *curve);
   auto submitted = client.Submit(JobSpecFor(e, run));

@@ -5,7 +5,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "shepherd/service/job_spec.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "src/server_security.h"
 
@@ -53,13 +53,13 @@ std::int64_t EvaluationsPerStep(const proto::EngineConfig& config) {
 std::optional<proto::Envelope> AccessPolicy::RoleRefusal(const std::string& role,
                                                          const std::string& peer,
                                                          const proto::Envelope& e) {
-  const Sender sender = SenderToMaster(e.body_case());
+  const wire::Sender sender = wire::SenderToMaster(e.body_case());
   std::string why;
-  if (role == PeerRoleName(PeerRole::kWorker) && sender == Sender::kClient) {
+  if (role == PeerRoleName(PeerRole::kWorker) && sender == wire::Sender::kClient) {
     why = absl::StrCat("'", peer, "' is a worker key (workers/", peer,
                        ".pub): it may not act as a client; use a key in clients/ or at the top "
                        "of the allowed folder");
-  } else if (role == PeerRoleName(PeerRole::kClient) && sender == Sender::kWorker) {
+  } else if (role == PeerRoleName(PeerRole::kClient) && sender == wire::Sender::kWorker) {
     why = absl::StrCat("'", peer, "' is a client key (clients/", peer,
                        ".pub): it may not run as a worker; use a key in workers/ or at the top "
                        "of the allowed folder");
@@ -67,7 +67,7 @@ std::optional<proto::Envelope> AccessPolicy::RoleRefusal(const std::string& role
     return std::nullopt;
   }
   if (log_.Allowed()) spdlog::warn("master: refused a request: {}", why);
-  return MakeError(proto::ERROR_PERMISSION_DENIED, why, e.request_id());
+  return wire::MakeError(proto::ERROR_PERMISSION_DENIED, why, e.request_id());
 }
 
 std::optional<proto::Envelope> AccessPolicy::CancelRefusal(const std::string& role,
@@ -83,7 +83,7 @@ std::optional<proto::Envelope> AccessPolicy::CancelRefusal(const std::string& ro
                    ".pub) and cancels only its own jobs (keys at the top of the allowed folder "
                    "cancel any)");
   if (log_.Allowed()) spdlog::warn("master: refused a cancel: {}", why);
-  return MakeError(proto::ERROR_PERMISSION_DENIED, why, rid);
+  return wire::MakeError(proto::ERROR_PERMISSION_DENIED, why, rid);
 }
 
 std::optional<proto::Envelope> AccessPolicy::JobLimitRefusal(const proto::JobSpec& spec,
@@ -114,7 +114,7 @@ std::optional<proto::Envelope> AccessPolicy::JobLimitRefusal(const proto::JobSpe
   if (why.empty()) return std::nullopt;
   ++refused_submits_;
   spdlog::debug("master: refused a job from {}: {}", owner, why);
-  return MakeError(proto::ERROR_RESOURCE_EXHAUSTED, absl::StrCat("limit reached: ", why), rid);
+  return wire::MakeError(proto::ERROR_RESOURCE_EXHAUSTED, absl::StrCat("limit reached: ", why), rid);
 }
 
 std::int64_t AccessPolicy::TakeRefusedSubmits() {

@@ -1,6 +1,6 @@
 #include "src/message_router.h"
 
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "src/fmt_absl.h"
 
@@ -88,14 +88,14 @@ void MessageRouter::Handle(const std::vector<zmq::message_t>& parts) {
       spdlog::warn("master: dropped a message of {} frames (expected one)", parts.size() - 1);
     }
     transport_.Send(in.identity, false,
-                    MakeError(proto::ERROR_MALFORMED, "expected one frame per message"));
+                    wire::MakeError(proto::ERROR_MALFORMED, "expected one frame per message"));
     return;
   }
   proto::ErrorCode code;
-  auto envelope = Decode(in.payload, &code);
+  auto envelope = wire::Decode(in.payload, &code);
   if (!envelope.ok()) {
     if (log_.Allowed()) spdlog::warn("master: dropped a frame: {}", envelope.status().message());
-    transport_.Send(in.identity, in.req_style, MakeError(code, envelope.status().message()));
+    transport_.Send(in.identity, in.req_style, wire::MakeError(code, envelope.status().message()));
     return;
   }
   const std::string peer = PeerName(parts.back(), in.identity);
@@ -110,7 +110,7 @@ void MessageRouter::Handle(const std::vector<zmq::message_t>& parts) {
   for (const Route& route : kRoutes) {
     if (route.body != envelope->body_case()) continue;
     if (route.needs_worker && worker == nullptr) {
-      Reply(call, MakeError(proto::ERROR_UNKNOWN_WORKER, "unknown worker: send Hello first",
+      Reply(call, wire::MakeError(proto::ERROR_UNKNOWN_WORKER, "unknown worker: send Hello first",
                             envelope->request_id()));
       return;
     }
@@ -121,7 +121,7 @@ void MessageRouter::Handle(const std::vector<zmq::message_t>& parts) {
     spdlog::warn("master: dropped an unexpected message (field {})",
                  static_cast<int>(envelope->body_case()));
   }
-  Reply(call, MakeError(proto::ERROR_MALFORMED, "message type not accepted by the master",
+  Reply(call, wire::MakeError(proto::ERROR_MALFORMED, "message type not accepted by the master",
                         envelope->request_id()));
 }
 

@@ -5,7 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "shepherd/service/job_spec.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 
 namespace shepherd::service {
 namespace {
@@ -32,17 +32,17 @@ proto::Envelope RequestHandlers::OnSubmit(const proto::SubmitJob& m, const std::
     return *refused;
   }
   if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
-    return MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
+    return wire::MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
   }
   auto engine = jobs_.CreateEngine(m.spec());
   if (!engine.ok()) {
-    return MakeError(proto::ERROR_INVALID_ARGUMENT,
+    return wire::MakeError(proto::ERROR_INVALID_ARGUMENT,
                      absl::StrCat("engine: ", engine.status().message()), rid);
   }
   auto id = jobs_.Start(m.spec(), std::move(*engine), owner);
-  if (!id.ok()) return MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
+  if (!id.ok()) return wire::MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
   worker_handlers_.Dispatch();
-  proto::Envelope reply = NewEnvelope(rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   reply.mutable_submit_job_reply()->set_job_id(*id);
   return reply;
 }
@@ -51,8 +51,8 @@ proto::Envelope RequestHandlers::OnListJobs(const proto::ListJobs& m, std::uint6
   const std::int64_t limit = PageRows(m.limit(), kJobPageRows);
   // One row more than asked tells whether another page follows.
   auto rows = store_.ListJobs(m.from_job_id(), limit + 1);
-  if (!rows.ok()) return MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
-  proto::Envelope reply = NewEnvelope(rid);
+  if (!rows.ok()) return wire::MakeError(proto::ERROR_INTERNAL, rows.status().message(), rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   proto::ListJobsReply* page = reply.mutable_list_jobs_reply();  // set even when empty
   std::size_t bytes = 0;
   for (proto::JobStatus& row : *rows) {
@@ -73,8 +73,8 @@ proto::Envelope RequestHandlers::OnListJobs(const proto::ListJobs& m, std::uint6
 
 proto::Envelope RequestHandlers::OnJobStatus(std::uint64_t job_id, std::uint64_t rid) {
   auto row = store_.GetJob(job_id);
-  if (!row.ok()) return MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
-  proto::Envelope reply = NewEnvelope(rid);
+  if (!row.ok()) return wire::MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   if (Job* live = jobs_.Find(job_id)) {
     jobs_.RefreshStatus(*live);
     proto::JobStatus s = live->status;
@@ -94,9 +94,9 @@ proto::Envelope RequestHandlers::OnJobResult(std::uint64_t job_id, std::uint64_t
                      absl::StrCat("job-", job_id, "-evaluations.csv"))
                         .string();
   if (absl::Status st = store_.WriteEvaluationsCsv(job_id, csv); !st.ok()) {
-    return MakeError(proto::ERROR_INTERNAL, st.message(), rid);
+    return wire::MakeError(proto::ERROR_INTERNAL, st.message(), rid);
   }
-  proto::Envelope reply = NewEnvelope(rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   proto::JobResult* result = reply.mutable_job_result();
   *result->mutable_status() = status.job_status();
   if (status.job_status().has_best()) *result->mutable_best() = status.job_status().best();
@@ -107,13 +107,13 @@ proto::Envelope RequestHandlers::OnJobResult(std::uint64_t job_id, std::uint64_t
 proto::Envelope RequestHandlers::OnJobEvaluations(const proto::GetJobEvaluations& m,
                                                   std::uint64_t rid) {
   if (auto row = store_.GetJob(m.job_id()); !row.ok()) {
-    return MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
+    return wire::MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
   }
   const std::int64_t limit = PageRows(m.limit(), kEvaluationPageRows);
   // One row more than asked tells whether another page follows.
   auto records = store_.LoadEvaluationsFrom(m.job_id(), m.from_evaluation(), limit + 1);
-  if (!records.ok()) return MakeError(proto::ERROR_INTERNAL, records.status().message(), rid);
-  proto::Envelope reply = NewEnvelope(rid);
+  if (!records.ok()) return wire::MakeError(proto::ERROR_INTERNAL, records.status().message(), rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   proto::JobEvaluations* page = reply.mutable_job_evaluations();
   page->set_job_id(m.job_id());
   page->set_more(static_cast<std::int64_t>(records->size()) > limit);
@@ -137,14 +137,14 @@ proto::Envelope RequestHandlers::OnCancel(std::uint64_t job_id, std::uint64_t ri
   Job* live = jobs_.Find(job_id);
   if (live != nullptr && live->status.state() == proto::JOB_RUNNING) {
     if (absl::Status st = jobs_.Cancel(*live); !st.ok()) {
-      return MakeError(proto::ERROR_INTERNAL, st.message(), rid);
+      return wire::MakeError(proto::ERROR_INTERNAL, st.message(), rid);
     }
   }
   return OnJobStatus(job_id, rid);
 }
 
 proto::Envelope RequestHandlers::OnListWorkers(std::uint64_t rid) {
-  proto::Envelope reply = NewEnvelope(rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   reply.mutable_list_workers_reply();  // set even when there are no workers
   for (Worker* w : workers_.All()) {
     *reply.mutable_list_workers_reply()->add_workers() =
@@ -154,9 +154,9 @@ proto::Envelope RequestHandlers::OnListWorkers(std::uint64_t rid) {
 }
 
 proto::Envelope RequestHandlers::OnMasterInfo(std::uint64_t rid) {
-  proto::Envelope reply = NewEnvelope(rid);
+  proto::Envelope reply = wire::NewEnvelope(rid);
   proto::MasterInfo* info = reply.mutable_master_info();
-  info->set_protocol_version(kProtocolVersion);
+  info->set_protocol_version(wire::kProtocolVersion);
   info->set_listen_endpoint(transport_.listen_endpoint());
   info->set_status_endpoint(transport_.status_endpoint());
   info->set_state_dir(options_.state_dir);

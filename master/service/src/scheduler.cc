@@ -5,7 +5,7 @@
 #include <set>
 #include <utility>
 
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 
 namespace shepherd::service {
 
@@ -98,7 +98,7 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
     proto::Envelope& e = batches[{w, job}];
     proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
     if (batch->evaluations_size() == 0) {
-      e = NewEnvelope();
+      e = wire::NewEnvelope();
       batch = e.mutable_evaluation_batch();
       batch->set_job_id(job->job_id);
       batch->set_batch_id(next_batch_id_++);

@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 #include "spdlog/spdlog.h"
 #include "src/fmt_absl.h"
 #include "zmq_addon.hpp"

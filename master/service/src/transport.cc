@@ -4,7 +4,7 @@
 #include <iterator>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "zmq_addon.hpp"
 
@@ -24,7 +24,7 @@ constexpr int kRouterRcvHwm = 100;
 // Messages a little over the protocol's cap are read and answered with ERROR_TOO_LARGE;
 // larger ones make libzmq drop the connection before it allocates them (wire.h).
 constexpr std::int64_t kRouterMaxMessageBytes =
-    static_cast<std::int64_t>(kMaxMessageBytes) + (1 << 20);
+    static_cast<std::int64_t>(wire::kMaxMessageBytes) + (1 << 20);
 constexpr int kRouterSndHwm = 1000;
 constexpr int kPubSndHwm = 10000;
 constexpr int kPubRcvHwm = 1000;
@@ -110,7 +110,7 @@ bool Transport::Receive(std::vector<zmq::message_t>& parts) {
 }
 
 bool Transport::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
-  std::string payload = Encode(e);
+  std::string payload = wire::Encode(e);
   try {
     // ROUTER_MANDATORY: the identity frame is refused (EAGAIN, or EHOSTUNREACH for a peer that
     // is gone) when the message cannot be queued; once it is accepted, the rest is too.

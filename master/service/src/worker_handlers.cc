@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 
 namespace shepherd::service {
@@ -11,7 +11,7 @@ namespace shepherd::service {
 void WorkerHandlers::OnHello(const std::string& identity, const proto::Hello& hello) {
   if (hello.worker_id().empty() || hello.threads() <= 0 || hello.slots() < 0) {
     transport_.Send(identity, false,
-                    MakeError(proto::ERROR_INVALID_ARGUMENT,
+                    wire::MakeError(proto::ERROR_INVALID_ARGUMENT,
                               "hello: worker_id must be set, threads > 0 and slots >= 0"));
     return;
   }
@@ -20,7 +20,7 @@ void WorkerHandlers::OnHello(const std::string& identity, const proto::Hello& he
     Remove(id, "reconnected");
   }
   Worker& w = workers_.Add(identity, hello, clock_.NowMillis(), clock_.UnixMillis());
-  proto::Envelope welcome = NewEnvelope();
+  proto::Envelope welcome = wire::NewEnvelope();
   welcome.mutable_welcome()->set_heartbeat_interval_ms(options_.heartbeat_interval_ms);
   welcome.mutable_welcome()->set_liveness(options_.liveness);
   SendToWorker(w, welcome);
@@ -72,7 +72,7 @@ bool WorkerHandlers::RemoveSilent(std::int64_t now) {
 
 void WorkerHandlers::SendHeartbeats(std::int64_t now) {
   for (Worker* w : workers_.HeartbeatDue(now)) {
-    proto::Envelope beat = NewEnvelope();
+    proto::Envelope beat = wire::NewEnvelope();
     beat.mutable_heartbeat();
     SendToWorker(*w, beat);
   }
@@ -81,7 +81,7 @@ void WorkerHandlers::SendHeartbeats(std::int64_t now) {
 void WorkerHandlers::FlushAcks() {
   for (Worker* w : workers_.All()) {
     if (w->pending_ack.job_ids_size() == 0) continue;
-    proto::Envelope ack = NewEnvelope();
+    proto::Envelope ack = wire::NewEnvelope();
     ack.mutable_result_ack()->Swap(&w->pending_ack);
     if (!SendToWorker(*w, ack)) ack.mutable_result_ack()->Swap(&w->pending_ack);  // next time
   }

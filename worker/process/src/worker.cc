@@ -14,7 +14,7 @@
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/clock.h"
 #include "shepherd/common/rng.h"
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 #include "shepherd/worker/synthetic.h"
 #include "spdlog/spdlog.h"
 #include "zmq.hpp"
@@ -23,9 +23,9 @@
 namespace shepherd::worker {
 namespace {
 
-using service::Decode;
-using service::Encode;
-using service::NewEnvelope;
+using wire::Decode;
+using wire::Encode;
+using wire::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
 
 std::int64_t NowMs() { return SystemClock().NowMillis(); }
@@ -101,7 +101,7 @@ class Worker::Impl {
 
   zmq::context_t context_{1};
   std::unique_ptr<zmq::socket_t> socket_;
-  std::unique_ptr<service::HandshakeWatch> watch_;  // of socket_: why the master is silent
+  std::unique_ptr<shepherd::HandshakeWatch> watch_;  // of socket_: why the master is silent
   std::unique_ptr<zmq::socket_t> wakeup_;  // PULL: evaluation threads say "results ready"
   std::string wakeup_endpoint_;
   std::int64_t last_recv_ms_ = 0;
@@ -222,17 +222,17 @@ bool Worker::Impl::Connect() {
   try {
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     socket_->set(zmq::sockopt::linger, 0);
-    socket_->set(zmq::sockopt::maxmsgsize, service::kHardMaxMessageBytes);
+    socket_->set(zmq::sockopt::maxmsgsize, wire::kHardMaxMessageBytes);
     socket_->set(zmq::sockopt::sndhwm, 100000);
     socket_->set(zmq::sockopt::rcvhwm, 100000);
-    if (absl::Status st = service::ApplyCurveClient(socket_->handle(), options_.curve);
+    if (absl::Status st = shepherd::ApplyCurveClient(socket_->handle(), options_.curve);
         !st.ok()) {
       spdlog::error("worker: {}", std::string(st.message()));
       socket_.reset();
       return false;
     }
     watch_.reset();
-    watch_ = std::make_unique<service::HandshakeWatch>(context_.handle(), socket_->handle(),
+    watch_ = std::make_unique<shepherd::HandshakeWatch>(context_.handle(), socket_->handle(),
                                                        options_.curve.enabled());
     socket_->connect(options_.master_endpoint);
   } catch (const zmq::error_t& e) {

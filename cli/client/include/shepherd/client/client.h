@@ -21,14 +21,14 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/protocol.pb.h"
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 
 namespace shepherd::client {
 
 class Client {
  public:
   // `curve` enabled: the connection is a CURVE client of the master (service/curve.h).
-  Client(std::string master_endpoint, int timeout_ms, service::CurveClientKeys curve = {});
+  Client(std::string master_endpoint, int timeout_ms, shepherd::CurveClientKeys curve = {});
   ~Client();
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
@@ -70,13 +70,13 @@ class Client {
 
   const std::string& endpoint() const { return endpoint_; }
   // The keys of this connection, for the other sockets to the same master (status_watch.h).
-  const service::CurveClientKeys& curve() const { return curve_; }
+  const shepherd::CurveClientKeys& curve() const { return curve_; }
 
  private:
   struct Sockets;
   std::string endpoint_;
   int timeout_ms_;
-  service::CurveClientKeys curve_;
+  shepherd::CurveClientKeys curve_;
   std::uint64_t next_request_id_ = 1;
   std::unique_ptr<Sockets> sockets_;
 };

@@ -17,7 +17,7 @@
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/job.pb.h"
 #include "shepherd/protocol.pb.h"
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 
 namespace shepherd::worker {
 
@@ -46,7 +46,7 @@ struct WorkerOptions {
   int initial_backoff_ms = 100;
   int max_backoff_ms = 4000;
   EvaluateFn evaluate;        // empty: SimulatorEvaluator() (or ZeroCostEvaluator())
-  service::CurveClientKeys curve;  // enabled: the connection is a CURVE client of the master
+  shepherd::CurveClientKeys curve;  // enabled: the connection is a CURVE client of the master
 };
 
 class Worker {

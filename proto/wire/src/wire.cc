@@ -1,8 +1,8 @@
-#include "shepherd/service/wire.h"
+#include "shepherd/wire/wire.h"
 
 #include "absl/strings/str_cat.h"
 
-namespace shepherd::service {
+namespace shepherd::wire {
 
 proto::Envelope NewEnvelope(std::uint64_t request_id) {
   proto::Envelope e;
@@ -95,4 +95,4 @@ std::string ResolveAdvertised(std::string_view endpoint, std::string_view master
          std::string(endpoint.substr(e));
 }
 
-}  // namespace shepherd::service
+}  // namespace shepherd::wire

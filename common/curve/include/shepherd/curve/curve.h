@@ -14,7 +14,7 @@
 
 #include "absl/status/statusor.h"
 
-namespace shepherd::service {
+namespace shepherd {
 
 inline constexpr std::size_t kCurveKeyChars = 40;  // a 32-byte key in Z85
 
@@ -87,4 +87,4 @@ class HandshakeWatch {
 // localhost, ipc:// and inproc://. Anything else (a wildcard, an interface, a host name) false.
 bool IsLoopbackEndpoint(std::string_view endpoint);
 
-}  // namespace shepherd::service
+}  // namespace shepherd

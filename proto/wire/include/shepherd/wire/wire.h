@@ -12,7 +12,7 @@
 #include "absl/strings/string_view.h"
 #include "shepherd/protocol.pb.h"
 
-namespace shepherd::service {
+namespace shepherd::wire {
 
 inline constexpr std::uint32_t kProtocolVersion = 1;
 // Messages over this size are refused with ERROR_TOO_LARGE (the payload is dropped unread).
@@ -44,4 +44,4 @@ proto::Envelope MakeError(proto::ErrorCode code, absl::string_view message,
 // becomes "tcp://10.0.0.2:5556" (wildcard hosts replaced by the master's host).
 std::string ResolveAdvertised(std::string_view endpoint, std::string_view master_endpoint);
 
-}  // namespace shepherd::service
+}  // namespace shepherd::wire

@@ -1,4 +1,4 @@
-#include "shepherd/service/curve.h"
+#include "shepherd/curve/curve.h"
 
 #include <sys/stat.h>
 #include <zmq.h>
@@ -16,7 +16,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 
-namespace shepherd::service {
+namespace shepherd {
 namespace {
 
 bool IsZ85Key(std::string_view key) {
@@ -348,4 +348,4 @@ bool IsLoopbackEndpoint(std::string_view endpoint) {
   return parts == 3;
 }
 
-}  // namespace shepherd::service
+}  // namespace shepherd
