@@ -8,14 +8,12 @@
 //       message); the CPU lines hold for any T, the wall-time lines only for T = 1: the share of wall time that is not
 //       simulation (protocol, ZeroMQ, journal, engine), and the same evaluations run directly
 // The shepherd-master and shepherd-worker binaries are taken from this build tree.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -27,11 +25,10 @@
 #include "shepherd/engine/engine.h"
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/service/client.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/job.pb.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/common/scenario.h"
-
-extern char** environ;
+#include "shepherd/common/subprocess.h"
 
 namespace {
 
@@ -40,21 +37,19 @@ using namespace shepherd;
 
 fs::path BuildDir() { return fs::read_symlink("/proc/self/exe").parent_path().parent_path(); }
 
-pid_t Spawn(std::vector<std::string> args, const std::string& log) {
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "cannot start %s\n", argv[0]);
+// A child with stdout and stderr in `log` (truncated); exits the benchmark if it cannot start.
+Subprocess Spawn(std::vector<std::string> args, const std::string& log) {
+  SpawnOptions options;
+  options.argv = std::move(args);
+  options.stdout_file = log;
+  options.append = false;
+  options.stderr_to_stdout = true;
+  auto child = Subprocess::Spawn(options);
+  if (!child.ok()) {
+    std::fprintf(stderr, "%s\n", std::string(child.status().message()).c_str());
     std::exit(1);
   }
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
+  return *std::move(child);
 }
 
 // CPU seconds (user + system) a live process has used so far.
@@ -72,16 +67,16 @@ double CpuSeconds(pid_t pid) {
   return total_ns / 1e9;
 }
 
-void Stop(std::vector<pid_t>& pids) {
-  for (pid_t p : pids) kill(p, SIGTERM);
-  for (pid_t p : pids) waitpid(p, nullptr, 0);
-  pids.clear();
+void Stop(std::vector<Subprocess>& children) {
+  for (Subprocess& c : children) c.Signal(SIGTERM);
+  for (Subprocess& c : children) c.Wait();
+  children.clear();
 }
 
 struct Service {
   std::string dir;
   std::string listen;
-  std::vector<pid_t> pids;
+  std::vector<Subprocess> pids;  // the master first, then the workers
 };
 
 Service StartService(const std::string& name, bool synthetic_engine, int workers, int threads,
@@ -214,12 +209,12 @@ struct MeasuredJob {
 };
 
 MeasuredJob RunMeasuredJob(Service& s, const proto::JobSpec& spec) {
-  const double master0 = CpuSeconds(s.pids[0]);
-  const double worker0 = CpuSeconds(s.pids[1]);
+  const double master0 = CpuSeconds(s.pids[0].pid());
+  const double worker0 = CpuSeconds(s.pids[1].pid());
   MeasuredJob m;
   m.run = RunJob(s, spec);
-  m.master_cpu = CpuSeconds(s.pids[0]) - master0;
-  m.worker_cpu = CpuSeconds(s.pids[1]) - worker0;
+  m.master_cpu = CpuSeconds(s.pids[0].pid()) - master0;
+  m.worker_cpu = CpuSeconds(s.pids[1].pid()) - worker0;
   Stop(s.pids);
   return m;
 }

@@ -10,6 +10,6 @@ add_subdirectory(experiment)
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
-                      shepherd_engine shepherd_local shepherd_service shepherd_experiment
+                      shepherd_engine shepherd_job shepherd_local shepherd_service shepherd_experiment
                       shepherd_report shepherd_replay CLI11::CLI11 spdlog::spdlog)
 shepherd_defaults(shepherd)

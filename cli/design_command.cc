@@ -10,6 +10,7 @@
 #include "fsm_dot.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/local/local_runner.h"
 #include "shepherd/common/scenario.h"
 
@@ -43,11 +44,11 @@ std::string JsonString(const std::string& s) {
 }
 
 void RunDesign(const DesignOptions& o) {
-  proto::EngineConfig config;
+  proto::JobSpec job;  // the run as a job, so that `shepherd submit` of it runs the same engine
   if (o.method == "pistacchio") {
-    config.set_method(proto::METHOD_PISTACCHIO);
+    job.set_method(proto::METHOD_PISTACCHIO);
   } else if (o.method == "evocmy") {
-    config.set_method(proto::METHOD_EVOCMY);
+    job.set_method(proto::METHOD_EVOCMY);
   } else {
     ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
   }
@@ -56,10 +57,10 @@ void RunDesign(const DesignOptions& o) {
   if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
   if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  config.set_budget(o.budget);
-  config.set_seed(DeriveSeed(o.seed, "engine", 0));
-  config.add_instances(shepherd::ScenarioName(*scenario));
-  auto engine = engine::CreateEngine(config);
+  job.set_scenario(shepherd::ScenarioName(*scenario));
+  job.set_budget(o.budget);
+  job.set_seed(o.seed);
+  auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
   std::int64_t last_reported = 0;

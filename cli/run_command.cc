@@ -3,8 +3,6 @@
 // runs the job to the end with the live progress bar, prints the best design and its cost,
 // and stops them.
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -19,9 +17,8 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
-#include "shepherd/service/job_spec.h"
-
-extern char** environ;
+#include "shepherd/common/subprocess.h"
+#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 namespace {
@@ -62,35 +59,29 @@ std::string FindBinary(const std::string& name, const std::string& build_folder)
   ExitWithError(absl::StrCat("cannot find ", name, " next to shepherd or on PATH"));
 }
 
-pid_t Spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
-    ExitWithError(absl::StrCat("cannot start ", args[0]));
-  }
-  return pid;
+Subprocess Spawn(const std::vector<std::string>& args) {
+  SpawnOptions options;
+  options.argv = args;
+  auto child = Subprocess::Spawn(options);
+  if (!child.ok()) ExitWithError(child.status());
+  return *std::move(child);
 }
 
 // SIGTERM, then SIGKILL after a grace period.
-void StopAll(std::vector<pid_t>& pids) {
-  for (pid_t p : pids) kill(p, SIGTERM);
+void StopAll(std::vector<Subprocess>& children) {
+  for (Subprocess& c : children) c.Signal(SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  for (pid_t p : pids) {
-    for (;;) {
-      int status = 0;
-      pid_t r = waitpid(p, &status, WNOHANG);
-      if (r == p || r < 0) break;
+  for (Subprocess& c : children) {
+    while (c.Running()) {
       if (std::chrono::steady_clock::now() > deadline) {
-        kill(p, SIGKILL);
-        waitpid(p, &status, 0);
+        c.Signal(SIGKILL);
+        c.Wait();
         break;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
-  pids.clear();
+  children.clear();
 }
 
 }  // namespace
@@ -116,7 +107,7 @@ void AddRunCommand(CLI::App& app) {
                 "the master uses the synthetic engine (testing)")
       ->group("");
   cmd->callback([o] {
-    auto spec = service::LoadJobSpecFile(o->job_file);
+    auto spec = shepherd::LoadJobSpecFile(o->job_file);
     if (!spec.ok()) ExitWithError(spec.status());
     const std::string master_bin = FindBinary("shepherd-master", "master");
     const std::string worker_bin = FindBinary("shepherd-worker", "worker");
@@ -134,20 +125,20 @@ void AddRunCommand(CLI::App& app) {
     fs::create_directories(o->state_dir, ec);
     fs::path endpoints = fs::path(o->state_dir) / "master.endpoints";
     fs::remove(endpoints, ec);
-    std::vector<pid_t> children;
+    std::vector<Subprocess> children;
+    children.reserve(1 + static_cast<std::size_t>(std::max(0, o->workers)));  // `master` stays valid
     std::vector<std::string> master_args = {master_bin, "--listen", "tcp://127.0.0.1:*",
                                             "--status", "tcp://127.0.0.1:*", "--state-dir",
                                             o->state_dir, "--log-level", o->log_level};
     if (o->synthetic_engine) master_args.push_back("--synthetic-engine");
-    pid_t master = Spawn(master_args);
-    children.push_back(master);
+    children.push_back(Spawn(master_args));
+    Subprocess& master = children.front();
     std::string listen;
     for (int waited = 0; listen.empty(); waited += 20) {
       std::ifstream in(endpoints);
       std::string a, b;
       if (in >> a >> b) listen = a;
-      int status = 0;
-      if (listen.empty() && (waitpid(master, &status, WNOHANG) == master || waited > 10000)) {
+      if (listen.empty() && (!master.Running() || waited > 10000)) {
         children.clear();
         ExitWithError(absl::StrCat("the master did not start (state directory ", o->state_dir,
                                    ")"));

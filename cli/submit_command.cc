@@ -5,7 +5,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 
@@ -16,7 +16,7 @@ void AddSubmitCommand(CLI::App& app) {
   cmd->add_option("JOBFILE", *file, "job file, protobuf text format (configs/jobs/)")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, file] {
-    auto spec = service::LoadJobSpecFile(*file);
+    auto spec = shepherd::LoadJobSpecFile(*file);
     if (!spec.ok()) ExitWithError(spec.status());
     service::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     proto::Envelope req;

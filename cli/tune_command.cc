@@ -11,8 +11,8 @@
 
 #include "cli_util.h"
 #include "commands.h"
-#include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/local/irace_scenario.h"
 #include "shepherd/local/local_runner.h"
 
@@ -58,8 +58,9 @@ std::vector<std::string> InstanceLines(const std::string& text) {
 }
 
 void RunTune(TuneOptions o) {
-  proto::EngineConfig config;
-  config.set_method(proto::METHOD_IRACE);
+  proto::JobSpec job;  // the tuning as a job: engine::EngineConfigForJob makes its engine
+  job.set_method(proto::METHOD_IRACE);
+  proto::EngineConfig& config = *job.mutable_engine();
   if (!o.scenario.empty()) {
     // The scenario's settings, under the flags given (a flag wins).
     auto scenario = local::ReadIraceScenario(o.scenario);
@@ -99,9 +100,9 @@ void RunTune(TuneOptions o) {
   if (!o.exec_dir.empty() && !std::filesystem::is_directory(o.exec_dir)) {
     ExitWithError("--exec-dir: '" + o.exec_dir + "' is not a folder");
   }
-  config.set_budget(o.budget);
-  config.set_seed(DeriveSeed(*o.seed, "engine", 0));
-  auto engine = engine::CreateEngine(config);
+  job.set_budget(o.budget);
+  job.set_seed(*o.seed);
+  auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
   std::int64_t last_reported = 0;

@@ -1,4 +1,16 @@
-# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces.
+# shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
+# simulation settings and their validator. No protobuf (the simulator links it).
+# Pistacchio's design space (configs/pistacchio/parameters.txt) is compiled in, once, for the
+# engine and the controllers (pistacchio_space.h).
+set(SHEPHERD_PISTACCHIO_SPACE ${PROJECT_SOURCE_DIR}/configs/pistacchio/parameters.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SHEPHERD_PISTACCHIO_SPACE})
+file(READ ${SHEPHERD_PISTACCHIO_SPACE} SHEPHERD_PISTACCHIO_TEXT)
+configure_file(src/pistacchio_space.cc.in ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc @ONLY)
+
 shepherd_library(shepherd_common
   SOURCES src/rng.cc src/scenario.cc src/seeds.cc src/log.cc src/parameter_space.cc
+          src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
+          ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog)
+
+add_subdirectory(job)

@@ -1,4 +1,4 @@
-// libFuzzer harness of the job-file parser (master/service/job_spec.h: protobuf text format).
+// libFuzzer harness of the job-file parser (common/job job_spec.h: protobuf text format).
 // Checks: no crash or sanitizer report; a rejection is InvalidArgument naming the source;
 // for a parsed spec, ValidateJobSpec and EngineConfigForJob do not crash, and a valid spec
 // survives a text-format round trip (printed text parses to an equal, still valid spec).
@@ -11,9 +11,10 @@
 #include "fuzz_check.h"
 #include "google/protobuf/text_format.h"
 #include "google/protobuf/util/message_differencer.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
+#include "shepherd/job/job_spec.h"
 
-namespace ss = shepherd::service;
+namespace ss = shepherd;
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // Protobuf's text parser logs every error through its log handler: keep the run quiet.
@@ -31,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const absl::Status valid = ss::ValidateJobSpec(*spec);
-  (void)ss::EngineConfigForJob(*spec);
+  (void)shepherd::engine::EngineConfigForJob(*spec);
   if (!valid.ok()) {
     FUZZ_CHECK(absl::IsInvalidArgument(valid), "%s", valid.ToString().c_str());
     return 0;

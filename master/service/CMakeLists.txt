@@ -6,7 +6,7 @@ shepherd_library(shepherd_wire
   SOURCES src/wire.cc src/curve.cc
   PUBLIC_LIBS shepherd_proto absl::status absl::statusor absl::strings cppzmq)
 shepherd_library(shepherd_service
-  SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
+  SOURCES src/job_store.cc src/engine_factory.cc src/master.cc
           src/client.cc src/server_security.cc testing/synthetic_engine.cc
   PUBLIC_LIBS shepherd_wire shepherd_proto shepherd_common shepherd_engine cppzmq SQLite::SQLite3
               absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)

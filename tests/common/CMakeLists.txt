@@ -1,3 +1,7 @@
 shepherd_test(common_test
-  SOURCES rng_test.cc seeds_test.cc parameter_space_test.cc
+  SOURCES rng_test.cc seeds_test.cc parameter_space_test.cc genome_text_test.cc
+          subprocess_test.cc exact_double_test.cc
   LIBS shepherd_common)
+shepherd_test(common_job_test
+  SOURCES simulation_settings_test.cc job_spec_test.cc
+  LIBS shepherd_job)

@@ -205,14 +205,5 @@ TEST(FsmStringTest, DotRendering) {
   EXPECT_EQ(dot.back(), '\n');
 }
 
-TEST(FsmStringTest, FormatExactNumber) {
-  EXPECT_EQ(FormatExactNumber(0.1), "0.1");
-  EXPECT_EQ(FormatExactNumber(-45.5), "-45.5");
-  EXPECT_EQ(FormatExactNumber(1e-7), "0.0000001");
-  EXPECT_EQ(FormatExactNumber(0.1 + 0.2), "0.30000000000000004");
-  EXPECT_EQ(FormatExactNumber(90), "90");
-  EXPECT_EQ(FormatExactNumber(0.0), "0");
-}
-
 }  // namespace
 }  // namespace shepherd::control

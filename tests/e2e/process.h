@@ -2,12 +2,9 @@
 // shepherd binaries of this build (found through SHEPHERD_BINARY_DIR, set by shepherd_test).
 #pragma once
 
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,13 +12,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "gtest/gtest.h"
-
-extern char** environ;
+#include "shepherd/common/subprocess.h"
 
 namespace shepherd::e2e {
 
@@ -37,43 +34,31 @@ inline std::string SourceDir() {
   return dir ? dir : ".";
 }
 
-// A child process; killed (SIGKILL) if still running when destroyed.
+// A child process (common/subprocess.h) with stdout and stderr appended to `log_file`;
+// killed (SIGKILL) if still running when destroyed.
 class Process {
  public:
   explicit Process(std::vector<std::string> args, const std::string& log_file = "/dev/null") {
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    EXPECT_EQ(rc, 0) << "cannot start " << args[0];
-    if (rc != 0) pid_ = -1;
+    SpawnOptions options;
+    options.argv = std::move(args);
+    options.stdout_file = log_file;
+    options.stderr_file = log_file;
+    auto child = Subprocess::Spawn(options);
+    EXPECT_TRUE(child.ok()) << child.status();
+    if (child.ok()) child_.emplace(*std::move(child));
   }
   ~Process() {
     if (Running()) Kill(SIGKILL);
-    Wait();
+    if (child_) child_->Wait();
   }
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
 
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_ ? child_->pid() : -1; }
   void Kill(int signal) {
-    if (pid_ > 0) kill(pid_, signal);
+    if (child_) child_->Signal(signal);
   }
-  bool Running() {
-    if (pid_ <= 0 || exited_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      exited_ = true;
-      status_ = status;
-      return false;
-    }
-    return true;
-  }
+  bool Running() { return child_ && child_->Running(); }
   // Waits for the exit (at most `timeout`); returns the exit code, or -signal, or 999 on timeout.
   int Wait(std::chrono::milliseconds timeout = std::chrono::milliseconds(10000)) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -81,16 +66,13 @@ class Process {
       if (std::chrono::steady_clock::now() > deadline) return 999;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    if (pid_ <= 0) return 998;
-    if (WIFEXITED(status_)) return WEXITSTATUS(status_);
-    if (WIFSIGNALED(status_)) return -WTERMSIG(status_);
-    return 997;
+    if (!child_) return 998;
+    const ExitStatus exit = child_->Wait();
+    return exit.signal != 0 ? -exit.signal : exit.code;
   }
 
  private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  std::optional<Subprocess> child_;
 };
 
 // A TCP port that was free a moment ago (for a master restarted on the same address).
@@ -148,18 +130,17 @@ struct CommandResult {
   double seconds = 0;
 };
 
-// Runs `shepherd ARGS` through the shell, capturing its output.
+// Runs `shepherd ARGS` through the shell, capturing its output (stdout and stderr).
 inline CommandResult RunCli(const std::string& args) {
   CommandResult r;
   const auto start = std::chrono::steady_clock::now();
-  std::string command = CliBinary() + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  SpawnOptions options;
+  options.argv = {"/bin/sh", "-c", CliBinary() + " " + args};
+  options.stderr_to_stdout = true;
+  auto run = RunCapturingStdout(options);
+  if (!run.ok()) return r;
+  r.output = std::move(run->out);
+  r.exit_code = run->exit.signal == 0 ? run->exit.code : -1;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

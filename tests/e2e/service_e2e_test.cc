@@ -8,7 +8,7 @@
 #include "shepherd/engine/engine.h"
 #include "shepherd/local/local_runner.h"
 #include "shepherd/service/client.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/service/wire.h"
 #include "shepherd/worker/worker.h"
@@ -44,7 +44,7 @@ proto::JobSpec SmallEvoJob(std::int64_t budget, std::uint64_t seed) {
 }
 
 Reference RunInProcess(const proto::JobSpec& spec) {
-  auto engine = engine::CreateEngine(service::EngineConfigForJob(spec));
+  auto engine = engine::CreateEngine(engine::EngineConfigForJob(spec));
   EXPECT_TRUE(engine.ok()) << engine.status();
   Reference ref;
   std::mutex mu;
@@ -240,7 +240,7 @@ TEST(PistacchioE2eTest, ThreeWorkersGiveTheInProcessRace) {
   spec.set_seed(4);
   spec.mutable_simulation()->set_control_steps(200);
   // In process: shepherd_local's runner with the worker's own simulator call (same settings).
-  auto engine = engine::CreateEngine(service::EngineConfigForJob(spec));
+  auto engine = engine::CreateEngine(engine::EngineConfigForJob(spec));
   ASSERT_TRUE(engine.ok()) << engine.status();
   worker::EvaluateFn simulate = worker::SimulatorEvaluator();
   std::mutex mu;

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "engine_driver.h"
+#include "shepherd/common/genome_text.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 
@@ -12,20 +12,16 @@ namespace {
 
 using testing::Drive;
 
-std::vector<double> ParseGenome(const std::string& line) {
-  std::istringstream in(line);
-  std::string head;
-  in >> head;
-  EXPECT_EQ(head, "evocmy");
-  std::vector<double> w;
-  double v;
-  while (in >> v) w.push_back(v);
-  return w;
+// The weights of a task's genome line, read with the one genome-text parser.
+std::vector<double> GenomeWeights(const std::string& line) {
+  auto weights = ParseGenome(line);
+  EXPECT_TRUE(weights.ok()) << weights.status();
+  return weights.ok() ? *weights : std::vector<double>{};
 }
 
 // A noisy sphere around 0.5 in every weight: lower is better.
 double SphereCost(const EvaluationTask& t) {
-  const std::vector<double> w = ParseGenome(t.controller);
+  const std::vector<double> w = GenomeWeights(t.controller);
   EXPECT_EQ(w.size(), 192u);
   double s = 0;
   for (double x : w) s += (x - 0.5) * (x - 0.5);
@@ -73,7 +69,7 @@ TEST(EvolutionTest, DefaultsArePopulation100With10SharedSeeds) {
     seeds.insert(t.seed);
     EXPECT_EQ(t.instance, "herding-c2");
     EXPECT_EQ(t.instance_position, 0);  // the only instance of the list
-    const std::vector<double> w = ParseGenome(t.controller);
+    const std::vector<double> w = GenomeWeights(t.controller);
     for (double x : w) {
       EXPECT_GE(x, -1.0);
       EXPECT_LE(x, 1.0);
@@ -111,7 +107,7 @@ TEST(EvolutionTest, ElitesPassUnchangedAndOffspringStayInRange) {
     if (genome.count(t.candidate)) {
       EXPECT_EQ(genome[t.candidate], t.controller);
     } else {
-      for (double x : ParseGenome(t.controller)) {
+      for (double x : GenomeWeights(t.controller)) {
         EXPECT_GE(x, -5.0);
         EXPECT_LE(x, 5.0);
       }

@@ -1,18 +1,18 @@
 // `shepherd experiment --master`: the design runs go to a real master (shepherd-master) with a
 // real worker (shepherd-worker), on loopback; the results folder must be byte-identical to a
 // --local run of the same experiment (the run seed is the job seed). Label: slow, e2e.
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "gtest/gtest.h"
+#include "shepherd/common/subprocess.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 #include "test_util.h"
@@ -32,31 +32,30 @@ evolution { population: 4 elites: 1 seeds_per_generation: 2 }
 simulation { control_steps: 300 }
 )";
 
-// Starts `argv` as a child process with its output in `log`; returns its pid.
-pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return pid;
+// Starts `argv` as a child process (common/subprocess.h) with its output in `log`.
+std::optional<shepherd::Subprocess> Spawn(const std::vector<std::string>& argv,
+                                          const std::filesystem::path& log) {
+  shepherd::SpawnOptions options;
+  options.argv = argv;
+  options.stdout_file = log.string();
+  options.append = false;
+  options.stderr_to_stdout = true;
+  auto child = shepherd::Subprocess::Spawn(options);
+  EXPECT_TRUE(child.ok()) << child.status();
+  if (!child.ok()) return std::nullopt;
+  return *std::move(child);
 }
 
-void Stop(pid_t pid) {
-  if (pid <= 0) return;
-  kill(pid, SIGTERM);
+// SIGTERM, then SIGKILL after 5 s.
+void Stop(std::optional<shepherd::Subprocess>& child) {
+  if (!child) return;
+  child->Signal(SIGTERM);
   for (int i = 0; i < 50; ++i) {
-    if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+    if (!child->Running()) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  child->Signal(SIGKILL);
+  child->Wait();
 }
 
 TEST(Master, SameResultsAsLocal) {
@@ -72,11 +71,11 @@ TEST(Master, SameResultsAsLocal) {
   const auto dir = testing::TempFolder("master");
   const int port = 21000 + static_cast<int>(getpid() % 20000);
   const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(port);
-  const pid_t master = Spawn({master_bin, "--listen", endpoint, "--status",
-                              "tcp://127.0.0.1:" + std::to_string(port + 1), "--state-dir",
-                              (dir / "state").string()},
-                             dir / "master.log");
-  const pid_t worker = Spawn({worker_bin, "--master", endpoint, "--threads", "2"}, dir / "worker.log");
+  auto master = Spawn({master_bin, "--listen", endpoint, "--status",
+                      "tcp://127.0.0.1:" + std::to_string(port + 1), "--state-dir",
+                      (dir / "state").string()},
+                     dir / "master.log");
+  auto worker = Spawn({worker_bin, "--master", endpoint, "--threads", "2"}, dir / "worker.log");
   RunOptions remote;
   remote.master = endpoint;
   remote.master_timeout_ms = 5000;

@@ -1,6 +1,5 @@
 set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_worker_lib cppzmq)
 shepherd_test(service_job_store_test SOURCES job_store_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
-shepherd_test(service_job_spec_test SOURCES job_spec_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_synthetic_engine_test SOURCES synthetic_engine_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 target_include_directories(service_synthetic_engine_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)

@@ -60,6 +60,56 @@ void ExpectSameAsInProcess(int workers, std::uint64_t shuffle) {
 TEST(MasterTest, OneWorkerGivesTheInProcessResult) { ExpectSameAsInProcess(1, 100); }
 TEST(MasterTest, ThreeWorkersGiveTheInProcessResult) { ExpectSameAsInProcess(3, 200); }
 
+// Submits `spec` and expects ERROR_INVALID_ARGUMENT with one line holding `message`.
+void ExpectRefused(Client& client, const proto::JobSpec& spec, const std::string& message) {
+  proto::Envelope req;
+  *req.mutable_submit_job()->mutable_spec() = spec;
+  auto reply = client.Call(req);
+  ASSERT_FALSE(reply.ok()) << message;
+  EXPECT_EQ(reply.status().code(), absl::StatusCode::kInvalidArgument) << reply.status();
+  const std::string got(reply.status().message());
+  EXPECT_NE(got.find(message), std::string::npos) << got;
+  EXPECT_EQ(got.find('\n'), std::string::npos) << got;
+}
+
+// Refused at submit, whatever the engine factory: what the simulator would refuse (settings,
+// scenario names) and what contradicts the job (engine.method). common/job ValidateJobSpec.
+TEST(MasterTest, SubmitRefusesWhatTheSimulatorWouldRefuse) {
+  test::MasterThread master(test::FastMasterOptions(test::TempDir("refuse")));
+  Client client(master.endpoint(), 2000);
+  proto::JobSpec spec = test::SyntheticJob(100, 1);
+  spec.mutable_simulation()->set_physics_substeps(1000);
+  ExpectRefused(client, spec, "simulation.physics_substeps must be in [1, 100], got 1000");
+  spec = test::SyntheticJob(100, 1);
+  spec.mutable_engine()->add_instances("nope-c7");
+  ExpectRefused(client, spec, "engine.instances[0]: ");
+  spec = test::SyntheticJob(100, 1);
+  spec.mutable_engine()->set_method(proto::METHOD_PISTACCHIO);
+  ExpectRefused(client, spec, "engine.method: METHOD_PISTACCHIO contradicts method METHOD_EVOCMY");
+  // position_iterations: 0 runs in the simulator, so it is accepted (it was refused).
+  spec = test::SyntheticJob(100, 1);
+  spec.mutable_simulation()->set_position_iterations(0);
+  EXPECT_NE(test::Submit(client, spec), 0u);
+}
+
+// With the design engines, their own checks refuse at submit too (engine::CreateEngineForJob).
+TEST(MasterTest, SubmitRefusesWhatTheEngineWouldRefuse) {
+  MasterOptions options = test::FastMasterOptions(test::TempDir("refuse-engine"));
+  options.engines = DefaultEngineFactory();
+  test::MasterThread master(options);
+  Client client(master.endpoint(), 2000);
+  proto::JobSpec spec = test::SyntheticJob(1000, 1);
+  spec.mutable_engine()->mutable_evolution()->set_population(20);
+  spec.mutable_engine()->mutable_evolution()->set_elites(20);
+  const absl::Status expected = engine::ValidateJob(spec);
+  ASSERT_FALSE(expected.ok());
+  EXPECT_EQ(expected.message().rfind("engine: ", 0), 0u) << expected;
+  ExpectRefused(client, spec, std::string(expected.message()));
+  spec = test::SyntheticJob(999, 1);  // less than one generation of 100 x 10
+  ExpectRefused(client, spec, "engine: ");
+  EXPECT_NE(test::Submit(client, test::SyntheticJob(1000, 1)), 0u);
+}
+
 // A job's evaluations come over the connection page by page, in evaluation order, equal to
 // the CSV the master writes on its own machine.
 TEST(MasterTest, EvaluationsArePagedOverTheConnection) {

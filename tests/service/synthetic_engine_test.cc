@@ -25,7 +25,7 @@ TEST(SyntheticEngineTest, RestoredEngineReissuesUnfinishedTasksAndEndsTheSame) {
   EngineFactory f = SyntheticEngineFactory();
   proto::JobSpec spec = test::SyntheticJob(100, 11);
   test::ReferenceRun reference = test::RunInProcess(f, spec, 3);
-  auto engine = f.create(EngineConfigForJob(spec));
+  auto engine = f.create(engine::EngineConfigForJob(spec));
   ASSERT_TRUE(engine.ok());
   // Half of the first generation, then save.
   std::vector<engine::EvaluationTask> tasks = (*engine)->TakeReadyTasks();

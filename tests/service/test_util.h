@@ -17,7 +17,7 @@
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/service/client.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/service/master.h"
 #include "shepherd/worker/synthetic.h"
 #include "shepherd/worker/worker.h"
@@ -151,7 +151,7 @@ struct ReferenceRun {
 inline ReferenceRun RunInProcess(const EngineFactory& engines, const proto::JobSpec& spec,
                                  std::uint64_t shuffle_seed) {
   ReferenceRun run;
-  auto engine = engines.create(EngineConfigForJob(spec));
+  auto engine = engines.create(engine::EngineConfigForJob(spec));
   EXPECT_TRUE(engine.ok()) << engine.status();
   Rng shuffle(shuffle_seed);  // order of arrival only, never a result's input
   while (!(*engine)->Done()) {

@@ -4,4 +4,5 @@ shepherd_test(sim_test
 # Runs the `shepherd` binary (multi-process): needs the whole build.
 shepherd_test(sim_process_test
   SOURCES process_determinism_test.cc
+  LIBS shepherd_common
   LABELS e2e slow)

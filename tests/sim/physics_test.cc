@@ -209,14 +209,8 @@ TEST(EpisodeTest, BadSettingsNameTheField) {
   auto r = RunEpisode({}, s, 1, Rwalk(), control::SheepFactory(SheepKind::kAttraction));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status().message().find("physics_substeps"), std::string_view::npos);
-  s = SimulationSettings{};
-  s.camera_range = -1;
-  EXPECT_NE(RunEpisode({}, s, 1, Rwalk(), control::SheepFactory(SheepKind::kAttraction))
-                .status()
-                .message()
-                .find("camera_range"),
-            std::string_view::npos);
+  // The simulator runs the one validator (its bounds: tests/common/simulation_settings_test.cc).
+  EXPECT_EQ(r.status().message(), ValidateSimulationSettings(s).message());
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "gtest/gtest.h"
+#include "shepherd/common/subprocess.h"
 
 namespace {
 
@@ -18,16 +19,14 @@ std::string Binary() {
   return std::string(dir ? dir : ".") + "/cli/shepherd";
 }
 
-// Runs a shell command; returns its stdout, and its exit status in *status.
+// Runs a shell command (common/subprocess.h); returns its stdout, and in *status its exit
+// code (-1 if killed by a signal or not started).
 std::string RunCommand(const std::string& command, int* status) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  *status = pclose(pipe);
-  return out;
+  shepherd::SpawnOptions options;
+  options.argv = {"/bin/sh", "-c", command};
+  auto run = shepherd::RunCapturingStdout(options);
+  *status = run.ok() && run->exit.signal == 0 ? run->exit.code : -1;
+  return run.ok() ? run->out : std::string();
 }
 
 std::string ReadFile(const std::string& path) {

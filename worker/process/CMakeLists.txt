@@ -2,5 +2,5 @@
 # heartbeats, reconnect) and the synthetic evaluator of --zero-cost.
 shepherd_library(shepherd_worker_lib
   SOURCES src/worker.cc src/simulator_evaluator.cc src/synthetic.cc
-  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_wire shepherd_eval cppzmq Threads::Threads
+  PUBLIC_LIBS shepherd_proto shepherd_common shepherd_job shepherd_wire shepherd_eval cppzmq Threads::Threads
               absl::status absl::statusor absl::strings spdlog::spdlog CLI11::CLI11)

@@ -12,20 +12,6 @@
 
 namespace shepherd::experiment {
 
-proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
-  proto::JobSpec job;
-  job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(run.method, run.scenario, run.run)));
-  job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
-                                                   : proto::METHOD_EVOCMY);
-  job.set_scenario(shepherd::ScenarioName(run.scenario));
-  job.set_budget(e.budget);
-  job.set_seed(run.run_seed);
-  *job.mutable_engine()->mutable_frace() = e.spec.frace();
-  *job.mutable_engine()->mutable_evolution() = e.spec.evolution();
-  *job.mutable_simulation() = e.spec.simulation();
-  return job;
-}
-
 namespace {
 
 // The job's evaluations, read from the master over the connection (any machine).

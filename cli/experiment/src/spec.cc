@@ -10,6 +10,8 @@
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
+#include "shepherd/engine/job_config.h"
+#include "shepherd/job/settings_proto.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -25,21 +27,6 @@ class FirstError final : public google::protobuf::io::ErrorCollector {
  private:
   std::string error_;
 };
-
-absl::Status ApplySettings(const proto::SimulationSettings& p, sim::SimulationSettings& s) {
-  if (p.has_shepherds()) s.shepherds = p.shepherds();
-  if (p.has_sheep()) s.sheep = p.sheep();
-  if (p.has_control_steps()) s.control_steps = p.control_steps();
-  if (p.has_control_period()) s.control_period = p.control_period();
-  if (p.has_physics_substeps()) s.physics_substeps = p.physics_substeps();
-  if (p.has_velocity_iterations()) s.velocity_iterations = p.velocity_iterations();
-  if (p.has_position_iterations()) s.position_iterations = p.position_iterations();
-  if (p.has_noise()) s.noise = p.noise();
-  if (p.has_camera_range()) s.camera_range = p.camera_range();
-  absl::Status valid = sim::ValidateSettings(s);
-  if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat("simulation: ", valid.message()));
-  return absl::OkStatus();
-}
 
 }  // namespace
 
@@ -93,7 +80,8 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
   e.runs = spec.runs();
   e.budget = spec.budget();
   e.confidence = spec.confidence();
-  absl::Status settings = ApplySettings(spec.simulation(), e.settings);
+  e.settings = SimulationSettingsFromProto(spec.simulation());
+  absl::Status settings = ValidateSimulationSettings(e.settings);
   if (!settings.ok()) return bad(std::string(settings.message()));
   return e;
 }
@@ -117,7 +105,7 @@ std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scena
       e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", shepherd::ScenarioName(s)), run));
 }
 
-std::uint64_t EngineSeed(std::uint64_t run_seed) { return DeriveSeed(run_seed, "engine", 0); }
+std::uint64_t EngineSeed(std::uint64_t run_seed) { return engine::EngineSeedForJob(run_seed); }
 
 std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int run) {
   return ClampSeedForExport(
@@ -138,16 +126,22 @@ std::vector<PlannedRun> Plan(const Experiment& e) {
   return plan;
 }
 
+proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
+  proto::JobSpec job;
+  job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(run.method, run.scenario, run.run)));
+  job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
+                                                   : proto::METHOD_EVOCMY);
+  job.set_scenario(shepherd::ScenarioName(run.scenario));
+  job.set_budget(e.budget);
+  job.set_seed(run.run_seed);
+  *job.mutable_engine()->mutable_frace() = e.spec.frace();
+  *job.mutable_engine()->mutable_evolution() = e.spec.evolution();
+  *job.mutable_simulation() = e.spec.simulation();
+  return job;
+}
+
 proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run) {
-  proto::EngineConfig config;
-  config.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
-                                                      : proto::METHOD_EVOCMY);
-  config.set_budget(e.budget);
-  config.set_seed(EngineSeed(run.run_seed));
-  config.add_instances(shepherd::ScenarioName(run.scenario));
-  *config.mutable_frace() = e.spec.frace();
-  *config.mutable_evolution() = e.spec.evolution();
-  return config;
+  return engine::EngineConfigForJob(JobSpecFor(e, run));
 }
 
 absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s) {

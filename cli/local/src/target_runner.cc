@@ -1,24 +1,19 @@
-// irace 3.x's target-runner calling convention, run with posix_spawn.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
+// irace 3.x's target-runner calling convention, run as a child process (common/subprocess.h).
 #include <cstdlib>
-#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "shepherd/common/subprocess.h"
 #include "shepherd/local/local_runner.h"
-
-extern char** environ;
 
 namespace shepherd::local {
 namespace {
 
+// Runs the target runner (found on PATH like irace's system2) in `working_dir`, its stdout
+// captured; exit_status as a shell reports it (128 + signal for a killed process).
 struct ProcessOutput {
   int exit_status = 0;
   std::string out;
@@ -26,42 +21,16 @@ struct ProcessOutput {
 
 absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args,
                                          const std::string& working_dir) {
-  int fds[2];
-  if (pipe(fds) != 0) return absl::InternalError(absl::StrCat("pipe: ", std::strerror(errno)));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  posix_spawn_file_actions_addclose(&actions, fds[1]);
-  if (!working_dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
-    return absl::FailedPreconditionError(
-        absl::StrCat("target runner '", args[0], "': cannot start: ", std::strerror(rc)));
+  SpawnOptions options;
+  options.argv = args;
+  options.search_path = true;
+  options.working_dir = working_dir;
+  auto run = RunCapturingStdout(options);
+  if (!run.ok()) {
+    return absl::FailedPreconditionError(absl::StrCat("target runner ", run.status().message()));
   }
-  ProcessOutput result;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n > 0) {
-      result.out.append(buffer, static_cast<size_t>(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
+  return ProcessOutput{run->exit.signal != 0 ? 128 + run->exit.signal : run->exit.code,
+                       std::move(run->out)};
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/engine/statistics.h"
 #include "shepherd/report/method.h"
 #include "shepherd/report/svg.h"
@@ -201,7 +202,7 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
         const double half = slot * 0.3, indent = half * 0.45;
         const double x0 = mid - half, x1 = mid + half;
         svg.BeginGroup(absl::StrCat("class=\"box\" data-method=\"", methods[i], "\" data-n=\"", s.n,
-                                    "\" data-median=\"", ExactNumber(s.median), "\""));
+                                    "\" data-median=\"", Exact17g(s.median), "\""));
         const std::string whisker = "stroke=\"#000000\" stroke-dasharray=\"3 2\"";
         svg.Line(mid, f.Y(s.upper_hinge), mid, f.Y(s.upper_whisker), whisker);
         svg.Line(mid, f.Y(s.lower_hinge), mid, f.Y(s.lower_whisker), whisker);
@@ -260,7 +261,7 @@ std::string FriedmanSvg(const FriedmanSummary& f) {
     const double y = top + row * (i + 0.5);
     const auto [a, b] = f.intervals[i];
     svg.BeginGroup(absl::StrCat("class=\"rank\" data-method=\"", f.methods[i], "\" data-rank-sum=\"",
-                                ExactNumber(f.rank_sums[i]), "\""));
+                                Exact17g(f.rank_sums[i]), "\""));
     svg.Text(left - 8, y + 4, Label(f.methods[i]), "font-size=\"12\" font-family=\"monospace\"", "end");
     svg.Line(X(a), y, X(b), y, "stroke=\"#000000\" stroke-width=\"1.5\"");
     svg.Line(X(a), y - 7, X(a), y + 7, "stroke=\"#000000\" stroke-width=\"1.5\"");

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "shepherd/common/exact_double.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -126,27 +127,20 @@ absl::StatusOr<std::vector<std::string>> SplitCsvLine(std::string_view line) {
   return fields;
 }
 
-std::string ExactNumber(double v) {
-  if (std::isnan(v)) return "nan";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 std::string FormatRow(const EvaluationRow& r) {
   return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.task, ",", r.candidate, ",",
-                      r.instance, ",", r.seed, ",", ExactNumber(r.cost), ",", ExactNumber(r.score));
+                      r.instance, ",", r.seed, ",", Exact17g(r.cost), ",", Exact17g(r.score));
 }
 
 std::string FormatRow(const DesignRow& r) {
   return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.seed, ",", r.engine_seed, ",",
-                      r.budget, ",", r.evaluations, ",", ExactNumber(r.estimated_cost), ",",
+                      r.budget, ",", r.evaluations, ",", Exact17g(r.estimated_cost), ",",
                       CsvField(r.design_file), ",", CsvField(r.design));
 }
 
 std::string FormatRow(const AssessmentRow& r) {
   return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.seed, ",",
-                      ExactNumber(r.score), ",", ExactNumber(r.cost));
+                      Exact17g(r.score), ",", Exact17g(r.cost));
 }
 
 absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_all) {

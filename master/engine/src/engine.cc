@@ -1,4 +1,4 @@
-// CreateEngine / RestoreEngine: dispatch on the method.
+// CreateEngine / ValidateEngineConfig / RestoreEngine: dispatch on the method.
 #include "shepherd/engine/engine.h"
 
 #include "absl/strings/str_cat.h"
@@ -17,6 +17,10 @@ absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& 
     default:
       return absl::InvalidArgumentError(absl::StrCat("method: unknown value ", config.method()));
   }
+}
+
+absl::Status ValidateEngineConfig(const proto::EngineConfig& config) {
+  return CreateEngine(config).status();
 }
 
 absl::StatusOr<std::unique_ptr<Engine>> RestoreEngine(const proto::EngineState& state) {

@@ -4,33 +4,28 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
+#include "shepherd/common/genome_text.h"
 #include "shepherd/common/rng.h"
-
-#include "shepherd/common/exact_double.h"
 
 namespace shepherd::engine {
 namespace {
 
-constexpr int kGenomeSize = 192;  // 8 outputs x 24 inputs
-constexpr double kWeightLimit = 5.0;
+constexpr int kGenomeSize = kEvoWeights;  // 8 outputs x 24 inputs (common/genome_text.h)
+constexpr double kWeightLimit = kEvoWeightBound;
 // The mutation treats the last 20% of the genome differently; 20% of 192 is 38.4 weights,
 // we take the last 38 (indexes 154..191).
 constexpr int kTailStart = kGenomeSize - kGenomeSize / 5;
 
-std::string GenomeLine(const std::vector<double>& weights) {
-  std::string line = "evocmy";
-  line.reserve(8 + 24 * weights.size());
-  for (double w : weights) {
-    line += ' ';
-    AppendExactDouble(w, &line);
-  }
-  return line;
+// The genome line of a stored individual (common/genome_text.h).
+std::string GenomeLine(const google::protobuf::RepeatedField<double>& weights) {
+  return PrintGenome(std::span<const double>(weights.data(), weights.size()));
 }
 
 class EvolutionEngine : public Engine {
@@ -137,7 +132,7 @@ class EvolutionEngine : public Engine {
     const auto& best = state_.best();
     Design d;
     d.candidate = best.id();
-    d.controller = GenomeLine({best.weights().begin(), best.weights().end()});
+    d.controller = GenomeLine(best.weights());
     d.evaluations = best.total_evaluations();
     d.estimated_cost = best.total_evaluations() > 0 ? best.total_cost_sum() / best.total_evaluations() : 0.0;
     return d;
@@ -178,7 +173,7 @@ class EvolutionEngine : public Engine {
     // Each individual is evaluated on every seed of the generation: format its genome once.
     auto cached = genome_cache_.find(ind.id());
     if (cached == genome_cache_.end()) {
-      cached = genome_cache_.emplace(ind.id(), GenomeLine({ind.weights().begin(), ind.weights().end()})).first;
+      cached = genome_cache_.emplace(ind.id(), GenomeLine(ind.weights())).first;
     }
     t.controller = cached->second;
     t.instance_index = task.slot();

@@ -18,14 +18,13 @@
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
 #include "shepherd/common/parameter_space.h"
+#include "shepherd/common/pistacchio_space.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/frace.h"
 #include "shepherd/engine/sampling.h"
 #include "shepherd/engine/statistics.h"
 
 namespace shepherd::engine {
-
-extern const std::string_view kPistacchioSpaceText;
 
 namespace {
 
@@ -703,7 +702,7 @@ absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {
     if (config.method() == proto::METHOD_IRACE) {
       return absl::InvalidArgumentError("parameter_space: empty (METHOD_IRACE needs an irace parameters file)");
     }
-    text = kPistacchioSpaceText;
+    text = shepherd::PistacchioSpaceText();
     if (text.empty()) {
       return absl::FailedPreconditionError(
           "parameter_space: Pistacchio's space (configs/pistacchio/parameters.txt) was not compiled in");
@@ -744,7 +743,7 @@ absl::StatusOr<std::unique_ptr<Engine>> RestoreFRaceEngine(const proto::EngineSt
   return std::unique_ptr<Engine>(std::move(*engine));
 }
 
-std::string_view PistacchioSpaceText() { return kPistacchioSpaceText; }
+std::string_view PistacchioSpaceText() { return shepherd::PistacchioSpaceText(); }
 
 std::optional<RaceSnapshot> InspectRace(const Engine& engine) {
   const auto* frace = dynamic_cast<const FRaceEngine*>(&engine);

@@ -14,7 +14,7 @@
 
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/service/job_store.h"
 #include "shepherd/service/wire.h"
 #include "spdlog/spdlog.h"
@@ -326,7 +326,7 @@ absl::Status Master::Impl::RestoreJobs() {
         engine = options_.engines.restore(state);
       }
     } else {
-      engine = options_.engines.create(EngineConfigForJob(job.spec));
+      engine = options_.engines.create(engine::EngineConfigForJob(job.spec));
     }
     auto records = store_->LoadEvaluations(row.job_id());
     if (!records.ok()) return records.status();
@@ -1123,7 +1123,7 @@ std::optional<proto::Envelope> Master::Impl::CheckJobLimits(const proto::JobSpec
     why = absl::StrCat("the master has ", open, " open jobs, its limit (--max-open-jobs ",
                        options_.max_open_jobs, "); try again when one has finished");
   } else if (options_.max_evaluations_per_job > 0) {
-    const std::int64_t step = EvaluationsPerStep(EngineConfigForJob(spec));
+    const std::int64_t step = EvaluationsPerStep(engine::EngineConfigForJob(spec));
     if (step > options_.max_evaluations_per_job) {
       why = absl::StrCat("one step of this job's engine holds up to ", step,
                          " evaluations, more than a job may hold in the master "
@@ -1143,14 +1143,9 @@ proto::Envelope Master::Impl::OnSubmit(const proto::SubmitJob& m, const std::str
                                        std::uint64_t rid) {
   // The limits first: refusing is cheap, so a flood of submits over a limit costs little.
   if (auto refused = CheckJobLimits(m.spec(), owner, rid)) return *refused;
-  if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
-    return MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
-  }
-  auto engine = options_.engines.create(EngineConfigForJob(m.spec()));
-  if (!engine.ok()) {
-    return MakeError(proto::ERROR_INVALID_ARGUMENT,
-                     absl::StrCat("engine: ", engine.status().message()), rid);
-  }
+  // The one refusal path of a job (engine/job_config.h): its rules, then its engine's checks.
+  auto engine = engine::CreateEngineForJob(m.spec(), options_.engines.create);
+  if (!engine.ok()) return MakeError(proto::ERROR_INVALID_ARGUMENT, engine.status().message(), rid);
   auto id = store_->InsertJob(m.spec(), UnixMs(), owner);
   if (!id.ok()) return MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);
   Job job;

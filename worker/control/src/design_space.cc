@@ -2,12 +2,12 @@
 
 #include <cstdlib>
 
-#include "embedded_configs.h"
+#include "shepherd/common/pistacchio_space.h"
 #include "shepherd/control/fsm_string.h"
 
 namespace shepherd::control {
 
-std::string_view PistacchioParametersText() { return EmbeddedPistacchioParameters(); }
+std::string_view PistacchioParametersText() { return shepherd::PistacchioSpaceText(); }
 
 const ParameterSpace& PistacchioSpace() {
   static const ParameterSpace* const space = [] {

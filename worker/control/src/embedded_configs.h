@@ -1,6 +1,6 @@
 // Configuration files compiled into shepherd_control (generated at configure time from
-// configs/pistacchio/parameters.txt and configs/manual/*.fsm, see CMakeLists.txt), so that
-// workers need no files at run time.
+// configs/manual/*.fsm, see CMakeLists.txt), so that workers need no files at run time.
+// Pistacchio's space is compiled in once, in common (shepherd/common/pistacchio_space.h).
 #pragma once
 
 #include <string_view>
@@ -8,8 +8,6 @@
 #include <vector>
 
 namespace shepherd::control {
-
-std::string_view EmbeddedPistacchioParameters();
 
 // (scenario name, file text) for every configs/manual/<scenario>.fsm, sorted by name.
 const std::vector<std::pair<std::string_view, std::string_view>>& EmbeddedManualDesigns();

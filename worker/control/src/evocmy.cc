@@ -1,15 +1,11 @@
 #include "shepherd/control/evocmy.h"
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <numbers>
 
 #include "absl/strings/str_cat.h"
-
-#include "shepherd/common/exact_double.h"
 
 namespace shepherd::control {
 namespace {
@@ -67,71 +63,6 @@ void EvoCmyActuators(const EvoCmyOutputVector& o, sim::Actuators& out) {
   static constexpr sim::Led kLeds[] = {sim::Led::kOff, sim::Led::kCyan, sim::Led::kMagenta,
                                        sim::Led::kYellow};
   out.led = kLeds[best - 4];
-}
-
-absl::Status ValidateGenome(const EvoCmyGenome& genome) {
-  if (static_cast<int>(genome.size()) != kEvoWeights) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("genome: ", genome.size(), " weights, need ", kEvoWeights));
-  }
-  for (int i = 0; i < kEvoWeights; ++i) {
-    if (!(genome[i] >= -kEvoWeightBound && genome[i] <= kEvoWeightBound)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("genome: weight ", i, " = ", genome[i], " is out of [-5, 5]"));
-    }
-  }
-  return absl::OkStatus();
-}
-
-std::string PrintGenome(const EvoCmyGenome& genome) {
-  std::string out = "evocmy";
-  out.reserve(8 + 24 * genome.size());
-  for (double w : genome) {
-    out += ' ';
-    AppendExactDouble(w, &out);
-  }
-  return out;
-}
-
-absl::StatusOr<EvoCmyGenome> ParseGenome(std::string_view text) {
-  if (!text.empty() && text.back() == '\n') text.remove_suffix(1);
-  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
-  if (text.find('\n') != std::string_view::npos) {
-    return absl::InvalidArgumentError("genome: must be one line");
-  }
-  std::vector<std::string> words;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
-    const size_t start = pos;
-    while (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
-    if (pos > start) words.emplace_back(text.substr(start, pos - start));
-  }
-  if (words.empty() || words[0] != "evocmy") {
-    return absl::InvalidArgumentError("genome: must start with the word 'evocmy'");
-  }
-  if (static_cast<int>(words.size()) - 1 != kEvoWeights) {
-    return absl::InvalidArgumentError(absl::StrCat("genome: ", words.size() - 1,
-                                                   " weights, need ", kEvoWeights));
-  }
-  EvoCmyGenome genome(kEvoWeights);
-  for (int i = 0; i < kEvoWeights; ++i) {
-    const std::string& w = words[i + 1];
-    bool plain = true;
-    for (char c : w) {
-      plain = plain && (std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
-                        c == '+' || c == 'e' || c == 'E');
-    }
-    char* end = nullptr;
-    const double v = std::strtod(w.c_str(), &end);
-    if (!plain || end != w.c_str() + w.size()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("genome: weight ", i, " '", w, "' is not a number"));
-    }
-    genome[i] = v;
-  }
-  if (auto s = ValidateGenome(genome); !s.ok()) return s;
-  return genome;
 }
 
 void EvoCmyController::Step(const sim::Readings& in, sim::Actuators& out) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "shepherd/common/exact_double.h"
 
 namespace shepherd::control {
 namespace {
@@ -148,8 +149,8 @@ class Fields {
     if (!ParseReal(value, out)) return FieldError("--" + name, "'" + value + "' is not a number");
     if (!(*out >= lo && *out <= hi)) {
       return FieldError("--" + name, absl::StrCat(value, " is out of range [",
-                                                  FormatExactNumber(lo), ", ",
-                                                  FormatExactNumber(hi), "]"));
+                                                  ExactDecimal(lo), ", ",
+                                                  ExactDecimal(hi), "]"));
     }
     if (*out == 0.0) *out = 0.0;  // "-0" reads as 0
     return absl::OkStatus();
@@ -217,24 +218,6 @@ const char* ColorName(int code) {
 }
 
 }  // namespace
-
-std::string FormatExactNumber(double x) {
-  if (x == 0.0 || !std::isfinite(x)) return x == 0.0 ? "0" : (std::isnan(x) ? "nan" : "inf");
-  char buf[512];
-  int precision = 17;
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, x);
-    if (std::strtod(buf, nullptr) == x) {
-      precision = p;
-      break;
-    }
-  }
-  std::snprintf(buf, sizeof buf, "%.*e", precision - 1, x);
-  const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
-  const int decimals = std::max(0, precision - 1 - exponent);
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
 
 absl::StatusOr<Fsm> ParseFsm(std::string_view text) {
   Fields fields;
@@ -321,7 +304,7 @@ std::string PrintFsm(const Fsm& fsm) {
     switch (st.behaviour) {
       case BehaviourId::kExploration: absl::StrAppend(&out, " --rwm", i, " ", st.rwm); break;
       case BehaviourId::kCircling:
-        absl::StrAppend(&out, " --ang", i, " ", FormatExactNumber(st.angle));
+        absl::StrAppend(&out, " --ang", i, " ", ExactDecimal(st.angle));
         break;
       case BehaviourId::kColorFollowing:
       case BehaviourId::kColorElusion: absl::StrAppend(&out, " --clr", i, " ", st.color); break;
@@ -335,7 +318,7 @@ std::string PrintFsm(const Fsm& fsm) {
       const int k = t.target < i ? t.target : t.target - 1;
       absl::StrAppend(&out, " --n", i, "x", j, " ", k, " --c", i, "x", j, " ",
                       static_cast<int>(t.condition), " --p", i, "x", j, " ",
-                      FormatExactNumber(t.probability));
+                      ExactDecimal(t.probability));
       if (t.condition == ConditionId::kColorDetection) {
         absl::StrAppend(&out, " --l", i, "x", j, " ", t.color);
       }
@@ -362,7 +345,7 @@ std::string FsmToDot(const Fsm& fsm, std::string_view graph_name) {
     switch (st.behaviour) {
       case BehaviourId::kExploration: params = absl::StrCat("\\ntau = ", st.rwm); break;
       case BehaviourId::kCircling:
-        params = absl::StrCat("\\nangle = ", FormatExactNumber(st.angle), " deg");
+        params = absl::StrCat("\\nangle = ", ExactDecimal(st.angle), " deg");
         break;
       case BehaviourId::kColorFollowing:
       case BehaviourId::kColorElusion: params = absl::StrCat("\\n", ColorName(st.color)); break;
@@ -379,7 +362,7 @@ std::string FsmToDot(const Fsm& fsm, std::string_view graph_name) {
       if (t.condition == ConditionId::kColorDetection) {
         absl::StrAppend(&label, " ", ColorName(t.color));
       }
-      absl::StrAppend(&label, "\\np = ", FormatExactNumber(t.probability));
+      absl::StrAppend(&label, "\\np = ", ExactDecimal(t.probability));
       absl::StrAppend(&out, "  s", i, " -> s", t.target, " [label=\"", label, "\"];\n");
     }
   }

@@ -4,6 +4,7 @@
 
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/job/settings_proto.h"
 
 namespace shepherd::worker {
 
@@ -16,16 +17,7 @@ EvaluateFn SimulatorEvaluator() {
     request.controller = e.controller();
     request.scenario = *scenario;
     request.seed = e.seed();
-    sim::SimulationSettings& out = request.settings;
-    if (s.has_shepherds()) out.shepherds = s.shepherds();
-    if (s.has_sheep()) out.sheep = s.sheep();
-    if (s.has_control_steps()) out.control_steps = s.control_steps();
-    if (s.has_control_period()) out.control_period = s.control_period();
-    if (s.has_physics_substeps()) out.physics_substeps = s.physics_substeps();
-    if (s.has_velocity_iterations()) out.velocity_iterations = s.velocity_iterations();
-    if (s.has_position_iterations()) out.position_iterations = s.position_iterations();
-    if (s.has_noise()) out.noise = s.noise();
-    if (s.has_camera_range()) out.camera_range = s.camera_range();
+    request.settings = SimulationSettingsFromProto(s);
     auto outcome = eval::Evaluate(request);
     if (!outcome.ok()) return outcome.status();
     return EvaluationOutput{outcome->cost, outcome->score, outcome->wall_seconds};

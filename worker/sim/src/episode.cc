@@ -12,31 +12,6 @@
 
 namespace shepherd::sim {
 
-absl::Status ValidateSettings(const SimulationSettings& s) {
-  auto bad = [](const char* field, const char* rule) {
-    return absl::InvalidArgumentError(std::string("simulation setting ") + field + " " + rule);
-  };
-  if (s.shepherds < 0) return bad("shepherds", "must be >= 0");
-  if (s.sheep < 0) return bad("sheep", "must be >= 0");
-  if (s.control_steps < 0) return bad("control_steps", "must be >= 0");
-  if (!(s.control_period > 0.0) || !std::isfinite(s.control_period)) {
-    return bad("control_period", "must be a positive number of seconds");
-  }
-  if (s.physics_substeps < 1 || s.physics_substeps > 100) {
-    return bad("physics_substeps", "must be in [1, 100]");
-  }
-  if (s.velocity_iterations < 1 || s.velocity_iterations > 100) {
-    return bad("velocity_iterations", "must be in [1, 100]");
-  }
-  if (s.position_iterations < 0 || s.position_iterations > 100) {
-    return bad("position_iterations", "must be in [0, 100]");
-  }
-  if (!(s.camera_range > 0.0) || !std::isfinite(s.camera_range)) {
-    return bad("camera_range", "must be a positive number of metres");
-  }
-  return absl::OkStatus();
-}
-
 EpisodeLayout MissionLayout(Mission mission, double scale) {
   return EpisodeLayout{MissionArena(mission, scale), StartRadius(mission, scale)};
 }
@@ -55,7 +30,7 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
                                          EpisodeObserver* observer) {
-  if (absl::Status s = ValidateSettings(settings); !s.ok()) return s;
+  if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
   if (!shepherds || !sheep) return absl::InvalidArgumentError("missing controller factory");
   const int total = settings.shepherds + settings.sheep;
   absl::StatusOr<std::vector<Pose>> poses =

@@ -20,10 +20,6 @@ struct MasterDesign {
   std::vector<EvaluationRow> evaluations;  // in task order
 };
 
-// The job of a design run: the run's seed as the job's seed (so its engine is the one a local
-// run creates), the experiment's engine options and simulation settings.
-proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
-
 // Submits the run's job to `endpoint`, polls it every second (progress lines to `progress`),
 // and reads its result; the master's evaluations CSV must be readable from here (same machine
 // or shared folder). `stop` set: the job is cancelled and Cancelled returned. Both key files

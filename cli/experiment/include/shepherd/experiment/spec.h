@@ -10,6 +10,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/engine.pb.h"
 #include "shepherd/experiment.pb.h"
+#include "shepherd/job.pb.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/common/scenario.h"
 #include "shepherd/report/method.h"
@@ -38,7 +39,7 @@ std::string CanonicalText(const Experiment& experiment);
 // Seeds (all kept below 2^53, seeds.h):
 //   design run r of method m on scenario s: DeriveSeed(seed, "run/<m>/<s>", r); it plays the
 //     role of a job's seed: the engine's generator is DeriveSeed(run seed, "engine", 0), as
-//     for `shepherd submit` (service::EngineConfigForJob), so --local and --master agree.
+//     for `shepherd submit` (engine::EngineConfigForJob), so --local and --master agree.
 //   assessment r on scenario s: DeriveSeed(seed, "assess/<s>", r), shared by every method
 //     (paired observations; fresh: no engine ever draws it).
 std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run);
@@ -58,7 +59,11 @@ struct PlannedRun {
 // (so a partial experiment has every scenario).
 std::vector<PlannedRun> Plan(const Experiment& e);
 
-// The engine configuration of an automatic design run.
+// The job of an automatic design run: the run's seed as the job's seed, the experiment's
+// engine options and simulation settings. `--master` submits it; a local run gives it to
+// EngineConfigFor, so both run the same engine.
+proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
+// The engine configuration of an automatic design run: engine::EngineConfigForJob(JobSpecFor).
 proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run);
 
 // The controller of a manual or rwalk design (the manual FSM of the scenario, R-Walk's FSM).

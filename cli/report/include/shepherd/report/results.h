@@ -73,7 +73,6 @@ absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_a
 std::string CsvField(std::string_view field);
 // Splits one CSV line into fields. Error: an unterminated quote.
 absl::StatusOr<std::vector<std::string>> SplitCsvLine(std::string_view line);
-// Doubles with 17 significant digits ("nan" for NaN).
-std::string ExactNumber(double v);
+// Doubles in these files: shepherd::Exact17g (common/exact_double.h).
 
 }  // namespace shepherd::experiment

@@ -78,6 +78,9 @@ class Engine {
 
 // A new engine for `config` (see engine.proto). Error: an invalid configuration, named.
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& config);
+// OK when CreateEngine(config) would succeed, else its error: the same checks, by making the
+// engine and dropping it (so the rules are written once, in the engines).
+absl::Status ValidateEngineConfig(const proto::EngineConfig& config);
 // An engine that continues from a saved state. Error: a corrupt or inconsistent state.
 absl::StatusOr<std::unique_ptr<Engine>> RestoreEngine(const proto::EngineState& state);
 

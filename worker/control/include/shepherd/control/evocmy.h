@@ -16,14 +16,17 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/common/genome_text.h"
 #include "shepherd/sim/robot_io.h"
 
 namespace shepherd::control {
 
-inline constexpr int kEvoInputs = 24;
-inline constexpr int kEvoOutputs = 8;
-inline constexpr int kEvoWeights = kEvoInputs * kEvoOutputs;  // 192
-inline constexpr double kEvoWeightBound = 5.0;                // each weight in [-5, 5]
+// The sizes, the weight bound and the genome text are common vocabulary (the engine writes
+// genomes): shepherd/common/genome_text.h.
+using shepherd::kEvoInputs;
+using shepherd::kEvoOutputs;
+using shepherd::kEvoWeightBound;
+using shepherd::kEvoWeights;
 
 // Index of the first input of each group.
 inline constexpr int kEvoProximityInput = 0;
@@ -43,15 +46,11 @@ EvoCmyOutputVector EvoCmyOutputs(const EvoCmyGenome& genome, const EvoCmyInputVe
 // Wheels and LEDs from the outputs.
 void EvoCmyActuators(const EvoCmyOutputVector& o, sim::Actuators& out);
 
-// 192 finite weights in [-5, 5]; error names the weight's index.
-absl::Status ValidateGenome(const EvoCmyGenome& genome);
-
-// Genome text: one line "evocmy w0 w1 ... w191" (single spaces, each weight the shortest
-// decimal that reads back bit for bit, common/exact_double.h). ParseGenome accepts any whitespace between words and a trailing newline, and
-// rejects a missing "evocmy" tag, a wrong count, a non-number, or a weight out of bounds,
-// with InvalidArgument naming it.
-std::string PrintGenome(const EvoCmyGenome& genome);
-absl::StatusOr<EvoCmyGenome> ParseGenome(std::string_view text);
+// ValidateGenome (192 finite weights in [-5, 5]), PrintGenome and ParseGenome: the one genome
+// text format, common/genome_text.h.
+using shepherd::ParseGenome;
+using shepherd::PrintGenome;
+using shepherd::ValidateGenome;
 
 // The network as a controller (deterministic: it draws no random numbers). Thread-compatible.
 class EvoCmyController final : public sim::Controller {

@@ -25,8 +25,7 @@ absl::StatusOr<Fsm> ParseFsm(std::string_view text);
 // shortest decimal text that reads back exactly. ParseFsm(PrintFsm(x)) == x.
 std::string PrintFsm(const Fsm& fsm);
 
-// Number text used by PrintFsm (shortest exact decimal, no exponent): also for other formats.
-std::string FormatExactNumber(double x);
+// Numbers in PrintFsm and FsmToDot: shepherd::ExactDecimal (common/exact_double.h).
 
 // A readable Graphviz (dot) rendering: one node per state labelled with its behaviour and
 // parameters (filled with its LED colour), one edge per transition labelled with its

@@ -11,26 +11,13 @@
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/robot_io.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/common/simulation_settings.h"
 
 namespace shepherd::sim {
 
-// Everything about an episode other than the scenario and the controllers. Defaults are
-// SPEC section 1-2's values.
-struct SimulationSettings {
-  int shepherds = 5;
-  int sheep = 10;
-  int control_steps = 1200;       // T = 120 s at 0.1 s a step
-  double control_period = 0.1;    // s
-  int physics_substeps = 2;       // Box2D world steps per control step
-  int velocity_iterations = 4;
-  int position_iterations = 2;
-  bool noise = true;              // wheel, proximity and ground noise
-  double camera_range = 0.40;     // m, between centres
-  bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
-};
-
-// OK, or InvalidArgument naming the first field out of range.
-absl::Status ValidateSettings(const SimulationSettings& settings);
+// The settings and their bounds are common vocabulary (the master checks them at submit);
+// RunEpisode refuses what shepherd::ValidateSimulationSettings refuses.
+using shepherd::SimulationSettings;
 
 enum class Role : std::uint8_t { kShepherd = 0, kSheep = 1 };
 

@@ -1,13 +1,11 @@
-#include "shepherd/service/job_spec.h"
+#include "shepherd/job/job_spec.h"
 
 #include <cstdlib>
 #include <filesystem>
 
 #include "gtest/gtest.h"
-#include "shepherd/service/engine_factory.h"
-#include "shepherd/common/seeds.h"
 
-namespace shepherd::service {
+namespace shepherd {
 namespace {
 
 TEST(JobSpecTest, ParsesTextFormat) {
@@ -50,8 +48,16 @@ TEST(JobSpecTest, ValidationNamesTheField) {
       {"method: METHOD_EVOCMY budget: 5", "scenario"},
       {"method: METHOD_EVOCMY scenario: \"herding-c9\" budget: 5", "scenario"},
       {"method: METHOD_EVOCMY scenario: \"herding-c2\"", "budget"},
-      {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5 simulation { shepherds: 0 }",
-       "simulation.shepherds"},
+      {"method: METHOD_EVOCMY engine { instances: \"nope-c7\" } budget: 5",
+       "engine.instances[0]"},
+      {"method: METHOD_EVOCMY scenario: \"herding-c2\" engine { method: METHOD_PISTACCHIO }"
+       " budget: 5",
+       "engine.method"},
+      // The settings' bounds are covered once, in simulation_settings_test.cc: here only that
+      // a job uses that validator, with one line naming the field.
+      {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
+       " simulation { physics_substeps: 1000 }",
+       "job: simulation.physics_substeps must be in [1, 100], got 1000"},
   };
   for (const Case& c : cases) {
     auto spec = ParseJobSpec(c.text, "job");
@@ -61,20 +67,12 @@ TEST(JobSpecTest, ValidationNamesTheField) {
   }
 }
 
-TEST(JobSpecTest, EngineConfigTakesTheJobsFields) {
-  proto::JobSpec spec;
-  spec.set_method(proto::METHOD_EVOCMY);
-  spec.set_scenario("aggregation-c1");
-  spec.set_budget(2000);
-  spec.set_seed(9);
-  spec.mutable_engine()->mutable_evolution()->set_population(20);
-  proto::EngineConfig c = EngineConfigForJob(spec);
-  EXPECT_EQ(c.method(), proto::METHOD_EVOCMY);
-  EXPECT_EQ(c.budget(), 2000);
-  EXPECT_EQ(c.seed(), DeriveSeed(9, "engine", 0));
-  ASSERT_EQ(c.instances_size(), 1);
-  EXPECT_EQ(c.instances(0), "aggregation-c1");
-  EXPECT_EQ(c.evolution().population(), 20);
+TEST(JobSpecTest, SettingsTheSimulatorAcceptsAreAccepted) {
+  // position_iterations: 0 was refused here and accepted by the simulator (issue 12).
+  auto spec = ParseJobSpec("method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
+                           " simulation { position_iterations: 0 }",
+                           "job");
+  EXPECT_TRUE(spec.ok()) << spec.status();
 }
 
 TEST(JobSpecTest, MissingFileIsNamed) {
@@ -84,25 +82,4 @@ TEST(JobSpecTest, MissingFileIsNamed) {
 }
 
 }  // namespace
-}  // namespace shepherd::service
-
-namespace shepherd::service {
-namespace {
-
-TEST(JobSpecTest, ShippedJobFilesAreValidForTheirEngines) {
-  const char* source = std::getenv("SHEPHERD_SOURCE_DIR");
-  const std::filesystem::path dir = std::filesystem::path(source ? source : ".") / "configs/jobs";
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".txtpb") continue;
-    ++files;
-    auto spec = LoadJobSpecFile(entry.path().string());
-    ASSERT_TRUE(spec.ok()) << spec.status();
-    auto engine = DefaultEngineFactory().create(EngineConfigForJob(*spec));
-    EXPECT_TRUE(engine.ok()) << entry.path() << ": " << engine.status();
-  }
-  EXPECT_GE(files, 2);
-}
-
-}  // namespace
-}  // namespace shepherd::service
+}  // namespace shepherd

@@ -1,4 +1,4 @@
-#include "shepherd/service/job_spec.h"
+#include "shepherd/job/job_spec.h"
 
 #include <algorithm>
 #include <cstring>
@@ -8,10 +8,11 @@
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/io/tokenizer.h"
 #include "google/protobuf/text_format.h"
-#include "shepherd/common/seeds.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/common/simulation_settings.h"
+#include "shepherd/job/settings_proto.h"
 
-namespace shepherd::service {
+namespace shepherd {
 namespace {
 
 // Keeps the first error as "LINE:COLUMN: message" (1-based).
@@ -56,14 +57,6 @@ class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
   std::string error_;
 };
 
-absl::Status Positive(std::string_view field, bool has, double value) {
-  if (has && !(value > 0)) {
-    return absl::InvalidArgumentError(absl::StrCat("simulation.", std::string(field), " must be > 0, got ",
-                                                   value));
-  }
-  return absl::OkStatus();
-}
-
 }  // namespace
 
 absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_view source_name) {
@@ -94,7 +87,13 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
     return absl::InvalidArgumentError(
         "method: missing (METHOD_PISTACCHIO, METHOD_EVOCMY or METHOD_IRACE)");
   }
-  if (spec.scenario().empty() && spec.engine().instances().empty()) {
+  const proto::EngineConfig& engine = spec.engine();
+  if (engine.method() != proto::METHOD_UNSPECIFIED && engine.method() != spec.method()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "engine.method: ", proto::Method_Name(engine.method()), " contradicts method ",
+        proto::Method_Name(spec.method()), " (leave it unset)"));
+  }
+  if (spec.scenario().empty() && engine.instances().empty()) {
     return absl::InvalidArgumentError("scenario: missing (e.g. \"herding-c2\")");
   }
   if (!spec.scenario().empty()) {
@@ -103,37 +102,17 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
       return absl::InvalidArgumentError(absl::StrCat("scenario: ", scenario.status().message()));
     }
   }
-  if (spec.budget() <= 0 && spec.engine().budget() <= 0) {
+  for (int i = 0; i < engine.instances_size(); ++i) {
+    auto scenario = shepherd::ParseScenario(engine.instances(i));
+    if (!scenario.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("engine.instances[", i, "]: ", scenario.status().message()));
+    }
+  }
+  if (spec.budget() <= 0 && engine.budget() <= 0) {
     return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
   }
-  const proto::SimulationSettings& s = spec.simulation();
-  if (s.has_sheep() && s.sheep() < 0) {
-    return absl::InvalidArgumentError(absl::StrCat("simulation.sheep must be >= 0, got ", s.sheep()));
-  }
-  for (absl::Status st : {Positive("shepherds", s.has_shepherds(), s.shepherds()),
-                          Positive("control_steps", s.has_control_steps(), s.control_steps()),
-                          Positive("control_period", s.has_control_period(), s.control_period()),
-                          Positive("physics_substeps", s.has_physics_substeps(),
-                                   s.physics_substeps()),
-                          Positive("velocity_iterations", s.has_velocity_iterations(),
-                                   s.velocity_iterations()),
-                          Positive("position_iterations", s.has_position_iterations(),
-                                   s.position_iterations()),
-                          Positive("camera_range", s.has_camera_range(), s.camera_range())}) {
-    if (!st.ok()) return st;
-  }
-  return absl::OkStatus();
+  return ValidateSimulationSettings(SimulationSettingsFromProto(spec.simulation()));
 }
 
-proto::EngineConfig EngineConfigForJob(const proto::JobSpec& spec) {
-  proto::EngineConfig config = spec.engine();
-  if (config.method() == proto::METHOD_UNSPECIFIED) config.set_method(spec.method());
-  if (config.budget() <= 0) config.set_budget(spec.budget());
-  if (config.seed() == 0) config.set_seed(DeriveSeed(spec.seed(), "engine", 0));
-  if (config.instances().empty() && !spec.scenario().empty()) {
-    config.add_instances(spec.scenario());
-  }
-  return config;
-}
-
-}  // namespace shepherd::service
+}  // namespace shepherd

@@ -1,0 +1,42 @@
+// The simulation settings of an episode and the one rule on their values. The simulator
+// (worker/sim RunEpisode) refuses settings this validator refuses, and the master refuses a job
+// whose settings it refuses at submit (common/job), so a job that is accepted can be evaluated.
+// Pure data and a pure function: thread-safe.
+#pragma once
+
+#include "absl/status/status.h"
+
+namespace shepherd {
+
+// Everything about an episode other than the scenario, the seed and the controllers.
+// Defaults are SPEC section 1-2's values. Bounds (inclusive; checked by
+// ValidateSimulationSettings, listed in docs/simulator.md):
+//   shepherds, sheep         >= 0 (an empty group is a valid, if dull, episode)
+//   control_steps            >= 0 (0: score the initial placement)
+//   control_period           finite, > 0 s
+//   physics_substeps         [1, kMaxPhysicsSubsteps]
+//   velocity_iterations      [1, kMaxSolverIterations]
+//   position_iterations      [0, kMaxSolverIterations] (0: Box2D skips position correction)
+//   camera_range             finite, > 0 m
+//   noise, sleeping          any
+struct SimulationSettings {
+  int shepherds = 5;
+  int sheep = 10;
+  int control_steps = 1200;       // T = 120 s at 0.1 s a step
+  double control_period = 0.1;    // s
+  int physics_substeps = 2;       // Box2D world steps per control step
+  int velocity_iterations = 4;
+  int position_iterations = 2;
+  bool noise = true;              // wheel, proximity and ground noise
+  double camera_range = 0.40;     // m, between centres
+  bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
+};
+
+inline constexpr int kMaxPhysicsSubsteps = 100;
+inline constexpr int kMaxSolverIterations = 100;
+
+// OK, or InvalidArgument naming the first field out of range in one line, e.g.
+// "simulation.physics_substeps must be in [1, 100], got 1000".
+absl::Status ValidateSimulationSettings(const SimulationSettings& settings);
+
+}  // namespace shepherd

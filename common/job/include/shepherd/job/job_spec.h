@@ -1,0 +1,30 @@
+// Job files (protobuf text format, configs/jobs/*.txtpb) and the rules a job must follow so
+// that every evaluation it asks for can run: used by the master at submit (with the engine's
+// own checks, engine/job_config.h), by `shepherd submit` / `shepherd run` and by experiments.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "shepherd/job.pb.h"
+
+namespace shepherd {
+
+// Parses job-file text and validates it (ValidateJobSpec). Errors name `source_name`, the line
+// and the column ("quick.txtpb:3:5: Message type ... has no field named ..."), or the invalid
+// field.
+absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_view source_name);
+// Reads and parses a job file. Errors: unreadable file (named), or as ParseJobSpec.
+absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path);
+
+// Checks what the simulator and the job's meaning need: a method; a scenario or
+// engine.instances, each a valid scenario name (the simulator runs nothing else); engine.method
+// unset or equal to method; budget > 0 (here or in engine); simulation settings within
+// ValidateSimulationSettings' bounds (common/simulation_settings.h). It does not run the
+// engine's own checks (engine::ValidateJob does both). Error: InvalidArgument, one line
+// naming the field ("simulation.physics_substeps must be in [1, 100], got 1000").
+absl::Status ValidateJobSpec(const proto::JobSpec& spec);
+
+}  // namespace shepherd
