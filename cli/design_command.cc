@@ -8,6 +8,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "fsm_dot.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
@@ -82,10 +83,10 @@ void RunDesign(const DesignOptions& o) {
   const std::int64_t used = (*engine)->GetProgress().budget_used;
   if (o.json) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
-                ", \"simulations\": %" PRId64 ", \"estimated_cost\": %.17g, \"evaluations\": %d, "
+                ", \"simulations\": %" PRId64 ", \"estimated_cost\": %s, \"evaluations\": %d, "
                 "\"controller\": %s}\n",
                 JsonString(o.method).c_str(), JsonString(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
-                o.seed, used, design->estimated_cost, design->evaluations,
+                o.seed, used, Exact17g(design->estimated_cost).c_str(), design->evaluations,
                 JsonString(design->controller).c_str());
   } else {
     std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),

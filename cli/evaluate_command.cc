@@ -16,6 +16,7 @@
 
 #include "absl/status/statusor.h"
 #include "commands.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/common/scenario.h"
 
@@ -85,7 +86,7 @@ void RunEvaluate(const EvaluateOptions& opt, const std::vector<std::string>& arg
   if (!outcome.ok()) {
     Fail("configuration " + args[0] + ": " + std::string(outcome.status().message()));
   }
-  std::printf("%.17g\n", outcome->cost);
+  std::printf("%s\n", Exact17g(outcome->cost).c_str());
   std::fflush(stdout);
 }
 

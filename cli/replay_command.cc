@@ -9,6 +9,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "controller_arg.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/replay/replay.h"
@@ -58,9 +59,10 @@ void RunReplay(const ReplayOptions& opt) {
   out << page;
   out.close();
   if (!out) ExitWithError("--out: cannot write '" + opt.out + "'");
-  std::printf("%s seed %llu: score %.17g cost %.17g -> %s\n",
+  std::printf("%s seed %llu: score %s cost %s -> %s\n",
               shepherd::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
-              trace->result.score, trace->result.cost, opt.out.c_str());
+              Exact17g(trace->result.score).c_str(), Exact17g(trace->result.cost).c_str(),
+              opt.out.c_str());
 }
 
 }  // namespace

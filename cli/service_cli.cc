@@ -11,6 +11,7 @@
 #include "absl/strings/str_format.h"
 #include "cli_util.h"
 #include "google/protobuf/util/json_util.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/status.pb.h"
 #include "zmq.hpp"
 #include "zmq_addon.hpp"
@@ -198,7 +199,7 @@ void PrintResult(const proto::JobResult& r, bool json) {
   if (!s.error().empty()) std::cout << "error: " << s.error() << "\n";
   if (r.has_best()) {
     std::cout << "best design: " << r.best().controller() << "\n"
-              << "cost: " << absl::StrFormat("%.17g", r.best().estimated_cost()) << " (mean of "
+              << "cost: " << Exact17g(r.best().estimated_cost()) << " (mean of "
               << r.best().evaluations() << " evaluations)\n";
   } else {
     std::cout << "best design: none yet\n";

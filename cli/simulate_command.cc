@@ -14,6 +14,7 @@
 #include "absl/status/statusor.h"
 #include "cli_util.h"
 #include "commands.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/shepherd_factory.h"
@@ -109,7 +110,7 @@ const char* LedName(sim::Led led) {
   return "?";
 }
 
-// CSV rows seed,step,robot,role,x,y,heading,led; %.17g keeps every double exact.
+// CSV rows seed,step,robot,role,x,y,heading,led; Exact17g keeps every double exact.
 class TraceWriter final : public sim::EpisodeObserver {
  public:
   explicit TraceWriter(std::FILE* file) : file_(file) {
@@ -118,8 +119,9 @@ class TraceWriter final : public sim::EpisodeObserver {
   void set_seed(std::uint64_t seed) { seed_ = seed; }
   void OnStep(int step, std::span<const sim::RobotSnapshot> robots) override {
     for (const sim::RobotSnapshot& r : robots) {
-      std::fprintf(file_, "%" PRIu64 ",%d,%d,%s,%.17g,%.17g,%.17g,%s\n", seed_, step, r.id,
-                   RoleName(r.role), r.x, r.y, r.heading, LedName(r.led));
+      std::fprintf(file_, "%" PRIu64 ",%d,%d,%s,%s,%s,%s,%s\n", seed_, step, r.id,
+                   RoleName(r.role), Exact17g(r.x).c_str(), Exact17g(r.y).c_str(),
+                   Exact17g(r.heading).c_str(), LedName(r.led));
     }
   }
 
@@ -175,13 +177,13 @@ void RunSimulate(const SimulateOptions& opt) {
     if (opt.json) {
       std::printf(
           "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":\"%s\","
-          "\"seed\":%" PRIu64 ",\"score\":%.17g,\"cost\":%.17g}\n",
+          "\"seed\":%" PRIu64 ",\"score\":%s,\"cost\":%s}\n",
           name.c_str(), std::string(shepherd::MissionName(scenario->mission)).c_str(),
           std::string(shepherd::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
-          result->score, result->cost);
+          Exact17g(result->score).c_str(), Exact17g(result->cost).c_str());
     } else {
-      std::printf("%s seed %" PRIu64 ": score %.17g cost %.17g\n", name.c_str(), seed,
-                  result->score, result->cost);
+      std::printf("%s seed %" PRIu64 ": score %s cost %s\n", name.c_str(), seed,
+                  Exact17g(result->score).c_str(), Exact17g(result->cost).c_str());
     }
     if (seed == range.last) break;
   }
