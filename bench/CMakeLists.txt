@@ -8,7 +8,7 @@ shepherd_defaults(sim_bench)
 # master_bench: the service's overhead, scaling and throughput with real processes.
 add_executable(master_bench master_bench.cc)
 target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service shepherd_engine
-                      shepherd_common)
+                      shepherd_eval shepherd_common)
 shepherd_defaults(master_bench)
 
 # synthetic_target: noisy synthetic tuning problems with irace's target-runner convention, for

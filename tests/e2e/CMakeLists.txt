@@ -9,9 +9,11 @@ add_dependencies(e2e_cli_test shepherd-master shepherd-worker shepherd)
 shepherd_test(e2e_design_cli_test SOURCES design_cli_test.cc LIBS shepherd_control LABELS "e2e;slow"
               TIMEOUT 300)
 add_dependencies(e2e_design_cli_test shepherd)
-shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LABELS "e2e;slow" TIMEOUT 120)
+shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LIBS shepherd_common LABELS "e2e;slow"
+              TIMEOUT 120)
 add_dependencies(e2e_curve_test shepherd-master shepherd-worker shepherd)
-shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LABELS "e2e;slow" TIMEOUT 120)
+shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
+              TIMEOUT 120)
 add_dependencies(e2e_tune_cli_test shepherd)
 if(SHEPHERD_BUILD_BENCH)  # defined later (bench/), resolved when generating
   add_dependencies(e2e_tune_cli_test synthetic_target)
