@@ -8,8 +8,10 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "fsm_dot.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/local/local_runner.h"
 #include "shepherd/common/scenario.h"
 
@@ -43,11 +45,11 @@ std::string JsonString(const std::string& s) {
 }
 
 void RunDesign(const DesignOptions& o) {
-  proto::EngineConfig config;
+  proto::JobSpec job;  // the run as a job, so that `shepherd submit` of it runs the same engine
   if (o.method == "pistacchio") {
-    config.set_method(proto::METHOD_PISTACCHIO);
+    job.set_method(proto::METHOD_PISTACCHIO);
   } else if (o.method == "evocmy") {
-    config.set_method(proto::METHOD_EVOCMY);
+    job.set_method(proto::METHOD_EVOCMY);
   } else {
     ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
   }
@@ -56,10 +58,10 @@ void RunDesign(const DesignOptions& o) {
   if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
   if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  config.set_budget(o.budget);
-  config.set_seed(DeriveSeed(o.seed, "engine", 0));
-  config.add_instances(shepherd::ScenarioName(*scenario));
-  auto engine = engine::CreateEngine(config);
+  job.set_scenario(shepherd::ScenarioName(*scenario));
+  job.set_budget(o.budget);
+  job.set_seed(o.seed);
+  auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
   std::int64_t last_reported = 0;
@@ -81,10 +83,10 @@ void RunDesign(const DesignOptions& o) {
   const std::int64_t used = (*engine)->GetProgress().budget_used;
   if (o.json) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
-                ", \"simulations\": %" PRId64 ", \"estimated_cost\": %.17g, \"evaluations\": %d, "
+                ", \"simulations\": %" PRId64 ", \"estimated_cost\": %s, \"evaluations\": %d, "
                 "\"controller\": %s}\n",
                 JsonString(o.method).c_str(), JsonString(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
-                o.seed, used, design->estimated_cost, design->evaluations,
+                o.seed, used, Exact17g(design->estimated_cost).c_str(), design->evaluations,
                 JsonString(design->controller).c_str());
   } else {
     std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),

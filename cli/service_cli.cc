@@ -14,6 +14,7 @@
 #include "cli_util.h"
 #include "google/protobuf/util/json_util.h"
 #include "shepherd/client/status_watch.h"
+#include "shepherd/common/exact_double.h"
 
 namespace shepherd::cli {
 
@@ -168,7 +169,7 @@ void PrintResult(const proto::JobResult& r, bool json) {
   if (!s.error().empty()) std::cout << "error: " << s.error() << "\n";
   if (r.has_best()) {
     std::cout << "best design: " << r.best().controller() << "\n"
-              << "cost: " << absl::StrFormat("%.17g", r.best().estimated_cost()) << " (mean of "
+              << "cost: " << Exact17g(r.best().estimated_cost()) << " (mean of "
               << r.best().evaluations() << " evaluations)\n";
   } else {
     std::cout << "best design: none yet\n";

@@ -1,9 +1,21 @@
 # shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
-# statistics, the evaluations CSV.
+# statistics, the evaluations CSV, simulation settings and their validator, the genome text,
+# the process spawner. No protobuf (the simulator links it).
+# Pistacchio's design space (configs/pistacchio/parameters.txt) is compiled in, once, for the
+# engine and the controllers (pistacchio_space.h).
+set(SHEPHERD_PISTACCHIO_SPACE ${PROJECT_SOURCE_DIR}/configs/pistacchio/parameters.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SHEPHERD_PISTACCHIO_SPACE})
+file(READ ${SHEPHERD_PISTACCHIO_SPACE} SHEPHERD_PISTACCHIO_TEXT)
+configure_file(src/pistacchio_space.cc.in ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc @ONLY)
+
 shepherd_library(shepherd_common
   SOURCES src/rng.cc src/scenario.cc src/seeds.cc src/log.cc src/statistics.cc
           src/parameter_space.cc src/irace_format.cc src/irace_text.cc src/condition.cc
           src/condition_parser.cc src/evaluations_csv.cc
+          src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
+          ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
   PRIVATE_LIBS absl::str_format)
+
+add_subdirectory(job)
 add_subdirectory(curve)

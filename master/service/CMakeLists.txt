@@ -3,11 +3,12 @@
 # docs/service.md "Inside the master"). Its test code (the synthetic engine) is
 # shepherd_service_testing (testing/).
 shepherd_library(shepherd_service
-  SOURCES src/job_spec.cc src/job_store.cc src/engine_factory.cc src/master.cc
+  SOURCES src/job_store.cc src/engine_factory.cc src/master.cc
           src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
           src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
           src/request_handlers.cc src/message_router.cc
           src/server_security.cc
-  PUBLIC_LIBS shepherd_wire shepherd_curve shepherd_proto shepherd_common shepherd_engine cppzmq
-              SQLite::SQLite3 absl::status absl::statusor absl::strings absl::str_format spdlog::spdlog)
+  PUBLIC_LIBS shepherd_wire shepherd_curve shepherd_job shepherd_proto shepherd_common
+              shepherd_engine cppzmq SQLite::SQLite3 absl::status absl::statusor absl::strings
+              absl::str_format spdlog::spdlog)
 target_include_directories(shepherd_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

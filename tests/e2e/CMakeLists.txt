@@ -10,7 +10,9 @@ add_dependencies(e2e_cli_test shepherd-master-testing shepherd-worker shepherd)
 shepherd_test(e2e_design_cli_test SOURCES design_cli_test.cc LIBS shepherd_control LABELS "e2e;slow"
               TIMEOUT 300)
 add_dependencies(e2e_design_cli_test shepherd)
-shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LABELS "e2e;slow" TIMEOUT 120)
+shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LIBS shepherd_common LABELS "e2e;slow"
+              TIMEOUT 120)
 add_dependencies(e2e_curve_test shepherd-master shepherd-master-testing shepherd-worker shepherd)
-shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LABELS "e2e;slow" TIMEOUT 120)
+shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
+              TIMEOUT 120)
 add_dependencies(e2e_tune_cli_test shepherd synthetic_target)  # bench/, built with the tests

@@ -20,13 +20,12 @@
 #include "engine_internal.h"
 #include "race.h"
 #include "shepherd/common/parameter_space.h"
+#include "shepherd/common/pistacchio_space.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/frace.h"
 #include "shepherd/engine/sampling.h"
 
 namespace shepherd::engine {
-
-extern const std::string_view kPistacchioSpaceText;
 
 namespace {
 
@@ -480,7 +479,7 @@ absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {
     if (config.method() == proto::METHOD_IRACE) {
       return absl::InvalidArgumentError("parameter_space: empty (METHOD_IRACE needs an irace parameters file)");
     }
-    text = kPistacchioSpaceText;
+    text = shepherd::PistacchioSpaceText();
     if (text.empty()) {
       return absl::FailedPreconditionError(
           "parameter_space: Pistacchio's space (configs/pistacchio/parameters.txt) was not compiled in");
@@ -521,7 +520,7 @@ absl::StatusOr<std::unique_ptr<Engine>> RestoreFRaceEngine(const proto::EngineSt
   return std::unique_ptr<Engine>(std::move(*engine));
 }
 
-std::string_view PistacchioSpaceText() { return kPistacchioSpaceText; }
+std::string_view PistacchioSpaceText() { return shepherd::PistacchioSpaceText(); }
 
 std::optional<RaceSnapshot> InspectRace(const Engine& engine) {
   const auto* frace = dynamic_cast<const FRaceEngine*>(&engine);

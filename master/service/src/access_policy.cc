@@ -4,7 +4,7 @@
 
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "src/server_security.h"
@@ -101,7 +101,7 @@ std::optional<proto::Envelope> AccessPolicy::JobLimitRefusal(const proto::JobSpe
     why = absl::StrCat("the master has ", open, " open jobs, its limit (--max-open-jobs ",
                        options_.max_open_jobs, "); try again when one has finished");
   } else if (options_.max_evaluations_per_job > 0) {
-    const std::int64_t step = EvaluationsPerStep(EngineConfigForJob(spec));
+    const std::int64_t step = EvaluationsPerStep(engine::EngineConfigForJob(spec));
     if (step > options_.max_evaluations_per_job) {
       why = absl::StrCat("one step of this job's engine holds up to ", step,
                          " evaluations, more than a job may hold in the master "

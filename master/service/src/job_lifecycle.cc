@@ -3,7 +3,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "spdlog/spdlog.h"
 #include "src/fmt_absl.h"
 
@@ -44,7 +44,7 @@ absl::Status JobLifecycle::Restore() {
         engine = options_.engines.restore(state);
       }
     } else {
-      engine = options_.engines.create(EngineConfigForJob(job.spec));
+      engine = options_.engines.create(engine::EngineConfigForJob(job.spec));
     }
     auto records = store_.LoadEvaluations(row.job_id());
     if (!records.ok()) return records.status();
@@ -68,7 +68,7 @@ absl::Status JobLifecycle::Restore() {
 
 absl::StatusOr<std::unique_ptr<engine::Engine>> JobLifecycle::CreateEngine(
     const proto::JobSpec& spec) const {
-  return options_.engines.create(EngineConfigForJob(spec));
+  return engine::CreateEngineForJob(spec, options_.engines.create);
 }
 
 absl::StatusOr<std::uint64_t> JobLifecycle::Start(const proto::JobSpec& spec,

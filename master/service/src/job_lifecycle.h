@@ -61,7 +61,8 @@ class JobLifecycle {
   // Resumes every unfinished job of the store (from its checkpoint, with its journaled
   // results); a job whose engine cannot be restored fails. Error: the store cannot be read.
   absl::Status Restore();
-  // The engine of a new job. Error: the engine refuses the job's configuration.
+  // The engine of a new job (engine::CreateEngineForJob: the job's rules, then its engine's
+  // checks). Error: InvalidArgument naming the field the rules or the engine refuse.
   absl::StatusOr<std::unique_ptr<engine::Engine>> CreateEngine(const proto::JobSpec& spec) const;
   // Stores and starts a new job of `owner` with `engine`; returns its id. Error: the store.
   absl::StatusOr<std::uint64_t> Start(const proto::JobSpec& spec,

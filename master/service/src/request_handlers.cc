@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "absl/strings/str_cat.h"
-#include "shepherd/service/job_spec.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/wire/wire.h"
 
 namespace shepherd::service {
@@ -31,13 +31,10 @@ proto::Envelope RequestHandlers::OnSubmit(const proto::SubmitJob& m, const std::
   if (auto refused = access_.JobLimitRefusal(m.spec(), owner, open, open_of_owner, rid)) {
     return *refused;
   }
-  if (absl::Status st = ValidateJobSpec(m.spec()); !st.ok()) {
-    return wire::MakeError(proto::ERROR_INVALID_ARGUMENT, st.message(), rid);
-  }
+  // The one refusal path of a job (engine/job_config.h): its rules, then its engine's checks.
   auto engine = jobs_.CreateEngine(m.spec());
   if (!engine.ok()) {
-    return wire::MakeError(proto::ERROR_INVALID_ARGUMENT,
-                     absl::StrCat("engine: ", engine.status().message()), rid);
+    return wire::MakeError(proto::ERROR_INVALID_ARGUMENT, engine.status().message(), rid);
   }
   auto id = jobs_.Start(m.spec(), std::move(*engine), owner);
   if (!id.ok()) return wire::MakeError(proto::ERROR_INTERNAL, id.status().message(), rid);

@@ -20,10 +20,6 @@ struct MasterDesign {
   std::vector<EvaluationRow> evaluations;  // in task order
 };
 
-// The job of a design run: the run's seed as the job's seed (so its engine is the one a local
-// run creates), the experiment's engine options and simulation settings.
-proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
-
 // Submits the run's job to `endpoint`, polls its status every 500 ms (a progress line to
 // `progress`, if given, at most every 10 s) until it ends, then reads its best design and
 // every evaluation over the same connection (pages of GetJobEvaluations: the master may be on
