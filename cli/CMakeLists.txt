@@ -11,10 +11,10 @@ add_subdirectory(experiment)
 
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
-# shepherd_service only for shepherd/service/job_spec.h (the job file reader of submit and run),
-# until that moves to common: it is what still links SQLite into this binary.
+# The client side links no master library (no SQLite, no server code): it talks to a master
+# through shepherd_client and runs engines in-process through shepherd_engine.
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
-                      shepherd_engine shepherd_job shepherd_local shepherd_client shepherd_service
+                      shepherd_engine shepherd_job shepherd_local shepherd_client shepherd_curve
                       shepherd_experiment shepherd_report shepherd_replay CLI11::CLI11
                       spdlog::spdlog)
 shepherd_defaults(shepherd)

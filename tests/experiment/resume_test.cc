@@ -111,6 +111,11 @@ TEST(Spec, BadFieldsAreNamed) {
   auto syntax = ParseExperiment("runs: ten", "x.txtpb");
   ASSERT_FALSE(syntax.ok());
   EXPECT_NE(std::string(syntax.status().message()).find("x.txtpb:1:"), std::string::npos);
+  // An unknown field is pointed at by its name (the job files' parser, shepherd/job/text_format.h).
+  auto unknown = ParseExperiment("runs: 2\n  budgett: 5\n", "x.txtpb");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(std::string(unknown.status().message()).find("x.txtpb:2:3: "), std::string::npos)
+      << unknown.status().message();
   auto defaults = ParseExperiment("", "x.txtpb");
   ASSERT_TRUE(defaults.ok());
   EXPECT_EQ(defaults->scenarios.size(), 9u);

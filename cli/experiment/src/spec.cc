@@ -5,40 +5,21 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "google/protobuf/io/tokenizer.h"
 #include "google/protobuf/text_format.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/job/settings_proto.h"
+#include "shepherd/job/text_format.h"
 
 namespace shepherd::experiment {
-namespace {
-
-class FirstError final : public google::protobuf::io::ErrorCollector {
- public:
-  void AddError(int line, int column, const std::string& message) override {
-    if (error_.empty()) error_ = absl::StrCat(line + 1, ":", column + 1, ": ", message);
-  }
-  void AddWarning(int, int, const std::string&) override {}
-  const std::string& error() const { return error_; }
-
- private:
-  std::string error_;
-};
-
-}  // namespace
-
 
 absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name) {
   const std::string source(source_name);
   Experiment e;
-  google::protobuf::TextFormat::Parser parser;
-  FirstError errors;
-  parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(std::string(text), &e.spec)) {
-    return absl::InvalidArgumentError(absl::StrCat(source, ":", errors.error()));
+  if (absl::Status parsed = ParseTextFormat(text, source_name, e.spec); !parsed.ok()) {
+    return parsed;
   }
   auto bad = [&](const std::string& what) {
     return absl::InvalidArgumentError(absl::StrCat(source, ": ", what));

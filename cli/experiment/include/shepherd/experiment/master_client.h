@@ -25,7 +25,7 @@ struct MasterDesign {
 // every evaluation over the same connection (pages of GetJobEvaluations: the master may be on
 // any machine; no file of its is read). `stop` set: the job is cancelled and Cancelled
 // returned. Both key files given: the connection uses CURVE (service/curve.h); both empty: it
-// does not. Errors: those of service::Client::Call (Unavailable: no master or no reply; the
+// does not. Errors: those of client::Client::Call (Unavailable: no master or no reply; the
 // master's refusal of the job, e.g. InvalidArgument), Internal naming the job's final state and
 // error when it failed or was cancelled on the master, an unreadable key file.
 absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
