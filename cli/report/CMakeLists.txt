@@ -2,6 +2,7 @@
 # and the report (box-plots, Friedman ranks, convergence) drawn as SVG. Links common only:
 # it reads files and draws, it never simulates or designs.
 shepherd_library(shepherd_report
-  SOURCES src/method.cc src/results.cc src/svg.cc src/report.cc
+  SOURCES src/method.cc src/results.cc src/svg.cc src/layout.cc src/analysis.cc src/plots.cc
+          src/report.cc
   PUBLIC_LIBS shepherd_common absl::status absl::statusor
   PRIVATE_LIBS absl::strings absl::str_format)

@@ -1,0 +1,50 @@
+#include "layout.h"
+
+#include "shepherd/report/method.h"
+
+namespace shepherd::experiment {
+
+std::string DisplayLabel(const std::string& method) {
+  auto m = ParseMethod(method);
+  return m.ok() ? MethodLabel(*m) : method;
+}
+
+std::string MissionTitle(shepherd::Mission m) {
+  switch (m) {
+    case shepherd::Mission::kAggregation: return "Aggregation";
+    case shepherd::Mission::kDispersion: return "Dispersion";
+    case shepherd::Mission::kHerding: break;
+  }
+  return "Herding";
+}
+
+std::string MeasureName(shepherd::Mission m, bool cost) {
+  switch (m) {
+    case shepherd::Mission::kAggregation: return "F1 (m), lower is better";
+    case shepherd::Mission::kDispersion: return cost ? "cost -F1 (m), lower is better" : "F1 (m), higher is better";
+    case shepherd::Mission::kHerding: break;
+  }
+  return "F2 (sheep outside), lower is better";
+}
+
+std::string SheepTitle(shepherd::SheepKind s) {
+  switch (s) {
+    case shepherd::SheepKind::kAttraction: return "C1 Attraction";
+    case shepherd::SheepKind::kRepulsion: return "C2 Repulsion";
+    case shepherd::SheepKind::kAttractionRepulsion: break;
+  }
+  return "C3 Attraction & Repulsion";
+}
+
+const std::vector<shepherd::Mission>& Missions() {
+  static const std::vector<shepherd::Mission> m = {shepherd::Mission::kAggregation, shepherd::Mission::kDispersion,
+                                              shepherd::Mission::kHerding};
+  return m;
+}
+const std::vector<shepherd::SheepKind>& SheepKinds() {
+  static const std::vector<shepherd::SheepKind> s = {shepherd::SheepKind::kAttraction, shepherd::SheepKind::kRepulsion,
+                                                shepherd::SheepKind::kAttractionRepulsion};
+  return s;
+}
+
+}  // namespace shepherd::experiment

@@ -1,0 +1,23 @@
+// Private to shepherd_report: the names the figures and the page show, and the paper's 3 x 3
+// grid order (rows: missions, columns: sheep kinds).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "shepherd/common/scenario.h"
+
+namespace shepherd::experiment {
+
+// A method's label ("R-Walk", ...) when it is one of the paper's four, else the name itself.
+std::string DisplayLabel(const std::string& method);
+
+std::string MissionTitle(shepherd::Mission m);   // "Aggregation", ...
+std::string SheepTitle(shepherd::SheepKind s);   // "C1 Attraction", ...
+// What the y axis of a mission's row shows: the score (box-plots) or the cost (convergence).
+std::string MeasureName(shepherd::Mission m, bool cost);
+
+const std::vector<shepherd::Mission>& Missions();      // grid rows, top to bottom
+const std::vector<shepherd::SheepKind>& SheepKinds();  // grid columns, left to right
+
+}  // namespace shepherd::experiment
