@@ -34,6 +34,7 @@
 #include "zmq.hpp"
 
 namespace ss = shepherd::service;
+namespace sw = shepherd::wire;
 namespace sp = shepherd::proto;
 
 namespace {
@@ -71,18 +72,18 @@ void Send(zmq::const_buffer data, zmq::send_flags flags) {
 
 void CheckDecode(std::string_view frame) {
   sp::ErrorCode code = sp::ERROR_INVALID_ARGUMENT;
-  auto e = ss::Decode(frame, &code);
+  auto e = sw::Decode(frame, &code);
   if (!e.ok()) {
     FUZZ_CHECK(code != sp::ERROR_UNSPECIFIED, "rejected without a code: %s",
                e.status().ToString().c_str());
     return;
   }
-  FUZZ_CHECK(e->version() == ss::kProtocolVersion, "accepted version %u", e->version());
+  FUZZ_CHECK(e->version() == sw::kProtocolVersion, "accepted version %u", e->version());
   FUZZ_CHECK(e->body_case() != sp::Envelope::BODY_NOT_SET, "accepted an envelope without body");
-  const std::string encoded = ss::Encode(*e);
-  auto again = ss::Decode(encoded, &code);
+  const std::string encoded = sw::Encode(*e);
+  auto again = sw::Decode(encoded, &code);
   FUZZ_CHECK(again.ok(), "re-encoded envelope rejected: %s", again.status().ToString().c_str());
-  FUZZ_CHECK(ss::Encode(*again) == encoded, "re-encoding is not stable");
+  FUZZ_CHECK(sw::Encode(*again) == encoded, "re-encoding is not stable");
 }
 
 // Waits for the reply to probe `id`, dropping everything else the master sends (welcomes,
@@ -104,7 +105,7 @@ void AwaitProbe(std::uint64_t id) {
       if (!more) break;
     }
     sp::ErrorCode code;
-    auto e = ss::Decode(parts.back().to_string_view(), &code);
+    auto e = sw::Decode(parts.back().to_string_view(), &code);
     FUZZ_CHECK(e.ok(), "the master sent a frame it would refuse: %s",
                e.status().ToString().c_str());
     if (e->request_id() == id && e->has_master_info()) return;
@@ -171,9 +172,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     }
   }
-  sp::Envelope probe = ss::NewEnvelope(++harness->next_probe);
+  sp::Envelope probe = sw::NewEnvelope(++harness->next_probe);
   probe.mutable_get_master_info();
-  const std::string probe_frame = ss::Encode(probe);
+  const std::string probe_frame = sw::Encode(probe);
   Send(zmq::buffer(probe_frame), zmq::send_flags::none);
   AwaitProbe(harness->next_probe);
   return 0;
