@@ -3,7 +3,6 @@
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "shepherd/common/bounded_file.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/local/irace_scenario.h"
@@ -34,11 +34,7 @@ std::string Absolute(const std::string& path) {
 }
 
 std::string ReadFileOrExit(const std::string& path, const char* flag) {
-  std::ifstream in(path);
-  if (!in) ExitWithError(std::string(flag) + ": cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return ValueOrExit(ReadBoundedFile(path, flag));
 }
 
 // irace's instance files: one instance a line; blank lines and '#' comments skipped.

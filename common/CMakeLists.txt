@@ -1,5 +1,6 @@
 # shepherd_common: seeds and random numbers, clocks, logging set-up, shared parameter spaces,
 # statistics, the evaluations CSV, simulation settings and their validator, the genome text,
+# the bounded reader of input files, UTF-8 and endpoint checks,
 # the process spawner. No protobuf (the simulator links it).
 # Pistacchio's design space (configs/pistacchio/parameters.txt) is compiled in, once, for the
 # engine and the controllers (pistacchio_space.h).
@@ -13,9 +14,11 @@ shepherd_library(shepherd_common
           src/parameter_space.cc src/irace_format.cc src/irace_text.cc src/condition.cc
           src/condition_parser.cc src/evaluations_csv.cc
           src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
+          src/bounded_file.cc src/utf8.cc src/endpoint.cc
           ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
   PRIVATE_LIBS absl::str_format)
 
 add_subdirectory(job)
 add_subdirectory(curve)
+add_subdirectory(command_line)

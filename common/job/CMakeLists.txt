@@ -3,5 +3,5 @@
 # file (job and experiment files), and proto -> simulation settings. Links
 # protobuf, never Box2D or SQLite (the simulator itself links shepherd_common only).
 shepherd_library(shepherd_job
-  SOURCES src/job_spec.cc src/settings_proto.cc src/text_format.cc
+  SOURCES src/job_spec.cc src/settings_proto.cc src/text_format.cc src/utf8_fields.cc
   PUBLIC_LIBS shepherd_proto shepherd_common absl::status absl::statusor absl::strings)

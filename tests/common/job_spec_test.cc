@@ -83,3 +83,33 @@ TEST(JobSpecTest, MissingFileIsNamed) {
 
 }  // namespace
 }  // namespace shepherd
+
+namespace shepherd {
+namespace {
+
+// Issue 13: a bad byte in a text field is a job rule, refused naming the field.
+TEST(JobSpecUtf8Test, TextFieldsMustBeUtf8) {
+  proto::JobSpec spec;
+  spec.set_name("ok \xc3\xa9");
+  spec.set_method(proto::METHOD_EVOCMY);
+  spec.set_scenario("herding-c2");
+  spec.set_budget(10);
+  EXPECT_TRUE(ValidateJobSpec(spec).ok());
+  spec.set_name("bad\xff");
+  EXPECT_EQ(std::string(ValidateJobSpec(spec).message()), "name: not valid UTF-8 (byte 4)");
+  spec.set_name("ok");
+  spec.mutable_engine()->add_instances("herding-c2");
+  spec.mutable_engine()->add_instances("x\xc0\xaf");
+  EXPECT_EQ(std::string(ValidateJobSpec(spec).message()),
+            "engine.instances[1]: not valid UTF-8 (byte 2)");
+}
+
+TEST(JobSpecUtf8Test, JobFilesAreReadUpToTheCap) {
+  auto zero = LoadJobSpecFile("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(std::string(zero.status().message()).find("cap of 1 MiB"), std::string::npos)
+      << zero.status();
+}
+
+}  // namespace
+}  // namespace shepherd

@@ -90,7 +90,7 @@ TEST(IraceScenarioTest, SettingsThatWouldChangeTheAlgorithmAreRefusedByName) {
   Write(path, "just some words\n");
   EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()), HasSubstr(":1: not a setting"));
   EXPECT_THAT(std::string(ReadIraceScenario((dir / "none.txt").string()).status().message()),
-              HasSubstr("cannot read"));
+              HasSubstr("no such file"));
 }
 
 TEST(IraceScenarioTest, InstancesComeFromTheFileOrTheFolder) {

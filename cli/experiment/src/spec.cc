@@ -1,11 +1,9 @@
 #include "shepherd/experiment/spec.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "google/protobuf/text_format.h"
+#include "shepherd/common/bounded_file.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
@@ -68,11 +66,9 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
 }
 
 absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot read experiment file ", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseExperiment(text.str(), path);
+  auto text = ReadBoundedFile(path, "experiment file");
+  if (!text.ok()) return text.status();
+  return ParseExperiment(*text, path);
 }
 
 std::string CanonicalText(const Experiment& experiment) {

@@ -4,11 +4,12 @@
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "shepherd/common/bounded_file.h"
 
 namespace shepherd::local {
 namespace {
@@ -102,8 +103,9 @@ std::string Resolve(const std::string& path, const fs::path& base) {
 }  // namespace
 
 absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return absl::InvalidArgumentError(absl::StrCat("--scenario: cannot read '", path, "'"));
+  auto text = ReadBoundedFile(path, "--scenario");
+  if (!text.ok()) return text.status();
+  std::istringstream in(*text);
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
   IraceScenario s;
   std::string line;
@@ -166,11 +168,9 @@ absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
 absl::StatusOr<std::vector<std::string>> ReadIraceInstances(const IraceScenario& s) {
   std::vector<std::string> out;
   if (!s.train_instances_file.empty()) {
-    std::ifstream in(s.train_instances_file);
-    if (!in) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("trainInstancesFile: cannot read '", s.train_instances_file, "'"));
-    }
+    auto text = ReadBoundedFile(s.train_instances_file, "trainInstancesFile");
+    if (!text.ok()) return text.status();
+    std::istringstream in(*text);
     std::string line;
     while (std::getline(in, line)) {
       const auto hash = line.find('#');

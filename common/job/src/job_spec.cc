@@ -1,13 +1,12 @@
 #include "shepherd/job/job_spec.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "absl/strings/str_cat.h"
+#include "shepherd/common/bounded_file.h"
 #include "shepherd/common/scenario.h"
 #include "shepherd/common/simulation_settings.h"
 #include "shepherd/job/settings_proto.h"
 #include "shepherd/job/text_format.h"
+#include "shepherd/job/utf8_fields.h"
 
 namespace shepherd {
 
@@ -22,14 +21,13 @@ absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_v
 }
 
 absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot read job file ", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseJobSpec(text.str(), path);
+  auto text = ReadBoundedFile(path, "job file");
+  if (!text.ok()) return text.status();
+  return ParseJobSpec(*text, path);
 }
 
 absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
+  if (absl::Status utf8 = ValidateUtf8Fields(spec); !utf8.ok()) return utf8;
   if (spec.method() == proto::METHOD_UNSPECIFIED) {
     return absl::InvalidArgumentError(
         "method: missing (METHOD_PISTACCHIO, METHOD_EVOCMY or METHOD_IRACE)");

@@ -16,10 +16,11 @@ namespace shepherd {
 // and the column ("quick.txtpb:3:5: Message type ... has no field named ..."), or the invalid
 // field.
 absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_view source_name);
-// Reads and parses a job file. Errors: unreadable file (named), or as ParseJobSpec.
+// Reads (at most kMaxInputFileBytes, common/bounded_file.h) and parses a job file. Errors: a
+// missing, unreadable or too long file (named), or as ParseJobSpec.
 absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path);
 
-// Checks what the simulator and the job's meaning need: a method; a scenario or
+// Checks what the simulator and the job's meaning need: text fields in UTF-8; a method; a scenario or
 // engine.instances, each a valid scenario name (the simulator runs nothing else); engine.method
 // unset or equal to method; budget > 0 (here or in engine); simulation settings within
 // ValidateSimulationSettings' bounds (common/simulation_settings.h). It does not run the
