@@ -12,7 +12,7 @@ void AddCancelCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("cancel", "Cancel a job");
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
-  cmd->add_option("JOB", *job, "job id")->required();
+  AddJobArgument(cmd, job.get(), "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));

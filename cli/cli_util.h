@@ -1,6 +1,7 @@
 // Small helpers shared by the subcommands of `shepherd`.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include "CLI/CLI.hpp"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "shepherd/command_line/command_line.h"
 
 namespace shepherd::cli {
 
@@ -29,6 +31,11 @@ namespace shepherd::cli {
 [[noreturn]] inline void ExitWithError(const absl::Status& status, int code = 1) {
   // Debian's abseil has its own string_view type.
   ExitWithError(std::string_view(status.message().data(), status.message().size()), code);
+}
+
+// Adds the JOB argument (a job id: a positive integer; "-1" or "x" is refused) to `command`.
+inline CLI::Option* AddJobArgument(CLI::App* command, std::uint64_t* job, const std::string& help) {
+  return command->add_option("JOB", *job, help)->check(command_line::PositiveInteger());
 }
 
 // The value of `result`; its error as one line and exit code 1 otherwise.

@@ -12,10 +12,12 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "commands.h"
+#include "shepherd/command_line/command_line.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/common/scenario.h"
@@ -68,6 +70,14 @@ void RunEvaluate(const EvaluateOptions& opt, const std::vector<std::string>& arg
         "usage: shepherd evaluate CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... (got " +
         std::to_string(args.size()) + " arguments)");
   }
+  // irace's ids are numbers (from 1).
+  for (const auto& [index, what] : {std::pair<size_t, const char*>{0, "CONFIG_ID"},
+                                    std::pair<size_t, const char*>{1, "INSTANCE_ID"}}) {
+    const std::string& id = args[index];
+    if (id.empty() || id.size() > 19 || id.find_first_not_of("0123456789") != std::string::npos) {
+      Fail(std::string(what) + " '" + id + "' is not a number (irace passes integer ids)");
+    }
+  }
   auto seed = ParseIraceSeed(args[2]);
   if (!seed.ok()) Fail(seed.status());
   auto scenario = ScenarioOfInstance(args[3]);
@@ -101,7 +111,7 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--control-steps", opt->control_steps,
                   "episode length in control steps (default 1200 = 120 s); give it before "
                   "CONFIG_ID")
-      ->check(CLI::Range(1, 1000000));
+      ->check(command_line::IntegerRange(1, 1000000));
   // Everything from the first positional argument on is irace's, switches included.
   cmd->prefix_command();
   cmd->callback([opt, cmd] { RunEvaluate(*opt, cmd->remaining()); });

@@ -14,7 +14,7 @@ void AddJobsCommand(CLI::App& app) {
   auto options = std::make_shared<ServiceOptions>();
   auto last = std::make_shared<int>(0);
   cmd->add_option("--last", *last, "only the N most recent jobs (default: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(command_line::NonNegativeInteger());
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, last] {
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));

@@ -1,9 +1,9 @@
 // shepherd: the command-line client of the Shepherd design service.
 #include <cstdlib>
-#include <iostream>
 
 #include "CLI/CLI.hpp"
 #include "commands.h"
+#include "shepherd/command_line/command_line.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -27,10 +27,6 @@ int main(int argc, char** argv) {
   shepherd::cli::AddExperimentCommand(app);
   shepherd::cli::AddReportCommand(app);
   shepherd::cli::AddKeygenCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (auto code = shepherd::command_line::Parse(app, argc, argv, "shepherd")) return *code;
   return EXIT_SUCCESS;
 }

@@ -17,7 +17,7 @@ void AddResultCommand(CLI::App& app) {
   auto job = std::make_shared<std::uint64_t>(0);
   auto dot_path = std::make_shared<std::string>();
   auto evaluations_path = std::make_shared<std::string>();
-  cmd->add_option("JOB", *job, "job id")->required();
+  AddJobArgument(cmd, job.get(), "job id")->required();
   cmd->add_option("--evaluations", *evaluations_path,
                   "also fetch every finished evaluation over the connection and write it as "
                   "CSV to FILE ('-': stdout), from any machine (the path the master prints is "

@@ -93,9 +93,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("JOBFILE", o->job_file, "job file, protobuf text format (configs/jobs/)")
       ->required();
   cmd->add_option("--workers", o->workers, "worker processes")->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   cmd->add_option("--threads", o->threads, "simulation threads per worker (default: cores / workers)")
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   cmd->add_option("--state-dir", o->state_dir,
                   "the master's state directory (default: a new folder under /tmp)");
   cmd->add_option("--log-level", o->log_level, "log level of the master and workers")

@@ -25,7 +25,7 @@ void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
   command->add_option("--timeout-ms", options->timeout_ms,
                       "how long to wait for the master's reply")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   AddCurveOptions(command, &options->curve_master_key, &options->curve_key);
 }
 

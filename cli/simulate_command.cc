@@ -4,16 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <string_view>
 
 #include "absl/status/statusor.h"
 #include "cli_util.h"
 #include "commands.h"
+#include "controller_arg.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/sheep.h"
@@ -24,27 +22,6 @@
 
 namespace shepherd::cli {
 namespace {
-
-// The shepherds' controller named on the command line. The one place that turns --shepherd
-// text into controllers: an FSM string, a file holding an FSM string or an EvoCMY genome
-// ('#' lines are comments), rwalk, still, or manual (the scenario's hand-made design).
-absl::StatusOr<sim::ControllerFactory> ResolveShepherd(std::string_view text,
-                                                       const shepherd::Scenario& scenario) {
-  std::string controller(text);
-  std::error_code ec;
-  if (controller.rfind("--", 0) != 0 && std::filesystem::is_regular_file(controller, ec)) {
-    std::ifstream in(controller);
-    std::ostringstream contents;
-    contents << in.rdbuf();
-    if (in.bad()) return absl::InvalidArgumentError("--shepherd: cannot read '" + controller + "'");
-    controller = contents.str();
-  }
-  auto factory = control::MakeShepherdFactory(controller, scenario);
-  if (!factory.ok()) {
-    return absl::InvalidArgumentError("--shepherd: " + std::string(factory.status().message()));
-  }
-  return factory;
-}
 
 // A seed: a decimal integer in [0, 2^53) (seeds.h: seeds survive JSON and R exactly).
 absl::StatusOr<std::uint64_t> ParseSeed(std::string_view text, std::string_view flag) {
@@ -153,7 +130,7 @@ void RunSimulate(const SimulateOptions& opt) {
     if (!parsed.ok()) ExitWithError(parsed.status());
     range = *parsed;
   }
-  auto shepherds = ResolveShepherd(opt.shepherd, *scenario);
+  auto shepherds = ResolveShepherdController(opt.shepherd, *scenario);
   if (!shepherds.ok()) ExitWithError(shepherds.status());
   const sim::ControllerFactory sheep = control::SheepFactory(scenario->sheep);
 

@@ -13,7 +13,7 @@ void AddStatusCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("status", "Show a job's state and progress");
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
-  cmd->add_option("JOB", *job, "job id")->required();
+  AddJobArgument(cmd, job.get(), "job id")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));

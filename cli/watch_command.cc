@@ -1,6 +1,7 @@
 // shepherd watch [JOB]: live progress from the master's status socket.
 #include <memory>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
 
@@ -11,7 +12,7 @@ void AddWatchCommand(CLI::App& app) {
       "watch", "Follow a job (or every job) live: budget used, best cost, evaluations/s, workers");
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
-  cmd->add_option("JOB", *job, "job id (default: every job, until interrupted)");
+  AddJobArgument(cmd, job.get(), "job id (default: every job, until interrupted)");
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, job] {
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));

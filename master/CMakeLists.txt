@@ -9,7 +9,7 @@ add_subdirectory(service/testing)
 shepherd_library(shepherd_master_main
   SOURCES master_main.cc
   PUBLIC_LIBS shepherd_service
-  PRIVATE_LIBS shepherd_common CLI11::CLI11)
+  PRIVATE_LIBS shepherd_common shepherd_command_line CLI11::CLI11)
 add_executable(shepherd-master main.cc)
 target_link_libraries(shepherd-master PRIVATE shepherd_master_main)
 shepherd_defaults(shepherd-master)

@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "CLI/CLI.hpp"
+#include "shepherd/command_line/command_line.h"
+#include "shepherd/common/endpoint.h"
 #include "shepherd/common/log.h"
 #include "shepherd/service/master.h"
 
@@ -30,32 +32,32 @@ int MasterMain(int argc, char** argv, std::string_view name, service::EngineFact
   app.add_option("--state-dir", options.state_dir, "job store and exports")->required();
   app.add_option("--heartbeat-ms", options.heartbeat_interval_ms, "heartbeat interval")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   app.add_option("--liveness", options.liveness,
                  "missed heartbeats before a worker is declared dead")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   app.add_option("--checkpoint-ms", options.checkpoint_interval_ms,
                  "engine checkpoint interval")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   app.add_option("--max-batch", options.max_batch, "evaluations per dispatch message")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(command_line::PositiveInteger());
   app.add_option("--max-open-jobs", options.max_open_jobs,
                  "queued + running jobs of all clients together; more are refused (0: no limit)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(command_line::NonNegativeInteger());
   app.add_option("--max-open-jobs-per-client", options.max_open_jobs_per_client,
                  "queued + running jobs of one client (its CURVE key, else its IP address); "
                  "more are refused (0: no limit)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(command_line::NonNegativeInteger());
   app.add_option("--max-evaluations-per-job", options.max_evaluations_per_job,
                  "evaluations one job may hold in the master; a job whose engine steps are "
                  "larger is refused or fails (0: no limit)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(command_line::NonNegativeInteger());
   app.add_option("--curve-secret-key", options.curve.secret_key_file,
                  "the master's key pair file (NAME.key of shepherd keygen): every socket uses "
                  "CURVE (docs/security.md)");
@@ -66,7 +68,15 @@ int MasterMain(int argc, char** argv, std::string_view name, service::EngineFact
                  "connects");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = command_line::Parse(app, argc, argv, program)) return *code;
+  for (const auto& [flag, endpoint] : {std::pair<const char*, const std::string*>{
+                                           "--listen", &options.listen_endpoint},
+                                       {"--status", &options.status_endpoint}}) {
+    if (absl::Status st = ValidateEndpoint(*endpoint); !st.ok()) {
+      std::cerr << program << ": " << flag << ": " << st.message() << "\n";
+      return EXIT_FAILURE;
+    }
+  }
   if (absl::Status st = InitLogging(log_level, program); !st.ok()) {
     std::cerr << program << ": " << st.message() << "\n";
     return EXIT_FAILURE;

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "CLI/CLI.hpp"
+#include "shepherd/command_line/command_line.h"
 #include "shepherd/common/log.h"
 #include "shepherd/worker/worker.h"
 #include "spdlog/spdlog.h"
@@ -25,17 +26,17 @@ int main(int argc, char** argv) {
   app.add_option("--master", options.master_endpoint, "the master's address")
       ->capture_default_str();
   app.add_option("--threads", options.threads, "simulation threads (default: one per core)")
-      ->check(CLI::PositiveNumber);
+      ->check(shepherd::command_line::PositiveInteger());
   app.add_flag("--zero-cost", options.zero_cost,
                "answer with the synthetic evaluator, instantly (benchmarks of the service)");
   app.add_option("--prefetch", prefetch,
                  "evaluations held per thread (default 8; 512 with --zero-cost)")
-      ->check(CLI::PositiveNumber);
+      ->check(shepherd::command_line::PositiveInteger());
   app.add_option("--result-linger-ms", options.result_linger_ms,
                  "hold finished results up to this long to send them together, while every "
                  "thread still has queued work (0: send each at once)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(shepherd::command_line::NonNegativeInteger());
   app.add_option("--id", options.worker_id, "worker id (default host:pid:random)");
   std::string curve_master_key, curve_key;
   app.add_option("--curve-master-key", curve_master_key,
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
       ->envname("SHEPHERD_CURVE_KEY");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = shepherd::command_line::Parse(app, argc, argv, "shepherd-worker")) return *code;
   options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 8);
   if (absl::Status st = shepherd::InitLogging(log_level, "shepherd-worker"); !st.ok()) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";

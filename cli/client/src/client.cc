@@ -32,6 +32,14 @@ Client::~Client() = default;
 absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
   request.set_version(wire::kProtocolVersion);
   request.set_request_id(next_request_id_++);
+  // The master refuses (or, far over, never reads) a message over the cap: say so here.
+  std::string payload = wire::Encode(request);
+  if (payload.size() > wire::kMaxMessageBytes) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the request is ", payload.size(), " bytes, over the cap of ",
+        wire::kMaxMessageBytes >> 20, " MiB (", wire::kMaxMessageBytes,
+        " bytes) on one message to the master"));
+  }
   try {
     if (request.request_id() == 1) {
       sockets_->socket.set(zmq::sockopt::linger, 0);
@@ -44,7 +52,6 @@ absl::StatusOr<proto::Envelope> Client::Call(proto::Envelope request) {
           sockets_->context.handle(), sockets_->socket.handle(), curve_.enabled());
       sockets_->socket.connect(endpoint_);
     }
-    std::string payload = wire::Encode(request);
     sockets_->socket.send(zmq::buffer(payload), zmq::send_flags::dontwait);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
     for (;;) {
