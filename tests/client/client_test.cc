@@ -234,5 +234,17 @@ TEST(ClientTest, StatusWatchFollowsItsJobToTheEndAndOnlyItsJob) {
   EXPECT_FALSE(nothing->has_value()) << (*nothing)->DebugString();
 }
 
+// Issue 13: a request over the protocol's cap is refused by the client, naming the cap, instead
+// of waiting for a reply that never comes ("no reply ... is it running?").
+TEST(ClientTest, ARequestOverTheCapNamesTheCap) {
+  Client client("tcp://127.0.0.1:1", 5000);
+  proto::JobSpec spec;
+  spec.set_name(std::string(wire::kMaxMessageBytes + 1, 'n'));
+  auto reply = client.Submit(spec);
+  ASSERT_FALSE(reply.ok());
+  EXPECT_EQ(reply.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(reply.status().message()), HasSubstr("over the cap of 16 MiB"));
+}
+
 }  // namespace
 }  // namespace shepherd::client

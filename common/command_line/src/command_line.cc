@@ -54,7 +54,8 @@ CLI::Validator Integers(std::uint64_t min, std::uint64_t max, std::string descri
         std::uint64_t value = 0;
         const char* end = input.data() + input.size();
         const auto [ptr, ec] = std::from_chars(input.data(), end, value);
-        const bool digits = !input.empty() && input.find_first_not_of("0123456789") == std::string::npos;
+        const bool digits =
+            !input.empty() && input.find_first_not_of("0123456789") == std::string::npos;
         if (!digits || ec != std::errc() || ptr != end || value < min || value > max) {
           return "must be " + wanted + ", got '" + input + "'";
         }
