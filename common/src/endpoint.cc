@@ -37,8 +37,8 @@ absl::Status ValidateEndpoint(std::string_view endpoint) {
   if (host.find_first_of(" \t/") != std::string_view::npos) return Bad(endpoint, "a bad host");
   if (port == "*") return absl::OkStatus();
   if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string_view::npos ||
-      std::stoi(std::string(port)) < 1 || std::stoi(std::string(port)) > 65535) {
-    return Bad(endpoint, "the port must be a number from 1 to 65535, or *");
+      std::stoi(std::string(port)) > 65535) {
+    return Bad(endpoint, "the port must be a number from 0 to 65535, or *");
   }
   return absl::OkStatus();
 }

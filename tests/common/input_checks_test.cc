@@ -51,12 +51,12 @@ TEST(Utf8Test, AcceptsWellFormedAndFindsTheFirstBadByte) {
 
 TEST(EndpointTest, AcceptsTheFormsZeroMqBindsAndRefusesTheRest) {
   for (const char* good : {"tcp://127.0.0.1:5555", "tcp://*:5555", "tcp://0.0.0.0:*",
-                           "tcp://[::1]:80", "tcp://host.example:65535", "ipc:///tmp/m",
+                           "tcp://[::1]:80", "tcp://127.0.0.1:0", "tcp://host.example:65535", "ipc:///tmp/m",
                            "inproc://x", "tcp://eth0;10.0.0.1:5555"}) {
     EXPECT_TRUE(ValidateEndpoint(good).ok()) << good;
   }
   for (const char* bad : {"garbage", "", "tcp://", "tcp://host", "tcp://:5555",
-                          "tcp://host:0", "tcp://host:70000", "tcp://host:abc", "ipc://",
+                          "tcp://host:70000", "tcp://host:abc", "ipc://",
                           "udp://host:5"}) {
     EXPECT_FALSE(ValidateEndpoint(bad).ok()) << bad;
   }

@@ -8,7 +8,7 @@
 
 namespace shepherd {
 
-// tcp://HOST:PORT (PORT 1-65535, or * to bind any free port; an optional "SOURCE;" before
+// tcp://HOST:PORT (PORT 0-65535, or * (or 0) to bind any free port; an optional "SOURCE;" before
 // HOST), ipc://PATH or inproc://NAME. Error: InvalidArgument "'garbage' is not an endpoint
 // (...)", naming what is wrong.
 absl::Status ValidateEndpoint(std::string_view endpoint);
