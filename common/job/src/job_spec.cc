@@ -59,6 +59,14 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
   if (spec.budget() <= 0 && engine.budget() <= 0) {
     return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
   }
+  if (spec.budget() > kMaxJobBudget) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", spec.budget()));
+  }
+  if (engine.budget() > kMaxJobBudget) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("engine.budget: must be at most ", kMaxJobBudget, ", got ", engine.budget()));
+  }
   return ValidateSimulationSettings(SimulationSettingsFromProto(spec.simulation()));
 }
 

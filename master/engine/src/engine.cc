@@ -3,11 +3,26 @@
 
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
+#include "shepherd/job/job_spec.h"
 
 namespace shepherd::engine {
 
+namespace {
+
+// The one budget bound (kMaxJobBudget, common/job): what keeps an engine's size bounded.
+absl::Status CheckBudgetBound(const proto::EngineConfig& config) {
+  if (config.budget() > kMaxJobBudget) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", config.budget()));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& config) {
   if (config.budget() <= 0) return absl::InvalidArgumentError("budget must be positive");
+  if (absl::Status s = CheckBudgetBound(config); !s.ok()) return s;
   switch (config.method()) {
     case proto::METHOD_EVOCMY:
       return CreateEvolutionEngine(config);
@@ -29,6 +44,7 @@ absl::StatusOr<std::unique_ptr<Engine>> RestoreEngine(const proto::EngineState& 
         absl::StrCat("engine state: format_version ", state.format_version(), ", expected ",
                      kStateFormatVersion));
   }
+  if (absl::Status s = CheckBudgetBound(state.config()); !s.ok()) return s;
   switch (state.config().method()) {
     case proto::METHOD_EVOCMY:
       return RestoreEvolutionEngine(state);

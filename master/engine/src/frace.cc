@@ -31,7 +31,7 @@ namespace {
 
 struct InstanceRow {
   int instance = 0;        // index into EngineConfig.instances
-  std::uint64_t seed = 0;
+  std::uint32_t seed = 0;  // in [1, 2^31 - 1]
 };
 
 struct PendingTask {
@@ -82,7 +82,7 @@ class FRaceEngine : public Engine {
   }
 
   void Start() {
-    AddInstances(CeilDiv(config_.budget(), options_.min_survivors));
+    AddInstances(std::min(CeilDiv(config_.budget(), options_.min_survivors), kRowsAtOnce));
     Advance();
   }
 
@@ -223,6 +223,13 @@ class FRaceEngine : public Engine {
  private:
   static std::int64_t CeilDiv(std::int64_t a, std::int64_t b) { return (a + b - 1) / b; }
 
+  // irace plans ceil(budget / minSurv) instance rows; at most this many are planned at once
+  // (a race that reaches the end of them ends there), and rows are added again when fewer
+  // than half of them are left unseen. Below 2^17 planned rows (every budget up to
+  // 131 072 x minSurv) this is irace's plan exactly; above, it bounds the time and memory of
+  // building and advancing the engine whatever the budget.
+  static constexpr std::int64_t kRowsAtOnce = std::int64_t{1} << 18;
+
   // irace's computeMinimumBudget (elitist).
   std::int64_t MinimumBudget() const {
     const std::int64_t mu = std::max(options_.mu, options_.first_test);
@@ -242,14 +249,15 @@ class FRaceEngine : public Engine {
   void AddInstances(std::int64_t n) {
     const int k = config_.instances_size();
     const std::int64_t blocks = CeilDiv(n, k);
+    instances_.reserve(instances_.size() + static_cast<size_t>(blocks * k));
+    std::vector<int> perm(k);
     for (std::int64_t b = 0; b < blocks; ++b) {
-      std::vector<int> perm(k);
       std::iota(perm.begin(), perm.end(), 0);
       for (int i = k - 1; i > 0; --i) std::swap(perm[i], perm[rng_.UniformInt(0, i)]);
       for (int i : perm) instances_.push_back({i, 0});
     }
     for (size_t r = instances_.size() - static_cast<size_t>(blocks * k); r < instances_.size(); ++r) {
-      instances_[r].seed = static_cast<std::uint64_t>(rng_.UniformInt(1, 2147483647));
+      instances_[r].seed = static_cast<std::uint32_t>(rng_.UniformInt(1, 2147483647));
     }
   }
 
@@ -394,9 +402,11 @@ class FRaceEngine : public Engine {
   // the old ones in a random order, then the rest.
   void StartRace(std::vector<std::uint64_t> members, std::int64_t budget) {
     const std::int64_t wanted = CeilDiv(remaining_budget_, options_.min_survivors);
-    if (static_cast<std::int64_t>(instances_.size()) - seen_instances_ < wanted) AddInstances(wanted);
+    const std::int64_t unseen = static_cast<std::int64_t>(instances_.size()) - seen_instances_;
+    if (unseen < std::min(wanted, kRowsAtOnce / 2)) AddInstances(std::min(wanted, kRowsAtOnce));
     const int total = static_cast<int>(instances_.size());
     std::vector<int> order;
+    order.reserve(static_cast<size_t>(total));
     if (first_race_) {
       for (int r = 0; r < total; ++r) order.push_back(r);
     } else {

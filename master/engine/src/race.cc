@@ -18,13 +18,26 @@ Race::Race(std::vector<std::uint64_t> members, std::vector<int> instances, std::
       old_instances_(old_instances) {
   alive_.assign(members_.size(), true);
   is_elite_.assign(members_.size(), 0);
-  // New configurations have no results, so only elites get a count.
+  // New configurations have no results, so only elites get a count. Only the rows below
+  // ResultRows() can hold one: marking them once keeps this linear in the rows, not in
+  // members x rows (the planned rows grow with the budget).
+  const int limit = ResultRows(candidates);
+  std::vector<char> in_race(limit, 0);
+  for (int r : instances_) {
+    if (r < limit) in_race[r] = 1;
+  }
   for (size_t m = 0; m < members_.size(); ++m) {
     const Candidate& c = candidates[members_[m] - 1];
     int stored = 0;
-    for (int r : instances_) stored += std::isnan(c.Cost(r)) ? 0 : 1;
+    for (size_t r = 0; r < c.costs.size(); ++r) stored += in_race[r] && !std::isnan(c.costs[r]) ? 1 : 0;
     is_elite_[m] = stored;
   }
+}
+
+int Race::ResultRows(const std::vector<Candidate>& candidates) const {
+  size_t rows = 0;
+  for (std::uint64_t id : members_) rows = std::max(rows, candidates[id - 1].costs.size());
+  return static_cast<int>(rows);
 }
 
 bool Race::AnyElite() const {
@@ -137,7 +150,9 @@ void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
 std::vector<double> Race::OverallRanks(const std::vector<int>& members,
                                        const std::vector<Candidate>& candidates) const {
   std::vector<int> rows;
+  const int limit = ResultRows(candidates);
   for (int r : instances_) {
+    if (r >= limit) continue;  // no member has a result there
     for (std::uint64_t id : members_) {
       if (!std::isnan(candidates[id - 1].Cost(r))) {
         rows.push_back(r);
@@ -219,7 +234,9 @@ std::vector<std::uint64_t> Race::Elites(const FRaceOptions& options,
 
 int Race::RowsWithResults(const std::vector<Candidate>& candidates) const {
   int rows = 0;
+  const int limit = ResultRows(candidates);
   for (int r : instances_) {
+    if (r >= limit) continue;  // no member has a result there
     for (std::uint64_t id : members_) {
       if (!std::isnan(candidates[id - 1].Cost(r))) {
         rows = std::max(rows, r + 1);

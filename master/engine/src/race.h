@@ -78,6 +78,8 @@ class Race {
   std::int64_t used() const { return used_; }
 
  private:
+  // One past the last global row some member has a cost slot for: no later row holds a result.
+  int ResultRows(const std::vector<Candidate>& candidates) const;
   bool AnyElite() const;
   bool AllEliteInstancesEvaluated(const std::vector<Candidate>& candidates) const;
   void DecrementElites(const std::vector<int>& executed);

@@ -3,6 +3,7 @@
 // own checks, engine/job_config.h), by `shepherd submit` / `shepherd run` and by experiments.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,11 @@
 #include "shepherd/job.pb.h"
 
 namespace shepherd {
+
+// The largest budget a job (spec.budget or engine.budget) may ask for: 10^9 evaluations, four
+// orders of magnitude above the paper's 10^5 a run. Above it a job is refused at submit; the
+// engines refuse it too (engine::CreateEngine), so no budget makes one grow without bound.
+inline constexpr std::int64_t kMaxJobBudget = 1'000'000'000;
 
 // Parses job-file text and validates it (ValidateJobSpec). Errors name `source_name`, the line
 // and the column ("quick.txtpb:3:5: Message type ... has no field named ..."), or the invalid
@@ -21,7 +27,7 @@ absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path);
 
 // Checks what the simulator and the job's meaning need: a method; a scenario or
 // engine.instances, each a valid scenario name (the simulator runs nothing else); engine.method
-// unset or equal to method; budget > 0 (here or in engine); simulation settings within
+// unset or equal to method; budget in [1, kMaxJobBudget] (here or in engine); simulation settings within
 // ValidateSimulationSettings' bounds (common/simulation_settings.h). It does not run the
 // engine's own checks (engine::ValidateJob does both). Error: InvalidArgument, one line
 // naming the field ("simulation.physics_substeps must be in [1, 100], got 1000").
