@@ -53,6 +53,14 @@ TEST(JobSpecTest, ValidationNamesTheField) {
       {"method: METHOD_EVOCMY scenario: \"herding-c2\" engine { method: METHOD_PISTACCHIO }"
        " budget: 5",
        "engine.method"},
+      // Budgets are bounded (kMaxJobBudget), in the job and in its engine block.
+      {"method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 9223372036854775807",
+       "job: budget: must be at most 1000000000, got 9223372036854775807"},
+      {"method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 1000000001",
+       "job: budget: must be at most 1000000000, got 1000000001"},
+      {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
+       " engine { budget: 1000000001 }",
+       "job: engine.budget: must be at most 1000000000, got 1000000001"},
       // The settings' bounds are covered once, in simulation_settings_test.cc: here only that
       // a job uses that validator, with one line naming the field.
       {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
@@ -65,6 +73,13 @@ TEST(JobSpecTest, ValidationNamesTheField) {
     EXPECT_NE(std::string(spec.status().message()).find(c.field), std::string::npos)
         << c.text << " -> " << spec.status();
   }
+}
+
+TEST(JobSpecTest, BudgetAtTheCapIsAccepted) {
+  auto spec = ParseJobSpec("method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 1000000000",
+                           "job");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  EXPECT_EQ(spec->budget(), kMaxJobBudget);
 }
 
 TEST(JobSpecTest, SettingsTheSimulatorAcceptsAreAccepted) {

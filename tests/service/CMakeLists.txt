@@ -17,3 +17,5 @@ shepherd_test(service_limits_test SOURCES limits_test.cc LIBS ${SHEPHERD_SERVICE
 shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
 target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
+shepherd_test(service_huge_budget_test SOURCES huge_budget_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)

@@ -177,6 +177,7 @@ class FRaceEngine : public Engine {
     s.protected_steps = race_.protected_steps();
     s.elites = elites_;
     s.soft_restarts = soft_restarts_;
+    s.planned_rows = static_cast<std::int64_t>(instances_.size());
     return s;
   }
 

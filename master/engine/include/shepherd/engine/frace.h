@@ -20,6 +20,7 @@ struct RaceSnapshot {
   std::vector<int> protected_steps;    // elites: stored results not yet reached (>0: cannot be dropped)
   std::vector<std::uint64_t> elites;   // elites of the last finished race, best first
   int soft_restarts = 0;
+  std::int64_t planned_rows = 0;       // instance rows planned so far (each with its seed)
 };
 
 // The state of the race an Iterated F-race engine is running; nullopt for other engines.

@@ -1,0 +1,95 @@
+// Issue 13 case 1: building and advancing an engine is bounded whatever the budget. Iterated
+// F-race plans ceil(budget / minSurv) instance rows (irace); at the budget cap that would be
+// over 10^8 rows (seconds and gigabytes before the first task), so it plans at most 2^18 at a
+// time. Below that the plan, and so every task, is irace's (frace_test.cc).
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "shepherd/engine/engine.h"
+#include "shepherd/engine/frace.h"
+#include "shepherd/engine/job_config.h"
+#include "shepherd/job/job_spec.h"
+
+namespace shepherd::engine {
+namespace {
+
+constexpr std::int64_t kRowsAtOnce = std::int64_t{1} << 18;
+
+proto::JobSpec Pistacchio(std::int64_t budget, int min_survivors) {
+  proto::JobSpec spec;
+  spec.set_method(proto::METHOD_PISTACCHIO);
+  spec.set_scenario("herding-c2");
+  spec.set_budget(budget);
+  spec.set_seed(1);
+  if (min_survivors > 0) spec.mutable_engine()->mutable_frace()->set_min_survivors(min_survivors);
+  return spec;
+}
+
+// Feeds `batches` steps of results (a cost that depends on the controller only).
+void Advance(Engine& engine, int batches) {
+  for (int b = 0; b < batches && !engine.Done(); ++b) {
+    const std::vector<EvaluationTask> tasks = engine.TakeReadyTasks();
+    ASSERT_FALSE(tasks.empty());
+    for (const EvaluationTask& t : tasks) {
+      const double cost = static_cast<double>(std::hash<std::string>{}(t.controller) % 1000);
+      ASSERT_TRUE(engine.AddResult({t.id, cost, cost}).ok());
+    }
+  }
+}
+
+TEST(BudgetBoundTest, AnEngineAtTheBudgetCapPlansABoundedNumberOfRows) {
+  for (int min_survivors : {0, 1}) {  // 0: derived; 1: the most rows per budget
+    auto engine = CreateEngineForJob(Pistacchio(kMaxJobBudget, min_survivors));
+    ASSERT_TRUE(engine.ok()) << engine.status();
+    auto race = InspectRace(**engine);
+    ASSERT_TRUE(race.has_value());
+    EXPECT_LE(race->planned_rows, kRowsAtOnce) << "min_survivors " << min_survivors;
+    // The first batch is the first race's N_1 (at most 1024 configurations, SPEC 6).
+    EXPECT_EQ((*engine)->TakeReadyTasks().size(), 1024u);
+    EXPECT_EQ((*engine)->GetProgress().budget, kMaxJobBudget);
+  }
+}
+
+TEST(BudgetBoundTest, AdvancingAtTheCapKeepsThePlanBounded) {
+  auto engine = CreateEngineForJob(Pistacchio(kMaxJobBudget, 0));
+  ASSERT_TRUE(engine.ok()) << engine.status();
+  Advance(**engine, 5);
+  auto race = InspectRace(**engine);
+  ASSERT_TRUE(race.has_value());
+  EXPECT_LE(race->planned_rows, 2 * kRowsAtOnce);
+  // A checkpoint replays to the same engine.
+  auto restored = RestoreEngine((*engine)->SaveState());
+  ASSERT_TRUE(restored.ok()) << restored.status();
+  EXPECT_EQ((*restored)->GetProgress().results, (*engine)->GetProgress().results);
+}
+
+TEST(BudgetBoundTest, OrdinaryBudgetsPlanIracesRows) {
+  // ceil(budget / minSurv) rows, as irace: here 100 000 / 1 (below 2^17, so unchanged).
+  auto engine = CreateEngineForJob(Pistacchio(100000, 1));
+  ASSERT_TRUE(engine.ok()) << engine.status();
+  EXPECT_EQ(InspectRace(**engine)->planned_rows, 100000);
+}
+
+TEST(BudgetBoundTest, EnginesRefuseABudgetAboveTheCap) {
+  for (proto::Method method : {proto::METHOD_PISTACCHIO, proto::METHOD_EVOCMY}) {
+    proto::EngineConfig config = EngineConfigForJob(Pistacchio(1000, 0));
+    config.set_method(method);
+    config.set_budget(std::numeric_limits<std::int64_t>::max());
+    auto engine = CreateEngine(config);
+    ASSERT_FALSE(engine.ok());
+    EXPECT_EQ(engine.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_EQ(engine.status().message(),
+              "budget: must be at most 1000000000, got 9223372036854775807");
+    proto::EngineState state;
+    state.set_format_version(1);
+    *state.mutable_config() = config;
+    auto restored = RestoreEngine(state);
+    ASSERT_FALSE(restored.ok());
+    EXPECT_NE(restored.status().message().find("budget: must be at most"), std::string::npos)
+        << restored.status();
+  }
+}
+
+}  // namespace
+}  // namespace shepherd::engine
