@@ -1,7 +1,10 @@
 // libFuzzer harness of the job-file parser (common/job job_spec.h: protobuf text format).
 // Checks: no crash or sanitizer report; a rejection is InvalidArgument naming the source;
 // for a parsed spec, ValidateJobSpec and EngineConfigForJob do not crash, and a valid spec
-// survives a text-format round trip (printed text parses to an equal, still valid spec).
+// survives a text-format round trip (printed text parses to an equal, still valid spec);
+// every valid spec's engine is built (CreateEngineForJob, huge budgets and extreme engine
+// options included): it is refused with InvalidArgument or built with a first batch within
+// its budget, and an Iterated F-race plans a bounded number of instance rows.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -11,6 +14,7 @@
 #include "fuzz_check.h"
 #include "google/protobuf/text_format.h"
 #include "google/protobuf/util/message_differencer.h"
+#include "shepherd/engine/frace.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/job/job_spec.h"
 
@@ -45,5 +49,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(google::protobuf::util::MessageDifferencer::Equals(*again, *spec),
              "printed spec reads back differently:\n%s", printed.c_str());
   FUZZ_CHECK(ss::ValidateJobSpec(*again).ok(), "printed spec no longer valid");
+
+  auto engine = shepherd::engine::CreateEngineForJob(*spec);
+  if (!engine.ok()) {
+    FUZZ_CHECK(absl::IsInvalidArgument(engine.status()) || absl::IsFailedPrecondition(engine.status()),
+               "%s", engine.status().ToString().c_str());
+    return 0;
+  }
+  const auto tasks = (*engine)->TakeReadyTasks();
+  const shepherd::engine::Progress progress = (*engine)->GetProgress();
+  FUZZ_CHECK(progress.budget <= ss::kMaxJobBudget, "budget %lld", static_cast<long long>(progress.budget));
+  FUZZ_CHECK(progress.budget_used <= progress.budget, "first batch %lld over budget %lld",
+             static_cast<long long>(progress.budget_used), static_cast<long long>(progress.budget));
+  FUZZ_CHECK(static_cast<std::int64_t>(tasks.size()) <= progress.budget, "batch over budget");
+  if (auto race = shepherd::engine::InspectRace(**engine)) {
+    FUZZ_CHECK(race->planned_rows <= (std::int64_t{1} << 18), "%lld rows planned",
+               static_cast<long long>(race->planned_rows));
+  }
   return 0;
 }

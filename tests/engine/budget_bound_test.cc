@@ -91,5 +91,39 @@ TEST(BudgetBoundTest, EnginesRefuseABudgetAboveTheCap) {
   }
 }
 
+TEST(BudgetBoundTest, ExtremeFRaceOptionsAreRefusedWithoutOverflow) {
+  proto::JobSpec spec = Pistacchio(kMaxJobBudget, 0);
+  auto* f = spec.mutable_engine()->mutable_frace();
+  f->set_iterations(2147483647);
+  f->set_min_survivors(2147483647);
+  f->set_mu(2147483647);
+  f->set_elitist_new_instances(2147483647);
+  auto engine = CreateEngineForJob(spec);  // the minimum budget saturates: refused, no overflow
+  ASSERT_FALSE(engine.ok());
+  EXPECT_NE(engine.status().message().find("budget"), std::string::npos) << engine.status();
+}
+
+TEST(BudgetBoundTest, AnEvoCMYGenerationIsBounded) {
+  proto::JobSpec spec = Pistacchio(kMaxJobBudget, 0);
+  spec.set_method(proto::METHOD_EVOCMY);
+  spec.mutable_engine()->clear_frace();
+  auto* ev = spec.mutable_engine()->mutable_evolution();
+  ev->set_population(100000000);
+  ev->set_elites(1);
+  ev->set_seeds_per_generation(1);
+  auto engine = CreateEngineForJob(spec);
+  ASSERT_FALSE(engine.ok());
+  EXPECT_NE(engine.status().message().find("evolution: population must be at most 10000"),
+            std::string::npos)
+      << engine.status();
+  ev->set_population(1000);
+  ev->set_seeds_per_generation(101);  // one generation over 100 000 tasks
+  EXPECT_FALSE(CreateEngineForJob(spec).ok());
+  ev->set_seeds_per_generation(10);
+  engine = CreateEngineForJob(spec);
+  ASSERT_TRUE(engine.ok()) << engine.status();
+  EXPECT_EQ((*engine)->TakeReadyTasks().size(), 10000u);
+}
+
 }  // namespace
 }  // namespace shepherd::engine

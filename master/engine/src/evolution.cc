@@ -17,6 +17,9 @@
 namespace shepherd::engine {
 namespace {
 
+constexpr int kMaxPopulation = 10000;
+constexpr int kMaxSeedsPerGeneration = 1000;
+constexpr std::int64_t kMaxGenerationTasks = 100000;
 constexpr int kGenomeSize = kEvoWeights;  // 8 outputs x 24 inputs (common/genome_text.h)
 constexpr double kWeightLimit = kEvoWeightBound;
 // The mutation treats the last 20% of the genome differently; 20% of 192 is 38.4 weights,
@@ -39,6 +42,15 @@ class EvolutionEngine : public Engine {
     seeds_per_generation_ = ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : 10;
     if (ev.population() < 0 || ev.elites() < 0 || ev.seeds_per_generation() < 0) {
       return absl::InvalidArgumentError("evolution: population, elites and seeds_per_generation must be >= 0");
+    }
+    // Bounds on one generation (what is held and handed out at once): 100 times the paper's
+    // 100 x 10.
+    if (population_size_ > kMaxPopulation || seeds_per_generation_ > kMaxSeedsPerGeneration ||
+        std::int64_t{population_size_} * seeds_per_generation_ > kMaxGenerationTasks) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "evolution: population must be at most ", kMaxPopulation, ", seeds_per_generation at most ",
+          kMaxSeedsPerGeneration, " and their product at most ", kMaxGenerationTasks, ", got ",
+          population_size_, " x ", seeds_per_generation_));
     }
     if (elites_ >= population_size_) {
       return absl::InvalidArgumentError("evolution.elites must be smaller than evolution.population");

@@ -231,16 +231,24 @@ class FRaceEngine : public Engine {
   // building and advancing the engine whatever the budget.
   static constexpr std::int64_t kRowsAtOnce = std::int64_t{1} << 18;
 
-  // irace's computeMinimumBudget (elitist).
+  // irace's computeMinimumBudget (elitist); saturates at INT64_MAX (options near 2^31).
   std::int64_t MinimumBudget() const {
+    const auto mul = [](std::int64_t a, std::int64_t b) {
+      std::int64_t out;
+      return __builtin_mul_overflow(a, b, &out) ? std::numeric_limits<std::int64_t>::max() : out;
+    };
+    const auto add = [](std::int64_t a, std::int64_t b) {
+      std::int64_t out;
+      return __builtin_add_overflow(a, b, &out) ? std::numeric_limits<std::int64_t>::max() : out;
+    };
     const std::int64_t mu = std::max(options_.mu, options_.first_test);
     const std::int64_t each = options_.each_test, fresh = options_.elitist_new_instances;
     const std::int64_t iters = nb_iterations_;
-    std::int64_t minimum = (options_.min_survivors + 1) * iters;
+    std::int64_t minimum = mul(std::int64_t{options_.min_survivors} + 1, iters);
     if (iters > 5) {
-      minimum *= mu + each + (iters - 5) * fresh + 5 * std::max(each, fresh);
+      minimum = mul(minimum, add(add(mu + each, mul(iters - 5, fresh)), mul(5, std::max(each, fresh))));
     } else {
-      minimum *= mu + each + (iters - 1) * std::max(each, fresh);
+      minimum = mul(minimum, add(mu + each, mul(iters - 1, std::max(each, fresh))));
     }
     return minimum;
   }
