@@ -28,6 +28,9 @@ int MasterMain(int argc, char** argv, std::string_view name, service::EngineFact
   app.add_option("--status", options.status_endpoint, "PUB endpoint for status events")
       ->capture_default_str();
   app.add_option("--state-dir", options.state_dir, "job store and exports")->required();
+  app.add_flag("--accept-empty-state", options.accept_empty_state,
+               "start although the state directory held jobs and lost its database (or its "
+               "write-ahead log after an unclean stop); without it the master refuses");
   app.add_option("--heartbeat-ms", options.heartbeat_interval_ms, "heartbeat interval")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -3,7 +3,7 @@
 # docs/service.md "Inside the master"). Its test code (the synthetic engine) is
 # shepherd_service_testing (testing/).
 shepherd_library(shepherd_service
-  SOURCES src/job_store.cc src/engine_factory.cc src/master.cc
+  SOURCES src/job_store.cc src/engine_factory.cc src/master.cc src/state_dir.cc
           src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
           src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
           src/request_handlers.cc src/message_router.cc

@@ -16,3 +16,6 @@ add_dependencies(e2e_curve_test shepherd-master shepherd-master-testing shepherd
 shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
               TIMEOUT 120)
 add_dependencies(e2e_tune_cli_test shepherd synthetic_target)  # bench/, built with the tests
+shepherd_test(e2e_state_dir_test SOURCES state_dir_e2e_test.cc LIBS shepherd_service
+              LABELS "e2e;slow" TIMEOUT 300)
+add_dependencies(e2e_state_dir_test shepherd-master-testing shepherd-worker shepherd)

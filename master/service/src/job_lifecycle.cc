@@ -23,7 +23,31 @@ bool Finished(proto::JobState s) {
   return s == proto::JOB_DONE || s == proto::JOB_FAILED || s == proto::JOB_CANCELLED;
 }
 
+absl::Status JobLifecycle::ReportJournalLosses() {
+  if (const std::int64_t dropped = store_.wal_frames_dropped(); dropped > 0) {
+    spdlog::error("master: the journal's write-ahead log was torn: {} committed frames after a "
+                  "damaged one were dropped; results they held are lost and will be run again",
+                  dropped);
+  }
+  auto gaps = store_.JournalGaps();
+  if (!gaps.ok()) return gaps.status();
+  std::int64_t lost = 0;
+  for (const JournalGap& g : *gaps) {
+    lost += g.recorded - g.journaled;
+    spdlog::error("job {} ({}): the journal holds {} of its {} recorded evaluations: {} lost{}",
+                  g.job_id, proto::JobState_Name(g.state), g.journaled, g.recorded,
+                  g.recorded - g.journaled,
+                  Finished(g.state) ? " (its evaluations CSV misses them)"
+                                    : " (they will be run again)");
+  }
+  if (!gaps->empty()) {
+    spdlog::error("master: the journal lost {} evaluations of {} jobs", lost, gaps->size());
+  }
+  return absl::OkStatus();
+}
+
 absl::Status JobLifecycle::Restore() {
+  if (absl::Status st = ReportJournalLosses(); !st.ok()) return st;
   auto rows = store_.ListJobs();
   if (!rows.ok()) return rows.status();
   for (proto::JobStatus& row : *rows) {
@@ -36,16 +60,22 @@ absl::Status JobLifecycle::Restore() {
     auto checkpoint = store_.LoadCheckpoint(row.job_id());
     if (!checkpoint.ok()) return checkpoint.status();
     absl::StatusOr<std::unique_ptr<engine::Engine>> engine;
+    bool from_checkpoint = false;
     if (checkpoint->has_value()) {
       proto::EngineState state;
-      if (!state.ParseFromString(**checkpoint)) {
-        engine = absl::DataLossError("checkpoint is not an EngineState");
-      } else {
-        engine = options_.engines.restore(state);
+      engine = state.ParseFromString(**checkpoint)
+                   ? options_.engines.restore(state)
+                   : absl::DataLossError("it is not an EngineState");
+      from_checkpoint = engine.ok();
+      if (!engine.ok()) {
+        // The journal alone keeps the results: a new engine given them back in order reaches
+        // the same state (engines are deterministic).
+        spdlog::warn("job {}: its checkpoint cannot be read ({}); rebuilding it from the "
+                     "journal",
+                     row.job_id(), engine.status().message());
       }
-    } else {
-      engine = options_.engines.create(engine::EngineConfigForJob(job.spec));
     }
+    if (!from_checkpoint) engine = options_.engines.create(engine::EngineConfigForJob(job.spec));
     auto records = store_.LoadEvaluations(row.job_id());
     if (!records.ok()) return records.status();
     job.status.set_results(static_cast<std::int64_t>(records->size()));
@@ -59,7 +89,7 @@ absl::Status JobLifecycle::Restore() {
     for (EvaluationRecord& r : *records) j.stored.emplace(r.evaluation_id, std::move(r));
     j.status.set_state(proto::JOB_RUNNING);
     spdlog::info("job {}: resumed with {} journaled evaluations{}", row.job_id(),
-                 j.status.results(), checkpoint->has_value() ? " from its checkpoint" : "");
+                 j.status.results(), from_checkpoint ? " from its checkpoint" : "");
     PullTasks(j);
     MaybeFinish(j);
   }
@@ -76,6 +106,7 @@ absl::StatusOr<std::uint64_t> JobLifecycle::Start(const proto::JobSpec& spec,
                                                   const std::string& owner) {
   auto id = store_.InsertJob(spec, clock_.UnixMillis(), owner);
   if (!id.ok()) return id.status();
+  if (job_stored_) job_stored_();
   Job job;
   job.spec = spec;
   job.engine = std::move(engine);

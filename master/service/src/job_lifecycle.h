@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -52,14 +53,19 @@ bool Finished(proto::JobState s);
 
 class JobLifecycle {
  public:
-  // Every reference must outlive the object.
+  // Every reference must outlive the object. `job_stored` is called after each new job is
+  // stored (the state directory marks that it held jobs).
   JobLifecycle(const MasterOptions& options, JobStore& store, const Clock& clock,
-               StatusPublisher& publisher, WorkerRegistry& workers)
+               StatusPublisher& publisher, WorkerRegistry& workers,
+               std::function<void()> job_stored = {})
       : options_(options), store_(store), clock_(clock), publisher_(publisher),
-        workers_(workers) {}
+        workers_(workers), job_stored_(std::move(job_stored)) {}
 
-  // Resumes every unfinished job of the store (from its checkpoint, with its journaled
-  // results); a job whose engine cannot be restored fails. Error: the store cannot be read.
+  // Reports what the journal lost (a torn write-ahead log, jobs with fewer evaluations than
+  // they recorded: logged as errors, never silent), then resumes every unfinished job of the
+  // store from its checkpoint with its journaled results; an unreadable checkpoint is rebuilt
+  // by replaying the journal into a new engine; a job whose engine cannot be built fails.
+  // Error: the store cannot be read.
   absl::Status Restore();
   // The engine of a new job (engine::CreateEngineForJob: the job's rules, then its engine's
   // checks). Error: InvalidArgument naming the field the rules or the engine refuse.
@@ -104,12 +110,15 @@ class JobLifecycle {
   void Release(Job& job);
   void Checkpoint(Job& job);
   void PublishJob(Job& job, const char* kind);
+  // Logs what the journal lost (see Restore). Error: the store cannot be read.
+  absl::Status ReportJournalLosses();
 
   const MasterOptions& options_;
   JobStore& store_;
   const Clock& clock_;
   StatusPublisher& publisher_;
   WorkerRegistry& workers_;
+  std::function<void()> job_stored_;
   std::map<std::uint64_t, Job> jobs_;  // unfinished jobs (and finished ones of this session)
   absl::Status fatal_;
 };

@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "absl/strings/str_cat.h"
@@ -51,6 +53,10 @@ CREATE TABLE IF NOT EXISTS evaluations (
   wall_seconds REAL NOT NULL,
   finished_unix_ms INTEGER NOT NULL,
   PRIMARY KEY (job_id, evaluation_id)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS meta (
+  key TEXT PRIMARY KEY,
+  value INTEGER NOT NULL
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS checkpoints (
   job_id INTEGER PRIMARY KEY,
@@ -144,9 +150,40 @@ EvaluationRecord EvaluationFromRow(sqlite3_stmt* s) {
   return r;
 }
 
+std::uint32_t BigEndian32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+// The committed frames of the write-ahead log at `wal_path` as the file holds them (the WAL
+// format of sqlite.org/fileformat.html): frames carrying the header's salts, up to the last
+// commit frame among them. SQLite keeps only those before the first damaged frame; the
+// difference is what a torn log lost. 0 if there is no usable log.
+std::int64_t CommittedWalFrames(const std::string& wal_path) {
+  std::ifstream in(wal_path, std::ios::binary);
+  unsigned char header[32];
+  if (!in.read(reinterpret_cast<char*>(header), sizeof(header))) return 0;
+  const std::uint32_t magic = BigEndian32(header);
+  const std::uint32_t page_size = BigEndian32(header + 8);
+  if ((magic != 0x377f0682 && magic != 0x377f0683) || page_size < 512 || page_size > 65536 ||
+      (page_size & (page_size - 1)) != 0) {
+    return 0;
+  }
+  std::int64_t committed = 0;
+  unsigned char frame[24];
+  for (std::int64_t i = 0;; ++i) {
+    in.seekg(32 + i * (24 + static_cast<std::int64_t>(page_size)));
+    if (!in.read(reinterpret_cast<char*>(frame), sizeof(frame))) break;
+    const bool ours = std::memcmp(frame + 8, header + 16, 8) == 0;
+    if (ours && BigEndian32(frame + 4) != 0) committed = i + 1;
+  }
+  return committed;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path) {
+  const std::int64_t wal_frames_on_disk = CommittedWalFrames(path + "-wal");
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
@@ -159,6 +196,16 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
   for (const char* pragma : {"PRAGMA journal_mode=WAL;", "PRAGMA synchronous=NORMAL;",
                              "PRAGMA foreign_keys=OFF;"}) {
     if (absl::Status st = store->Exec(pragma); !st.ok()) return st;
+  }
+  if (wal_frames_on_disk > 0) {
+    // The frames SQLite recovered (its wal-index is rebuilt by the first connection).
+    auto p = store->Prepare("PRAGMA wal_checkpoint(PASSIVE)");
+    if (!p.ok()) return p.status();
+    Stmt s{*p};
+    if (sqlite3_step(s.s) == SQLITE_ROW && sqlite3_column_int(s.s, 0) == 0) {
+      store->wal_frames_dropped_ =
+          std::max<std::int64_t>(0, wal_frames_on_disk - sqlite3_column_int64(s.s, 1));
+    }
   }
   if (absl::Status st = store->Exec(kSchema); !st.ok()) return st;
   if (absl::Status st = store->AddOwnerColumn(); !st.ok()) return st;
@@ -292,6 +339,50 @@ absl::StatusOr<std::vector<proto::JobStatus>> JobStore::ListJobs(std::uint64_t f
   while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) jobs.push_back(JobFromRow(s.s));
   if (rc != SQLITE_DONE) return Error("list jobs");
   return jobs;
+}
+
+absl::StatusOr<std::int64_t> JobStore::CountJobs() {
+  auto p = Prepare("SELECT COUNT(*) FROM jobs");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  if (sqlite3_step(s.s) != SQLITE_ROW) return Error("count jobs");
+  return sqlite3_column_int64(s.s, 0);
+}
+
+absl::StatusOr<std::int64_t> JobStore::Session() {
+  auto p = Prepare("SELECT value FROM meta WHERE key='session'");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  const int rc = sqlite3_step(s.s);
+  if (rc == SQLITE_DONE) return 0;
+  if (rc != SQLITE_ROW) return Error("read the session");
+  return sqlite3_column_int64(s.s, 0);
+}
+
+absl::StatusOr<std::int64_t> JobStore::BeginSession() {
+  if (absl::Status st = Exec("INSERT INTO meta (key, value) VALUES ('session', 1) "
+                             "ON CONFLICT(key) DO UPDATE SET value = value + 1;");
+      !st.ok()) {
+    return st;
+  }
+  return Session();
+}
+
+absl::StatusOr<std::vector<JournalGap>> JobStore::JournalGaps() {
+  auto p = Prepare(
+      "SELECT j.id, j.state, j.results, "
+      "(SELECT COUNT(*) FROM evaluations e WHERE e.job_id = j.id) AS journaled "
+      "FROM jobs j WHERE journaled < j.results ORDER BY j.id");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  std::vector<JournalGap> gaps;
+  int rc;
+  while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
+    gaps.push_back({FromSql(sqlite3_column_int64(s.s, 0)), StateFromName(Text(s.s, 1)),
+                    sqlite3_column_int64(s.s, 2), sqlite3_column_int64(s.s, 3)});
+  }
+  if (rc != SQLITE_DONE) return Error("compare jobs with their evaluations");
+  return gaps;
 }
 
 absl::StatusOr<proto::JobStatus> JobStore::GetJob(std::uint64_t job_id) {

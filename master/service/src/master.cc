@@ -4,6 +4,8 @@
 // messages, dispatches, and runs the timers; everything else is in the parts.
 #include "shepherd/service/master.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +23,7 @@
 #include "src/peer_log.h"
 #include "src/request_handlers.h"
 #include "src/scheduler.h"
+#include "src/state_dir.h"
 #include "src/status_publisher.h"
 #include "src/transport.h"
 #include "src/worker_handlers.h"
@@ -39,11 +42,14 @@ constexpr std::int64_t kMaxRoundMs = 20;
 constexpr std::int64_t kMaxPollMs = 100;
 // The master's summary (log lines, the "master" event) comes once a second.
 constexpr std::int64_t kBeatMs = 1000;
+// How often at most an idle master gives freed heap memory back (malloc_trim walks the heap).
+constexpr std::int64_t kTrimMs = 2000;
 
 }  // namespace
 
 class Master::Impl {
  public:
+  ~Impl();
   explicit Impl(MasterOptions options)
       : options_(std::move(options)),
         publisher_([this](const std::string& topic,
@@ -63,6 +69,9 @@ class Master::Impl {
   // How long the poll may sleep before Timers has something to do.
   int MsUntilNextTimer(std::int64_t now) const;
   void Beat();
+  // On an idle poll: after traffic (a connection storm, a finished job), gives the heap's free
+  // pages back to the system (malloc_trim), at most every kTrimMs.
+  void GiveMemoryBack(std::int64_t now);
 
   MasterOptions options_;
   const Clock& clock_ = SystemClock();
@@ -71,7 +80,8 @@ class Master::Impl {
   StatusPublisher publisher_;
   WorkerRegistry workers_;
   Scheduler scheduler_;
-  // Built by Init, once the store is open.
+  // Built by Init: the directory's lock first, then the store.
+  std::unique_ptr<StateDir> state_dir_;
   std::unique_ptr<JobStore> store_;
   std::optional<AccessPolicy> access_;
   std::optional<JobLifecycle> jobs_;
@@ -79,19 +89,32 @@ class Master::Impl {
   std::optional<RequestHandlers> requests_;
   std::optional<MessageRouter> router_;
   std::int64_t last_beat_ms_ = 0;
+  std::int64_t messages_since_trim_ = 0;
+  std::int64_t last_trim_ms_ = 0;
 };
 
+Master::Impl::~Impl() {
+  // The parts that hold the store go first; a closed store has merged its write-ahead log, so
+  // the directory is marked as cleanly stopped only then (an unclean stop leaves the mark).
+  router_.reset();
+  requests_.reset();
+  worker_handlers_.reset();
+  jobs_.reset();
+  access_.reset();
+  const bool opened = store_ != nullptr;
+  store_.reset();
+  if (opened && state_dir_) state_dir_->MarkCleanStop();
+}
+
 absl::Status Master::Impl::Init() {
-  std::error_code ec;
-  std::filesystem::create_directories(options_.state_dir, ec);
-  if (ec) {
-    return absl::UnavailableError(
-        absl::StrCat("cannot create state directory ", options_.state_dir, ": ", ec.message()));
-  }
-  std::filesystem::create_directories(std::filesystem::path(options_.state_dir) / "results", ec);
-  auto store = JobStore::Open((std::filesystem::path(options_.state_dir) / "jobs.db").string());
+  // The lock first: a second master on the directory must not touch the store.
+  auto state_dir = StateDir::Claim(options_.state_dir, options_.accept_empty_state);
+  if (!state_dir.ok()) return state_dir.status();
+  state_dir_ = std::move(*state_dir);
+  auto store = JobStore::Open(state_dir_->db_path());
   if (!store.ok()) return store.status();
   store_ = std::move(*store);
+  if (absl::Status st = state_dir_->StoreOpened(*store_); !st.ok()) return st;
   if (absl::Status st = transport_.Open(options_.listen_endpoint, options_.status_endpoint,
                                         options_.curve, clock_);
       !st.ok()) {
@@ -103,7 +126,8 @@ absl::Status Master::Impl::Init() {
     out << listen_endpoint() << '\n' << status_endpoint() << '\n';
   }
   access_.emplace(options_, *store_, peer_log_);
-  jobs_.emplace(options_, *store_, clock_, publisher_, workers_);
+  jobs_.emplace(options_, *store_, clock_, publisher_, workers_,
+                [this] { state_dir_->JobStored(); });
   worker_handlers_.emplace(options_, clock_, transport_, workers_, *jobs_, scheduler_,
                            publisher_);
   requests_.emplace(options_, clock_, *store_, *jobs_, workers_, *worker_handlers_, *access_,
@@ -128,11 +152,14 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
       for (int n = 0; n < kMaxMessagesPerRound; ++n) {
         if (n > 0 && n % 64 == 0 && clock_.NowMillis() - round_start >= kMaxRoundMs) break;
         if (!transport_.Receive(parts)) break;
+        ++messages_since_trim_;
         router_->Handle(parts);
         if (!jobs_->fatal().ok()) break;
       }
       worker_handlers_->Dispatch();
       worker_handlers_->FlushAcks();
+    } else {
+      GiveMemoryBack(clock_.NowMillis());
     }
     Timers(clock_.NowMillis());
   }
@@ -140,6 +167,13 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
   const absl::Status& fatal = jobs_->fatal();
   spdlog::info("master: stopped{}", fatal.ok() ? "" : absl::StrCat(": ", fatal.message()));
   return fatal;
+}
+
+void Master::Impl::GiveMemoryBack(std::int64_t now) {
+  if (messages_since_trim_ == 0 || now - last_trim_ms_ < kTrimMs) return;
+  messages_since_trim_ = 0;
+  last_trim_ms_ = now;
+  malloc_trim(0);
 }
 
 int Master::Impl::MsUntilNextTimer(std::int64_t now) const {

@@ -41,10 +41,22 @@ struct EvaluationRecord {
   std::int64_t finished_unix_ms = 0;
 };
 
+// A job whose journal holds fewer evaluations than its row recorded (jobs.results): rows were
+// lost (a torn write-ahead log, rows deleted by hand).
+struct JournalGap {
+  std::uint64_t job_id = 0;
+  proto::JobState state = proto::JOB_STATE_UNSPECIFIED;
+  std::int64_t recorded = 0;   // jobs.results
+  std::int64_t journaled = 0;  // rows in evaluations
+};
+
 class JobStore {
  public:
   // Opens (creating if needed) `path`. Error: the database cannot be opened or migrated.
   static absl::StatusOr<std::unique_ptr<JobStore>> Open(const std::string& path);
+  // Committed write-ahead-log frames that SQLite dropped when it opened the store (the log was
+  // torn: a frame before them is damaged); 0 for an intact log.
+  std::int64_t wal_frames_dropped() const { return wal_frames_dropped_; }
   ~JobStore();
   JobStore(const JobStore&) = delete;
   JobStore& operator=(const JobStore&) = delete;
@@ -58,6 +70,13 @@ class JobStore {
   // The jobs with id >= `from`, in id order, at most `limit` of them (negative: all).
   absl::StatusOr<std::vector<proto::JobStatus>> ListJobs(std::uint64_t from = 0,
                                                          std::int64_t limit = -1);
+  absl::StatusOr<std::int64_t> CountJobs();
+  // The number of the last master session that opened the store (0: none), and a new one,
+  // committed: a session missing after an unclean stop means the store lost its latest writes.
+  absl::StatusOr<std::int64_t> Session();
+  absl::StatusOr<std::int64_t> BeginSession();
+  // The jobs whose evaluations are fewer than their recorded results, in id order.
+  absl::StatusOr<std::vector<JournalGap>> JournalGaps();
   // NotFound if there is no such job.
   absl::StatusOr<proto::JobStatus> GetJob(std::uint64_t job_id);
 
@@ -89,6 +108,7 @@ class JobStore {
   absl::Status Error(absl::string_view what) const;
 
   sqlite3* db_;
+  std::int64_t wal_frames_dropped_ = 0;
   sqlite3_stmt* insert_evaluation_ = nullptr;
   sqlite3_stmt* insert_candidate_ = nullptr;
   sqlite3_stmt* begin_ = nullptr;   // BEGIN IMMEDIATE / COMMIT, prepared once: one pair a

@@ -35,6 +35,9 @@ struct MasterOptions {
   std::string listen_endpoint = "tcp://127.0.0.1:5555";  // ROUTER: workers and clients
   std::string status_endpoint = "tcp://127.0.0.1:5556";  // PUB: status events
   std::string state_dir;                                 // job store, CSV exports
+  // A state directory that held jobs and lost its store (or its write-ahead log after an
+  // unclean stop) is refused unless this is set (docs/service.md "The state directory").
+  bool accept_empty_state = false;
   int heartbeat_interval_ms = 1000;
   int liveness = 3;                 // silent intervals before a worker is declared dead
   int checkpoint_interval_ms = 5000;  // the journal, not the checkpoint, keeps results safe
@@ -54,8 +57,10 @@ struct MasterOptions {
 
 class Master {
  public:
-  // Opens the store in state_dir (created if missing), binds both sockets and restores every
-  // unfinished job. Errors: the state directory or the endpoints cannot be used (named); with
+  // Locks state_dir (created if missing), opens the store in it, binds both sockets and
+  // restores every unfinished job. Errors: another master holds state_dir (FailedPrecondition
+  // naming it); the directory lost its store (DataLoss, see accept_empty_state); the state
+  // directory or the endpoints cannot be used (named); with
   // curve, a key file or the allowed folder is unusable, or libzmq has no CURVE.
   static absl::StatusOr<std::unique_ptr<Master>> Create(MasterOptions options);
   ~Master();
