@@ -199,3 +199,88 @@ TEST(JobStoreTest, UnopenablePathIsNamed) {
 
 }  // namespace
 }  // namespace shepherd::service
+
+namespace shepherd::service {
+namespace {
+
+// A crash image of a store whose write-ahead log holds 40 result transactions: the files as a
+// kill -9 leaves them (copied while the store is open, so the log is not merged).
+std::string CrashImage(const std::string& name) {
+  const std::string dir = test::TempDir(name);
+  const std::string live = dir + "/live.db";
+  auto store = JobStore::Open(live);
+  EXPECT_TRUE(store.ok()) << store.status();
+  EXPECT_TRUE((*store)->InsertJob(test::SyntheticJob(100, 1), 111).ok());
+  for (std::uint64_t id = 0; id < 40; ++id) {
+    std::vector<EvaluationRecord> one = {Record(1, id, 0.5)};
+    EXPECT_TRUE((*store)->AppendEvaluations(one).ok());
+  }
+  std::filesystem::copy_file(live, dir + "/jobs.db");
+  std::filesystem::copy_file(live + "-wal", dir + "/jobs.db-wal");
+  return dir + "/jobs.db";
+}
+
+TEST(JobStoreTest, AnIntactLogDropsNothing) {
+  const std::string path = CrashImage("wal-intact");
+  auto store = JobStore::Open(path);
+  ASSERT_TRUE(store.ok()) << store.status();
+  EXPECT_EQ((*store)->wal_frames_dropped(), 0);
+  EXPECT_EQ(*(*store)->CountEvaluations(1), 40);
+}
+
+TEST(JobStoreTest, ATornLogIsCountedNotSilent) {
+  // Old code: SQLite kept the frames before the damaged one and the store said nothing.
+  const std::string path = CrashImage("wal-torn");
+  {
+    // One byte of a page in the middle of the log.
+    std::fstream wal(path + "-wal", std::ios::in | std::ios::out | std::ios::binary);
+    wal.seekg(0, std::ios::end);
+    const std::streamoff size = wal.tellg();
+    wal.seekp(size / 2);
+    char byte = 0;
+    wal.seekg(size / 2);
+    wal.read(&byte, 1);
+    byte = static_cast<char>(byte ^ 0x5a);
+    wal.seekp(size / 2);
+    wal.write(&byte, 1);
+  }
+  auto store = JobStore::Open(path);
+  ASSERT_TRUE(store.ok()) << store.status();
+  EXPECT_GT((*store)->wal_frames_dropped(), 0);
+  EXPECT_LT(*(*store)->CountEvaluations(1), 40);
+}
+
+TEST(JobStoreTest, JobsWithFewerRowsThanTheyRecordedAreListed) {
+  const std::string dir = test::TempDir("gaps");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok()) << store.status();
+  ASSERT_TRUE((*store)->InsertJob(test::SyntheticJob(100, 1), 111).ok());
+  ASSERT_TRUE((*store)->InsertJob(test::SyntheticJob(100, 2), 111).ok());
+  std::vector<EvaluationRecord> rows = {Record(1, 0, 1), Record(1, 1, 1), Record(2, 0, 1)};
+  ASSERT_TRUE((*store)->AppendEvaluations(rows).ok());
+  proto::JobStatus done;
+  done.set_job_id(1);
+  done.set_state(proto::JOB_DONE);
+  done.set_results(5);  // two journaled
+  ASSERT_TRUE((*store)->UpdateJob(done).ok());
+  auto gaps = (*store)->JournalGaps();
+  ASSERT_TRUE(gaps.ok()) << gaps.status();
+  ASSERT_EQ(gaps->size(), 1u);
+  EXPECT_EQ((*gaps)[0].job_id, 1u);
+  EXPECT_EQ((*gaps)[0].state, proto::JOB_DONE);
+  EXPECT_EQ((*gaps)[0].recorded, 5);
+  EXPECT_EQ((*gaps)[0].journaled, 2);
+}
+
+TEST(JobStoreTest, SessionsCount) {
+  const std::string dir = test::TempDir("sessions");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok()) << store.status();
+  EXPECT_EQ(*(*store)->Session(), 0);
+  EXPECT_EQ(*(*store)->BeginSession(), 1);
+  EXPECT_EQ(*(*store)->BeginSession(), 2);
+  EXPECT_EQ(*(*store)->Session(), 2);
+}
+
+}  // namespace
+}  // namespace shepherd::service
