@@ -43,7 +43,8 @@ constexpr std::int64_t kMaxPollMs = 100;
 // The master's summary (log lines, the "master" event) comes once a second.
 constexpr std::int64_t kBeatMs = 1000;
 // How often at most an idle master gives freed heap memory back (malloc_trim walks the heap).
-constexpr std::int64_t kTrimMs = 2000;
+constexpr std::int64_t kTrimMs = 1000;
+constexpr std::int64_t kTrimAfterTrafficMs = 10000;
 
 }  // namespace
 
@@ -69,8 +70,8 @@ class Master::Impl {
   // How long the poll may sleep before Timers has something to do.
   int MsUntilNextTimer(std::int64_t now) const;
   void Beat();
-  // On an idle poll: after traffic (a connection storm, a finished job), gives the heap's free
-  // pages back to the system (malloc_trim), at most every kTrimMs.
+  // On an idle poll up to kTrimAfterTrafficMs after traffic (a connection storm, a finished
+  // job), gives the heap's free pages back to the system (malloc_trim), at most every kTrimMs.
   void GiveMemoryBack(std::int64_t now);
 
   MasterOptions options_;
@@ -91,6 +92,7 @@ class Master::Impl {
   std::int64_t last_beat_ms_ = 0;
   std::int64_t messages_since_trim_ = 0;
   std::int64_t last_trim_ms_ = 0;
+  std::int64_t last_traffic_ms_ = 0;
 };
 
 Master::Impl::~Impl() {
@@ -170,8 +172,11 @@ absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {
 }
 
 void Master::Impl::GiveMemoryBack(std::int64_t now) {
-  if (messages_since_trim_ == 0 || now - last_trim_ms_ < kTrimMs) return;
+  // libzmq's I/O threads free a closed connection's buffers some time after its last message,
+  // so the trims go on for a while after the traffic.
+  if (messages_since_trim_ > 0) last_traffic_ms_ = now;
   messages_since_trim_ = 0;
+  if (now - last_traffic_ms_ > kTrimAfterTrafficMs || now - last_trim_ms_ < kTrimMs) return;
   last_trim_ms_ = now;
   malloc_trim(0);
 }
