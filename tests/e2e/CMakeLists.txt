@@ -24,6 +24,7 @@ shepherd_test(e2e_state_dir_test SOURCES state_dir_e2e_test.cc LIBS shepherd_ser
 add_dependencies(e2e_state_dir_test shepherd-master-testing shepherd-worker shepherd)
 add_executable(connection_storm connection_storm.cc)
 target_link_libraries(connection_storm PRIVATE shepherd_wire cppzmq)
+shepherd_defaults(connection_storm)
 shepherd_test(e2e_memory_test SOURCES memory_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_memory_test shepherd-master connection_storm)
