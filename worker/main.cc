@@ -1,6 +1,7 @@
 // shepherd-worker: runs evaluations for a Shepherd master.
 //   shepherd-worker --master tcp://HOST:PORT [--threads K] [--zero-cost] [--log-level L]
 //                   [--curve-master-key MASTER.pub --curve-key WORKER.key]
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -19,18 +20,19 @@ void OnSignal(int) { g_stop.store(true); }
 int main(int argc, char** argv) {
   CLI::App app{"shepherd-worker: runs simulations for a Shepherd master (stateless)"};
   shepherd::worker::WorkerOptions options;
-  options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = static_cast<int>(std::clamp(
+      std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(shepherd::worker::kMaxThreads)));
   int prefetch = 0;
   std::string log_level = "info";
   app.add_option("--master", options.master_endpoint, "the master's address")
       ->capture_default_str();
   app.add_option("--threads", options.threads, "simulation threads (default: one per core)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, shepherd::worker::kMaxThreads));
   app.add_flag("--zero-cost", options.zero_cost,
                "answer with the synthetic evaluator, instantly (benchmarks of the service)");
   app.add_option("--prefetch", prefetch,
                  "evaluations held per thread (default 8; 512 with --zero-cost)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, shepherd::worker::kMaxPrefetch));
   app.add_option("--result-linger-ms", options.result_linger_ms,
                  "hold finished results up to this long to send them together, while every "
                  "thread still has queued work (0: send each at once)")
@@ -47,7 +49,15 @@ int main(int argc, char** argv) {
       ->envname("SHEPHERD_CURVE_KEY");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line (CLI11's own exit adds a second).
+    std::cerr << "shepherd-worker: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
   options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 8);
   if (absl::Status st = shepherd::InitLogging(log_level, "shepherd-worker"); !st.ok()) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";

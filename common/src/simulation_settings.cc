@@ -22,11 +22,21 @@ bool PositiveFinite(double value) { return value > 0.0 && std::isfinite(value); 
 }  // namespace
 
 absl::Status ValidateSimulationSettings(const SimulationSettings& s) {
-  if (s.shepherds < 0) return Bad("shepherds", "must be >= 0", s.shepherds);
-  if (s.sheep < 0) return Bad("sheep", "must be >= 0", s.sheep);
-  if (s.control_steps < 0) return Bad("control_steps", "must be >= 0", s.control_steps);
-  if (!PositiveFinite(s.control_period)) {
-    return Bad("control_period", "must be a positive number of seconds", s.control_period);
+  for (absl::Status st :
+       {InRange("shepherds", s.shepherds, 0, kMaxRobots),
+        InRange("sheep", s.sheep, 0, kMaxRobots),
+        InRange("control_steps", s.control_steps, 0, kMaxControlSteps)}) {
+    if (!st.ok()) return st;
+  }
+  const int robots = s.shepherds + s.sheep;  // no overflow: each is at most kMaxRobots
+  if (robots > kMaxRobots) {
+    return absl::InvalidArgumentError(absl::StrCat("simulation.shepherds + sheep must be at most ",
+                                                   kMaxRobots, ", got ", robots));
+  }
+  if (!PositiveFinite(s.control_period) || s.control_period > kMaxControlPeriod) {
+    return Bad("control_period",
+               absl::StrCat("must be in (0, ", kMaxControlPeriod, "] seconds").c_str(),
+               s.control_period);
   }
   for (absl::Status st :
        {InRange("physics_substeps", s.physics_substeps, 1, kMaxPhysicsSubsteps),
@@ -36,6 +46,13 @@ absl::Status ValidateSimulationSettings(const SimulationSettings& s) {
   }
   if (!PositiveFinite(s.camera_range)) {
     return Bad("camera_range", "must be a positive number of metres", s.camera_range);
+  }
+  const std::int64_t work = static_cast<std::int64_t>(s.control_steps) * robots *
+                            s.physics_substeps;  // at most 1e6 x 1000 x 100: no overflow
+  if (work > kMaxRobotSubsteps) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "simulation.control_steps x (shepherds + sheep) x physics_substeps must be at most ",
+        kMaxRobotSubsteps, " (about five minutes an evaluation), got ", work));
   }
   return absl::OkStatus();
 }

@@ -49,6 +49,11 @@ TEST(SimulationSettingsTest, EveryBoundIsInclusive) {
       {"sheep", [](auto& s) { s.sheep = 0; }},
       {"control_steps", [](auto& s) { s.control_steps = 0; }},
       {"control_period", [](auto& s) { s.control_period = 1e-9; }},
+      {"control_period", [](auto& s) { s.control_period = kMaxControlPeriod; }},
+      {"control_steps", [](auto& s) { s.control_steps = 100'000; }},
+      {"shepherds + sheep", [](auto& s) { s.shepherds = 0, s.sheep = kMaxRobots; }},
+      {"shepherds + sheep", [](auto& s) { s.shepherds = kMaxRobots, s.sheep = 0; }},
+      {"shepherds + sheep", [](auto& s) { s.shepherds = 400, s.sheep = kMaxRobots - 400; }},
       {"physics_substeps", [](auto& s) { s.physics_substeps = 1; }},
       {"physics_substeps", [](auto& s) { s.physics_substeps = kMaxPhysicsSubsteps; }},
       {"velocity_iterations", [](auto& s) { s.velocity_iterations = 1; }},
@@ -66,8 +71,19 @@ TEST(SimulationSettingsTest, JustOutsideEveryBoundIsRefusedNamingTheField) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(kMaxPhysicsSubsteps, 100);
   EXPECT_EQ(kMaxSolverIterations, 100);
+  EXPECT_EQ(kMaxRobots, 1000);
+  EXPECT_EQ(kMaxControlSteps, 1'000'000);
+  EXPECT_EQ(kMaxControlPeriod, 10.0);
   ExpectRefused({
       {"shepherds", [](auto& s) { s.shepherds = -1; }},
+      {"shepherds", [](auto& s) { s.shepherds = kMaxRobots + 1; }},
+      {"sheep", [](auto& s) { s.sheep = kMaxRobots + 1; }},
+      {"sheep", [](auto& s) { s.sheep = 1'000'000; }},
+      {"shepherds", [](auto& s) { s.shepherds = s.sheep = 2'000'000'000; }},  // no overflow
+      {"shepherds + sheep", [](auto& s) { s.shepherds = 500, s.sheep = kMaxRobots - 499; }},
+      {"control_steps", [](auto& s) { s.control_steps = kMaxControlSteps + 1; }},
+      {"control_steps", [](auto& s) { s.control_steps = 2'000'000'000; }},
+      {"control_period", [](auto& s) { s.control_period = kMaxControlPeriod * 1.0001; }},
       {"sheep", [](auto& s) { s.sheep = -1; }},
       {"control_steps", [](auto& s) { s.control_steps = -1; }},
       {"control_period", [](auto& s) { s.control_period = 0.0; }},
@@ -90,6 +106,41 @@ TEST(SimulationSettingsTest, TheMessageIsOneLineWithTheValue) {
   s.physics_substeps = 1000;
   EXPECT_EQ(ValidateSimulationSettings(s).message(),
             "simulation.physics_substeps must be in [1, 100], got 1000");
+}
+
+// What one evaluation may cost: each maximum alone is accepted (with the defaults), but not
+// all at once; the product is bounded too.
+TEST(SimulationSettingsTest, TheCostOfOneEpisodeIsBounded) {
+  SimulationSettings s;
+  s.control_steps = kMaxControlSteps;  // x 15 robots x 2 substeps = 3e7
+  EXPECT_TRUE(ValidateSimulationSettings(s).ok());
+  s.physics_substeps = kMaxPhysicsSubsteps;  // 1.5e9
+  const absl::Status st = ValidateSimulationSettings(s);
+  EXPECT_EQ(st.message(),
+            "simulation.control_steps x (shepherds + sheep) x physics_substeps must be at most "
+            "200000000 (about five minutes an evaluation), got 1500000000");
+  s = SimulationSettings{};
+  s.shepherds = 0;
+  s.sheep = kMaxRobots;
+  s.control_steps = static_cast<int>(kMaxRobotSubsteps / (kMaxRobots * s.physics_substeps));
+  EXPECT_TRUE(ValidateSimulationSettings(s).ok());
+  s.control_steps += 1;
+  EXPECT_FALSE(ValidateSimulationSettings(s).ok());
+}
+
+TEST(SimulationSettingsTest, TheIssuesSettingsAreRefusedInOneLine) {
+  SimulationSettings s;
+  s.control_steps = 2'000'000'000;
+  EXPECT_EQ(ValidateSimulationSettings(s).message(),
+            "simulation.control_steps must be in [0, 1000000], got 2000000000");
+  s = SimulationSettings{};
+  s.sheep = 1'000'000;
+  EXPECT_EQ(ValidateSimulationSettings(s).message(),
+            "simulation.sheep must be in [0, 1000], got 1000000");
+  s = SimulationSettings{};
+  s.control_period = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ValidateSimulationSettings(s).message(),
+            "simulation.control_period must be in (0, 10] seconds, got inf");
 }
 
 TEST(SimulationSettingsTest, ProtoUnsetFieldsKeepTheDefaults) {

@@ -16,3 +16,6 @@ add_dependencies(e2e_curve_test shepherd-master shepherd-master-testing shepherd
 shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
               TIMEOUT 120)
 add_dependencies(e2e_tune_cli_test shepherd synthetic_target)  # bench/, built with the tests
+shepherd_test(e2e_worker_stop_test SOURCES worker_stop_e2e_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 180)
+add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)

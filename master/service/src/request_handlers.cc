@@ -136,6 +136,7 @@ proto::Envelope RequestHandlers::OnCancel(std::uint64_t job_id, std::uint64_t ri
     if (absl::Status st = jobs_.Cancel(*live); !st.ok()) {
       return wire::MakeError(proto::ERROR_INTERNAL, st.message(), rid);
     }
+    worker_handlers_.CancelEvaluations(job_id);  // its running simulations stop
   }
   return OnJobStatus(job_id, rid);
 }

@@ -92,6 +92,12 @@ void WorkerHandlers::Dispatch() {
   scheduler_.Dispatch(jobs_.RunningQueues(), workers_.All(), *this);
 }
 
+void WorkerHandlers::CancelEvaluations(std::uint64_t job_id) {
+  proto::Envelope cancel = wire::NewEnvelope();
+  cancel.mutable_cancel_evaluations()->set_job_id(job_id);
+  for (Worker* w : workers_.All()) SendToWorker(*w, cancel);
+}
+
 bool WorkerHandlers::SendToWorker(Worker& w, const proto::Envelope& e) {
   if (!transport_.Send(w.identity, false, e)) return false;
   w.last_sent_ms = clock_.NowMillis();

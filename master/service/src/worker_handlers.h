@@ -39,6 +39,8 @@ class WorkerHandlers final : private BatchSink {
   void SendHeartbeats(std::int64_t now);
   // Sends the acknowledgements no batch carried this round.
   void FlushAcks();
+  // Tells every worker to stop and drop its evaluations of `job_id` (cancelled).
+  void CancelEvaluations(std::uint64_t job_id);
   // Runs the scheduler over the running jobs and the workers.
   void Dispatch();
 

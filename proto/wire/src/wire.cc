@@ -64,6 +64,8 @@ Sender SenderToMaster(proto::Envelope::BodyCase body) {
     case E::kError:
     case E::kGetMasterInfo:
       return Sender::kAnyPeer;
+    case E::kCancelEvaluations:  // master -> worker only
+      return Sender::kNoPeer;
     default:  // Welcome, EvaluationBatch, ResultAck, the replies, BODY_NOT_SET
       return Sender::kNoPeer;
   }

@@ -14,7 +14,8 @@ absl::StatusOr<EvaluationOutcome> Evaluate(const EvaluationRequest& request) {
   // Wall time only describes the run; it never feeds the result.
   const auto start = std::chrono::steady_clock::now();
   auto result =
-      sim::RunEpisode(request.scenario, request.settings, request.seed, *shepherds, sheep);
+      sim::RunEpisode(request.scenario, request.settings, request.seed, *shepherds, sheep,
+                     /*observer=*/nullptr, request.stop);
   const auto stop = std::chrono::steady_clock::now();
   if (!result.ok()) return result.status();
   EvaluationOutcome outcome;

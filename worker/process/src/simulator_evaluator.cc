@@ -8,17 +8,24 @@
 
 namespace shepherd::worker {
 
+absl::StatusOr<eval::EvaluationOutcome> Simulate(const proto::Evaluation& e,
+                                                 const proto::SimulationSettings& s,
+                                                 const std::atomic<bool>* stop) {
+  eval::EvaluationRequest request;
+  auto scenario = shepherd::ParseScenario(e.instance());
+  if (!scenario.ok()) return scenario.status();
+  request.controller = e.controller();
+  request.scenario = *scenario;
+  request.seed = e.seed();
+  request.settings = SimulationSettingsFromProto(s);
+  request.stop = stop;
+  return eval::Evaluate(request);
+}
+
 EvaluateFn SimulatorEvaluator() {
   return [](const proto::Evaluation& e,
             const proto::SimulationSettings& s) -> absl::StatusOr<eval::EvaluationOutcome> {
-    eval::EvaluationRequest request;
-    auto scenario = shepherd::ParseScenario(e.instance());
-    if (!scenario.ok()) return scenario.status();
-    request.controller = e.controller();
-    request.scenario = *scenario;
-    request.seed = e.seed();
-    request.settings = SimulationSettingsFromProto(s);
-    return eval::Evaluate(request);
+    return Simulate(e, s, nullptr);
   };
 }
 

@@ -5,9 +5,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -27,6 +30,10 @@ using wire::Decode;
 using wire::Encode;
 using wire::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
+using StopFlag = std::shared_ptr<std::atomic<bool>>;
+// The worker's evaluator: eval::Evaluate's outcome, or Cancelled once `stop` is true.
+using StoppableFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
+    const proto::Evaluation&, const proto::SimulationSettings&, const std::atomic<bool>*)>;
 
 std::int64_t NowMs() { return SystemClock().NowMillis(); }
 
@@ -44,6 +51,7 @@ struct Item {
   std::uint64_t job_id = 0;
   proto::Evaluation evaluation;
   std::shared_ptr<const proto::SimulationSettings> simulation;
+  StopFlag stop;  // the job's: set when it is cancelled or the worker stops
 };
 
 struct Done {
@@ -63,11 +71,17 @@ EvaluateFn ZeroCostEvaluator() {
 class Worker::Impl {
  public:
   Impl(Worker* owner, const WorkerOptions& options) : owner_(owner), options_(options) {
-    evaluate_ = options_.evaluate
-                    ? options_.evaluate
-                    : (options_.zero_cost ? ZeroCostEvaluator() : SimulatorEvaluator());
+    if (options_.evaluate || options_.zero_cost) {
+      EvaluateFn plain = options_.evaluate ? options_.evaluate : ZeroCostEvaluator();
+      evaluate_ = [plain](const proto::Evaluation& e, const proto::SimulationSettings& s,
+                          const std::atomic<bool>*) { return plain(e, s); };
+    } else {
+      evaluate_ = Simulate;
+    }
     worker_id_ = options_.worker_id.empty() ? DefaultWorkerId() : options_.worker_id;
     capacity_ = options_.threads * options_.prefetch;
+    // Each evaluation thread has a socket; libzmq's default limit is 1023 a context.
+    context_.set(zmq::ctxopt::max_sockets, options_.threads + 64);
     interval_ms_ = options_.heartbeat_interval_ms;
     liveness_ = options_.liveness;
   }
@@ -75,24 +89,37 @@ class Worker::Impl {
   absl::Status Run(const std::atomic<bool>& stop);
 
  private:
-  void EvaluationThread(int index);
-  bool Connect();
+  // Runs queued evaluations until stopping_; `notify` wakes the loop (PUSH to wakeup_).
+  void EvaluationThread(zmq::socket_t notify);
+  // The wakeup socket and the evaluation threads. Error: a resource limit, in one line.
+  absl::Status Start();
+  // Error: the master's address or the CURVE keys are unusable (one line).
+  absl::Status Connect();
   void SendHello();
   void Send(const proto::Envelope& e);
   void HandleMessage(const proto::Envelope& e, std::int64_t now);
   void QueueBatch(const proto::EvaluationBatch& batch);
+  // The master's CancelEvaluations: stops the job's running evaluations, drops its queued ones.
+  void CancelJob(std::uint64_t job_id);
+  // Stops every running evaluation (the worker stops). Requires mu_.
+  void StopAllLocked();
+  // Asks the master for the slots stopped or dropped evaluations left free.
+  void SendFreedSlots();
   // Sends the finished results if it is time (see WorkerOptions::result_linger_ms); returns
   // the milliseconds until held results must go (-1: none held).
   int SendFinished(bool force);
   // True when fewer evaluations are queued than there are threads. Requires mu_.
   bool RunningLow() const { return queue_.size() < static_cast<std::size_t>(options_.threads); }
   void SendResults(std::vector<proto::EvaluationResult> results, int slots);
-  proto::EvaluationResult RunOne(std::uint64_t job_id, const proto::Evaluation& ev,
-                                 const proto::SimulationSettings& sim);
+  // The result, or nullopt when the evaluation was stopped (`stop` turned true).
+  std::optional<proto::EvaluationResult> RunOne(std::uint64_t job_id,
+                                                const proto::Evaluation& ev,
+                                                const proto::SimulationSettings& sim,
+                                                const std::atomic<bool>* stop);
 
   Worker* owner_;
   WorkerOptions options_;
-  EvaluateFn evaluate_;
+  StoppableFn evaluate_;
   std::string worker_id_;
   int capacity_ = 1;
   int interval_ms_ = 1000;
@@ -114,6 +141,8 @@ class Worker::Impl {
   std::deque<Item> queue_;
   std::vector<Done> done_;
   std::int64_t first_done_ms_ = 0;  // when the oldest held result finished
+  std::map<std::uint64_t, StopFlag> stops_;  // by job: the flag its queued items carry
+  int freed_slots_ = 0;  // of this session, by stopped or dropped evaluations: ask for them
   bool stopping_ = false;
   std::atomic<std::uint64_t> session_{0};
   std::vector<std::thread> threads_;
@@ -121,14 +150,20 @@ class Worker::Impl {
   std::map<Key, proto::EvaluationResult> unacked_;
 };
 
-proto::EvaluationResult Worker::Impl::RunOne(std::uint64_t job_id, const proto::Evaluation& ev,
-                                             const proto::SimulationSettings& sim) {
+std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id,
+                                                            const proto::Evaluation& ev,
+                                                            const proto::SimulationSettings& sim,
+                                                            const std::atomic<bool>* stop) {
   proto::EvaluationResult r;
   r.set_job_id(job_id);
   r.set_evaluation_id(ev.evaluation_id());
   r.set_seed(ev.seed());
   const auto start = std::chrono::steady_clock::now();
-  absl::StatusOr<eval::EvaluationOutcome> out = evaluate_(ev, sim);
+  absl::StatusOr<eval::EvaluationOutcome> out = evaluate_(ev, sim, stop);
+  if (!out.ok() && out.status().code() == absl::StatusCode::kCancelled && stop != nullptr &&
+      stop->load()) {
+    return std::nullopt;  // stopped: the master has forgotten the job, or the worker stops
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (out.ok()) {
@@ -143,10 +178,7 @@ proto::EvaluationResult Worker::Impl::RunOne(std::uint64_t job_id, const proto::
   return r;
 }
 
-void Worker::Impl::EvaluationThread(int index) {
-  zmq::socket_t notify(context_, zmq::socket_type::push);
-  notify.set(zmq::sockopt::linger, 0);
-  notify.connect(wakeup_endpoint_);
+void Worker::Impl::EvaluationThread(zmq::socket_t notify) {
   auto wake_loop = [&notify] {
     try {
       notify.send(zmq::message_t(), zmq::send_flags::dontwait);
@@ -167,16 +199,21 @@ void Worker::Impl::EvaluationThread(int index) {
       running_low = !done_.empty() && RunningLow();
     }
     if (running_low) wake_loop();
-    proto::EvaluationResult r = RunOne(item.job_id, item.evaluation, *item.simulation);
+    std::optional<proto::EvaluationResult> r =
+        RunOne(item.job_id, item.evaluation, *item.simulation, item.stop.get());
     bool wake;
     {
       std::lock_guard<std::mutex> lock(mu_);
-      if (done_.empty()) first_done_ms_ = NowMs();
-      wake = done_.empty() || RunningLow();  // start the linger clock, or flush now
-      done_.push_back({item.session, std::move(r)});
+      if (!r) {
+        if (item.session == session_.load()) ++freed_slots_;  // the loop asks for it again
+        wake = true;
+      } else {
+        if (done_.empty()) first_done_ms_ = NowMs();
+        wake = done_.empty() || RunningLow();  // start the linger clock, or flush now
+        done_.push_back({item.session, std::move(*r)});
+      }
     }
     if (wake) wake_loop();
-    (void)index;
   }
 }
 
@@ -197,6 +234,7 @@ void Worker::Impl::SendHello() {
     // master, so they are dropped here (the running ones finish and are reported).
     std::lock_guard<std::mutex> lock(mu_);
     queue_.clear();
+    freed_slots_ = 0;
     session_.fetch_add(1);
   }
   proto::Envelope hello = NewEnvelope();
@@ -218,7 +256,34 @@ void Worker::Impl::SendHello() {
   }
 }
 
-bool Worker::Impl::Connect() {
+absl::Status Worker::Impl::Start() {
+  try {
+    wakeup_endpoint_ =
+        absl::StrCat("inproc://shepherd-worker-", reinterpret_cast<std::uintptr_t>(this));
+    wakeup_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::pull);
+    wakeup_->set(zmq::sockopt::linger, 0);
+    wakeup_->bind(wakeup_endpoint_);
+    if (options_.zero_cost) return absl::OkStatus();
+    for (int i = 0; i < options_.threads; ++i) {
+      zmq::socket_t notify(context_, zmq::socket_type::push);
+      notify.set(zmq::sockopt::linger, 0);
+      notify.connect(wakeup_endpoint_);
+      threads_.emplace_back(
+          [this, n = std::move(notify)]() mutable { EvaluationThread(std::move(n)); });
+    }
+  } catch (const zmq::error_t& e) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "cannot start ", options_.threads, " evaluation threads: ", e.what(),
+        " (lower --threads or raise the open-files limit, ulimit -n)"));
+  } catch (const std::system_error& e) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "cannot start ", options_.threads, " evaluation threads: ", e.what(),
+        " (lower --threads)"));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Worker::Impl::Connect() {
   try {
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     socket_->set(zmq::sockopt::linger, 0);
@@ -227,24 +292,24 @@ bool Worker::Impl::Connect() {
     socket_->set(zmq::sockopt::rcvhwm, 100000);
     if (absl::Status st = shepherd::ApplyCurveClient(socket_->handle(), options_.curve);
         !st.ok()) {
-      spdlog::error("worker: {}", std::string(st.message()));
       socket_.reset();
-      return false;
+      return st;
     }
     watch_.reset();
     watch_ = std::make_unique<shepherd::HandshakeWatch>(context_.handle(), socket_->handle(),
                                                        options_.curve.enabled());
     socket_->connect(options_.master_endpoint);
   } catch (const zmq::error_t& e) {
-    spdlog::error("worker: cannot connect to {}: {}", options_.master_endpoint, e.what());
     socket_.reset();
-    return false;
+    return absl::InvalidArgumentError(absl::StrCat(
+        "cannot connect to ", options_.master_endpoint, ": ", e.what(),
+        e.num() == EINVAL ? " (expected tcp://HOST:PORT)" : ""));
   }
   owner_->connections_.fetch_add(1);
   last_recv_ms_ = NowMs();
   connected_ = false;
   SendHello();
-  return true;
+  return absl::OkStatus();
 }
 
 void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
@@ -252,7 +317,7 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
     std::vector<proto::EvaluationResult> results;
     results.reserve(batch.evaluations_size());
     for (const proto::Evaluation& ev : batch.evaluations()) {
-      results.push_back(RunOne(batch.job_id(), ev, batch.simulation()));
+      results.push_back(*RunOne(batch.job_id(), ev, batch.simulation(), nullptr));
     }
     for (const proto::EvaluationResult& r : results) {
       unacked_[{r.job_id(), r.evaluation_id()}] = r;
@@ -264,11 +329,55 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
   auto sim = std::make_shared<const proto::SimulationSettings>(batch.simulation());
   {
     std::lock_guard<std::mutex> lock(mu_);
+    StopFlag& stop = stops_[batch.job_id()];
+    if (!stop) stop = std::make_shared<std::atomic<bool>>(false);
     for (const proto::Evaluation& ev : batch.evaluations()) {
-      queue_.push_back({session_.load(), batch.job_id(), ev, sim});
+      queue_.push_back({session_.load(), batch.job_id(), ev, sim, stop});
     }
   }
   cv_.notify_all();
+}
+
+void Worker::Impl::CancelJob(std::uint64_t job_id) {
+  int dropped = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (auto it = stops_.find(job_id); it != stops_.end()) {
+      it->second->store(true);  // running ones stop at their next control step
+      stops_.erase(it);
+    }
+    const std::uint64_t session = session_.load();
+    for (auto it = queue_.begin(); it != queue_.end();) {
+      if (it->job_id != job_id) {
+        ++it;
+        continue;
+      }
+      if (it->session == session) ++dropped;
+      it = queue_.erase(it);
+    }
+    freed_slots_ += dropped;
+  }
+  spdlog::info("worker {}: job {} cancelled; {} queued evaluations dropped", worker_id_, job_id,
+               dropped);
+  SendFreedSlots();
+}
+
+void Worker::Impl::SendFreedSlots() {
+  int slots;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    slots = freed_slots_;
+    freed_slots_ = 0;
+  }
+  if (slots <= 0) return;
+  proto::Envelope e = NewEnvelope();
+  e.mutable_work_request()->set_slots(slots);
+  Send(e);
+}
+
+void Worker::Impl::StopAllLocked() {
+  stopping_ = true;
+  for (auto& [job, stop] : stops_) stop->store(true);
 }
 
 void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int slots) {
@@ -328,6 +437,9 @@ void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
       }
       return;
     }
+    case proto::Envelope::kCancelEvaluations:
+      CancelJob(e.cancel_evaluations().job_id());
+      return;
     case proto::Envelope::kHeartbeat:
       return;
     case proto::Envelope::kError:
@@ -359,20 +471,14 @@ void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
 }
 
 absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
-  wakeup_endpoint_ = absl::StrCat("inproc://shepherd-worker-", reinterpret_cast<std::uintptr_t>(this));
-  wakeup_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::pull);
-  wakeup_->set(zmq::sockopt::linger, 0);
-  wakeup_->bind(wakeup_endpoint_);
-  if (!options_.zero_cost) {
-    for (int i = 0; i < options_.threads; ++i) {
-      threads_.emplace_back([this, i] { EvaluationThread(i); });
-    }
-  }
+  fatal_ = Start();
   int backoff = options_.initial_backoff_ms;
   int linger_left_ms = -1;  // until held results must be sent
   while (!stop.load() && fatal_.ok()) {
-    if (!Connect()) return absl::InvalidArgumentError(
-        absl::StrCat("cannot connect to ", options_.master_endpoint));
+    if (absl::Status st = Connect(); !st.ok()) {
+      fatal_ = st;
+      break;
+    }
     bool alive = true;
     while (!stop.load() && alive && fatal_.ok()) {
       zmq::pollitem_t items[] = {{socket_->handle(), 0, ZMQ_POLLIN, 0},
@@ -415,6 +521,7 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
         }
       }
       linger_left_ms = SendFinished(/*force=*/false);
+      SendFreedSlots();
       now = NowMs();
       if (now - last_recv_ms_ > static_cast<std::int64_t>(interval_ms_) * liveness_) {
         const std::string why = watch_ ? watch_->LastFailure() : "";
@@ -435,6 +542,14 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
     }
     backoff = std::min(backoff * 2, options_.max_backoff_ms);
   }
+  {
+    // Running simulations stop at their next control step; queued ones are not started.
+    std::lock_guard<std::mutex> lock(mu_);
+    StopAllLocked();
+  }
+  cv_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  threads_.clear();
   if (socket_) {
     SendFinished(/*force=*/true);  // finished work is not thrown away
     proto::Envelope bye = NewEnvelope();
@@ -443,14 +558,10 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
     socket_->set(zmq::sockopt::linger, 200);  // let the goodbye leave
     socket_.reset();
   }
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    stopping_ = true;
+  if (fatal_.ok()) {
+    spdlog::info("worker {}: stopped after {} evaluations", worker_id_,
+                 owner_->evaluations_run());
   }
-  cv_.notify_all();
-  for (std::thread& t : threads_) t.join();
-  threads_.clear();
-  spdlog::info("worker {}: stopped after {} evaluations", worker_id_, owner_->evaluations_run());
   return fatal_;
 }
 
@@ -458,7 +569,13 @@ Worker::Worker(WorkerOptions options) : options_(std::move(options)) {}
 Worker::~Worker() = default;
 
 absl::Status Worker::Run(const std::atomic<bool>& stop) {
-  if (options_.threads <= 0 || options_.prefetch <= 0 || options_.liveness <= 0 ||
+  if (options_.threads < 1 || options_.threads > kMaxThreads || options_.prefetch < 1 ||
+      options_.prefetch > kMaxPrefetch) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--threads must be in [1, ", kMaxThreads, "] and --prefetch in [1, ", kMaxPrefetch,
+        "], got ", options_.threads, " and ", options_.prefetch));
+  }
+  if (options_.liveness <= 0 ||
       options_.heartbeat_interval_ms <= 0 || options_.initial_backoff_ms <= 0 ||
       options_.result_linger_ms < 0) {
     return absl::InvalidArgumentError(

@@ -20,16 +20,18 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario,
                                          const SimulationSettings& settings, std::uint64_t seed,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
-                                         EpisodeObserver* observer) {
+                                         EpisodeObserver* observer,
+                                         const std::atomic<bool>* stop) {
   return RunEpisode(scenario, MissionLayout(scenario.mission), settings, seed, shepherds, sheep,
-                    observer);
+                    observer, stop);
 }
 
 absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const EpisodeLayout& layout,
                                          const SimulationSettings& settings, std::uint64_t seed,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
-                                         EpisodeObserver* observer) {
+                                         EpisodeObserver* observer,
+                                         const std::atomic<bool>* stop) {
   if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
   if (!shepherds || !sheep) return absl::InvalidArgumentError("missing controller factory");
   const int total = settings.shepherds + settings.sheep;
@@ -62,6 +64,9 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
   };
   report(0);
   for (int step = 1; step <= settings.control_steps; ++step) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      return absl::CancelledError("stopped before control step " + std::to_string(step));
+    }
     world.Sense();
     for (int i = 0; i < total; ++i) {
       Actuators act;

@@ -4,6 +4,8 @@
 // Pure data and a pure function: thread-safe.
 #pragma once
 
+#include <cstdint>
+
 #include "absl/status/status.h"
 
 namespace shepherd {
@@ -11,14 +13,16 @@ namespace shepherd {
 // Everything about an episode other than the scenario, the seed and the controllers.
 // Defaults are SPEC section 1-2's values. Bounds (inclusive; checked by
 // ValidateSimulationSettings, listed in docs/simulator.md):
-//   shepherds, sheep         >= 0 (an empty group is a valid, if dull, episode)
-//   control_steps            >= 0 (0: score the initial placement)
-//   control_period           finite, > 0 s
+//   shepherds, sheep         >= 0, shepherds + sheep <= kMaxRobots (an empty group is valid)
+//   control_steps            [0, kMaxControlSteps] (0: score the initial placement)
+//   control_period           (0, kMaxControlPeriod] s
 //   physics_substeps         [1, kMaxPhysicsSubsteps]
 //   velocity_iterations      [1, kMaxSolverIterations]
 //   position_iterations      [0, kMaxSolverIterations] (0: Box2D skips position correction)
 //   camera_range             finite, > 0 m
 //   noise, sleeping          any
+//   control_steps x (shepherds + sheep) x physics_substeps <= kMaxRobotSubsteps
+// The maxima bound what one evaluation may cost (a worker's thread is busy that long).
 struct SimulationSettings {
   int shepherds = 5;
   int sheep = 10;
@@ -32,8 +36,14 @@ struct SimulationSettings {
   bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
 };
 
+inline constexpr int kMaxRobots = 1000;
+inline constexpr int kMaxControlSteps = 1'000'000;
+inline constexpr double kMaxControlPeriod = 10.0;  // s
 inline constexpr int kMaxPhysicsSubsteps = 100;
 inline constexpr int kMaxSolverIterations = 100;
+// Robot-substeps of one episode (the defaults: 1200 x 15 x 2 = 36 000, about 50 ms on one core;
+// the maximum is about five minutes).
+inline constexpr std::int64_t kMaxRobotSubsteps = 200'000'000;
 
 // OK, or InvalidArgument naming the first field out of range in one line, e.g.
 // "simulation.physics_substeps must be in [1, 100], got 1000".

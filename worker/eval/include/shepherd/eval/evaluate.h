@@ -2,6 +2,7 @@
 // Stateless: the worker process and the local evaluator call this from any number of threads.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -16,6 +17,8 @@ struct EvaluationRequest {
   shepherd::Scenario scenario;
   std::uint64_t seed = 0;   // the episode's seed (SPEC 1: placement, noise, controllers)
   sim::SimulationSettings settings;
+  // When set and true, the episode stops between control steps: Cancelled, no outcome.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct EvaluationOutcome {
@@ -24,7 +27,8 @@ struct EvaluationOutcome {
   double wall_seconds = 0.0;  // time spent simulating (not part of the result's identity)
 };
 
-// Errors: a malformed controller (the parser's message) or invalid settings.
+// Errors: a malformed controller (the parser's message), invalid settings, or Cancelled
+// (request.stop).
 absl::StatusOr<EvaluationOutcome> Evaluate(const EvaluationRequest& request);
 
 }  // namespace shepherd::eval

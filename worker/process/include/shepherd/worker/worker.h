@@ -6,6 +6,9 @@
 // for `liveness` intervals the worker drops the connection and reconnects with exponential
 // backoff; results not yet acknowledged by the master are sent again after reconnecting.
 // Threading: Run() owns the calling thread plus K evaluation threads; stop it with the flag.
+// Cancel: on the master's CancelEvaluations the job's running simulations stop between control
+// steps and its queued ones are dropped, without results (their slots are asked for again).
+// Stopping the worker stops its running simulations the same way.
 #pragma once
 
 #include <atomic>
@@ -27,9 +30,17 @@ using EvaluateFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
     const proto::Evaluation&, const proto::SimulationSettings&)>;
 
 // The simulator: eval::Evaluate on the evaluation's scenario (its `instance`), seed and settings.
+// `stop` (may be null): when it turns true the episode ends between control steps, Cancelled.
+absl::StatusOr<eval::EvaluationOutcome> Simulate(const proto::Evaluation& e,
+                                                 const proto::SimulationSettings& s,
+                                                 const std::atomic<bool>* stop);
+// Simulate without a stop flag.
 EvaluateFn SimulatorEvaluator();
 // The synthetic evaluator (synthetic.h): instant, a pure function of the request.
 EvaluateFn ZeroCostEvaluator();
+
+inline constexpr int kMaxThreads = 1024;   // evaluation threads of one worker
+inline constexpr int kMaxPrefetch = 4096;  // evaluations held per thread
 
 struct WorkerOptions {
   std::string master_endpoint = "tcp://127.0.0.1:5555";
@@ -45,7 +56,7 @@ struct WorkerOptions {
   int liveness = 3;
   int initial_backoff_ms = 100;
   int max_backoff_ms = 4000;
-  EvaluateFn evaluate;        // empty: SimulatorEvaluator() (or ZeroCostEvaluator())
+  EvaluateFn evaluate;        // empty: Simulate, stoppable (or ZeroCostEvaluator())
   shepherd::CurveClientKeys curve;  // enabled: the connection is a CURVE client of the master
 };
 
@@ -54,7 +65,8 @@ class Worker {
   explicit Worker(WorkerOptions options);
   ~Worker();
   // Serves until `stop` is true (checked at least every 50 ms), then says goodbye.
-  // Error: the options are invalid (or the CURVE keys unusable).
+  // Error (one line): the options are invalid, the master's address or the CURVE keys are
+  // unusable, or the threads cannot be started (a resource limit).
   absl::Status Run(const std::atomic<bool>& stop);
 
   // Counters, readable from any thread.

@@ -3,6 +3,7 @@
 // every robot's controller, and computes the mission's score and cost.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 
@@ -43,13 +44,16 @@ struct EpisodeResult {
 };
 
 // Runs one episode. Same arguments (and the same controllers' behaviour) give the same result
-// bit for bit. Errors: invalid settings, or a placement that cannot be found.
+// bit for bit. Errors: invalid settings, or a placement that cannot be found; Cancelled when
+// `stop` (if given) is true before a control step (a cancelled job's evaluation, a stopping
+// worker: checked between steps, so it returns within one step's time).
 // Thread-safe: episodes share nothing, so any number may run at once on different threads.
 absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario,
                                          const SimulationSettings& settings, std::uint64_t seed,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
-                                         EpisodeObserver* observer = nullptr);
+                                         EpisodeObserver* observer = nullptr,
+                                         const std::atomic<bool>* stop = nullptr);
 
 // Where an episode happens: the arena and the radius of the start disc about its centre.
 struct EpisodeLayout {
@@ -70,6 +74,7 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
                                          const SimulationSettings& settings, std::uint64_t seed,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
-                                         EpisodeObserver* observer = nullptr);
+                                         EpisodeObserver* observer = nullptr,
+                                         const std::atomic<bool>* stop = nullptr);
 
 }  // namespace shepherd::sim
