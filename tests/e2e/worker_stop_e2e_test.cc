@@ -36,7 +36,7 @@ std::string LongJob(const std::string& name) {
 const char* kShortJob = R"(name: "short"
 method: METHOD_EVOCMY
 scenario: "herding-c2"
-budget: 200
+budget: 1000
 seed: 4
 simulation { control_steps: 10 }
 )";
@@ -54,7 +54,7 @@ int Results(const std::string& master, int job) {
 bool WaitForWorker(const std::string& master) {
   for (int i = 0; i < 200; ++i) {
     CommandResult r = RunCli("workers --json --master " + master);
-    if (r.exit_code == 0 && r.output.find("workerId") != std::string::npos) return true;
+    if (r.exit_code == 0 && r.output.find("\"worker_id\"") != std::string::npos) return true;
     std::this_thread::sleep_for(50ms);
   }
   return false;
