@@ -31,16 +31,6 @@ int CountLines(const std::string& path) {
   return n;
 }
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string Trim(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
 const char* kJob = R"(name: "cli"
 method: METHOD_EVOCMY
 scenario: "herding-c2"

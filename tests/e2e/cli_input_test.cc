@@ -124,7 +124,7 @@ TEST(CliInputTest, Cli11ErrorsAreOneLineWithSensibleRanges) {
 
   const CommandResult worker = RunBinary(WorkerBinary(), "--prefetch 0");
   ExpectOneLineRefusal(worker);
-  EXPECT_THAT(worker.output, HasSubstr("--prefetch: must be a positive integer"));
+  EXPECT_THAT(worker.output, HasSubstr("--prefetch: must be an integer from 1 to 4096, got '0'"));
 
   const CommandResult master = RunBinary(MasterBinary(), "--liveness x --state-dir /tmp/none");
   ExpectOneLineRefusal(master);

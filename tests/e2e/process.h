@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <thread>
@@ -135,6 +136,18 @@ struct CommandResult {
 };
 
 // Runs `shepherd ARGS` through the shell, capturing its output (stdout and stderr).
+// A whole file as a string ("" when it cannot be read).
+inline std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `s` without trailing newlines and spaces.
+inline std::string Trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
 inline CommandResult RunCli(const std::string& args) {
   CommandResult r;
   const auto start = std::chrono::steady_clock::now();

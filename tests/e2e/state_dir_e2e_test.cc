@@ -22,16 +22,6 @@ std::string TempDir(const std::string& name) {
   return dir.string();
 }
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string Trim(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
 std::string JobFile(const std::string& dir, int budget = 2000) {
   const std::string path = dir + "/job.txtpb";
   std::ofstream(path) << "name: \"state\"\nmethod: METHOD_EVOCMY\nscenario: \"herding-c2\"\n"
