@@ -34,7 +34,9 @@ eval "$("$src/deploy/slurm/testing/local-cluster.sh" env "$cluster")"
 
 # The virtual nodes' names do not resolve; every node is this machine.
 export SHEPHERD_MASTER_HOST=127.0.0.1
-port=$(( 30000 + RANDOM % 20000 ))
+# Below Linux's ephemeral range (32768-60999), so no client connection of an earlier test (the
+# connection storms of e2e_memory_test leave thousands) holds the port or the status port after it.
+port=$(( 20000 + RANDOM % 12000 ))
 cat > "$work/job.txtpb" <<JOB
 name: "slurm-test"
 method: METHOD_PISTACCHIO
