@@ -28,6 +28,8 @@ shepherd_defaults(connection_storm)
 shepherd_test(e2e_memory_test SOURCES memory_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_memory_test shepherd-master connection_storm)
+# Its storms hold thousands of loopback ports: run alone, so no other test loses its port to them.
+set_tests_properties(e2e_memory_test PROPERTIES RUN_SERIAL TRUE)
 shepherd_test(e2e_worker_stop_test SOURCES worker_stop_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 180)
 add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)

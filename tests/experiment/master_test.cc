@@ -69,7 +69,8 @@ TEST(Master, SameResultsAsLocal) {
   auto e = ParseExperiment(kSpec, "tiny.txtpb");
   ASSERT_TRUE(e.ok()) << e.status();
   const auto dir = testing::TempFolder("master");
-  const int port = 21000 + static_cast<int>(getpid() % 20000);
+  // Below Linux's ephemeral range (32768-60999), where other tests' client connections live.
+  const int port = 21000 + static_cast<int>(getpid() % 11000);
   const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(port);
   auto master = Spawn({master_bin, "--listen", endpoint, "--status",
                       "tcp://127.0.0.1:" + std::to_string(port + 1), "--state-dir",
