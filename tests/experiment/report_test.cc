@@ -66,10 +66,14 @@ TEST(Report, WritesValidFiguresWithTheExpectedElements) {
   EXPECT_NE(html.FindById("convergence"), nullptr);
   EXPECT_NE(html.FindById("summary-table"), nullptr);
   EXPECT_EQ(html.Count("tr"), 13);  // header + 12 rows
+  // Manual is among the methods: the page says it is not the paper's C-Human.
+  const auto* manual_note = html.FindById("manual-note");
+  EXPECT_NE(manual_note, nullptr);
   const std::string page = ReadFile(out / "report.html");
   EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"))  // no network use
       << "the page refers to another address";
   EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_NE(page.find("never saw the sheep"), std::string::npos);
 
   const std::string text = ReadFile(out / "summary.txt");
   EXPECT_EQ(text, *summary);

@@ -10,6 +10,7 @@
 #include "layout.h"
 #include "plots.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/report/method.h"
 #include "shepherd/report/svg.h"
 
 namespace shepherd::experiment {
@@ -92,6 +93,9 @@ Report BuildReport(const ResultsTables& tables, double confidence, const std::st
   absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", tables.assessments.size(),
                   " assessments, ", tables.designs.size(), " designs, ", tables.evaluations.size(),
                   " design simulations. Everything below is computed from the folder's CSV files.</p>\n");
+  if (std::find(methods.begin(), methods.end(), MethodName(Method::kManual)) != methods.end()) {
+    absl::StrAppend(&h, "<p id=\"manual-note\">", XmlEscape(std::string(kManualBaselineNote)), "</p>\n");
+  }
   absl::StrAppend(&h, "<h2 id=\"scores\">Scores per scenario</h2>\n", report.boxplots_svg);
   absl::StrAppend(&h, "<h2 id=\"ranks\">Friedman test across scenarios</h2>\n");
   if (friedman.ok()) {

@@ -20,4 +20,11 @@ bool IsAutomatic(Method m);
 // Every method in display order.
 std::vector<Method> AllMethods();
 
+// What the Manual baseline is, said wherever it is set beside the paper's C-Human.
+inline constexpr std::string_view kManualBaselineNote =
+    "Manual is not the paper's C-Human. The manual designs here (configs/manual/) were made by "
+    "people who had read the sheep's rules (SPEC 3); the paper's C-Human designers never saw the "
+    "sheep's software and had to discover its dynamics by simulation, as the automatic methods "
+    "did. They are different baselines.";
+
 }  // namespace shepherd::experiment
