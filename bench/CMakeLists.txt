@@ -25,3 +25,9 @@ target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service
                       shepherd_engine shepherd_eval shepherd_common)  # eval: the overhead's direct runs
 add_dependencies(master_bench shepherd-master shepherd-master-testing shepherd-worker)
 shepherd_defaults(master_bench)
+
+# engine_bench: the longest single engine call for one job, in-process (docs/service.md, bounded
+# work per request).
+add_executable(engine_bench engine_bench.cc)
+target_link_libraries(engine_bench PRIVATE shepherd_engine shepherd_common)
+shepherd_defaults(engine_bench)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -199,6 +200,70 @@ TEST(ModelTest, SimilarConfigurations) {
   EXPECT_EQ(s, (std::vector<int>{0, 2}));
   EXPECT_TRUE(SimilarConfigurations(space, {a, far}, 1e-4).empty());
   EXPECT_EQ(SimilarConfigurations(space, {a, b}, 1e-4), (std::vector<int>{0, 1}));
+}
+
+// The pairwise definition of similarity, written out here as the oracle for the sorted sweep.
+std::vector<int> PairwiseSimilar(const ParameterSpace& space, const std::vector<Configuration>& c,
+                                 double threshold) {
+  auto similar_pair = [&](const Configuration& x, const Configuration& y) {
+    for (int i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters()[i];
+      if (p.fixed) continue;
+      const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+      if (xi != yi) return false;
+      if (xi) continue;
+      if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+        if (x[i] != y[i]) return false;
+        continue;
+      }
+      const double xl = space.Lower(i, x), xr = space.Upper(i, x) - xl;
+      const double yl = space.Lower(i, y), yr = space.Upper(i, y) - yl;
+      const double d = (p.lower_expr || p.upper_expr)
+                           ? std::fabs((xr == 0 ? 0 : (x[i] - xl) / xr) - (yr == 0 ? 0 : (y[i] - yl) / yr))
+                           : std::fabs((x[i] - y[i]) / xr);
+      if (d > threshold) return false;
+    }
+    return true;
+  };
+  std::vector<bool> mark(c.size(), false);
+  for (size_t a = 0; a < c.size(); ++a) {
+    for (size_t b = a + 1; b < c.size(); ++b) {
+      if (similar_pair(c[a], c[b])) mark[a] = mark[b] = true;
+    }
+  }
+  std::vector<int> out;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (mark[i]) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+TEST(ModelTest, SimilarConfigurationsEqualsThePairwiseCheck) {
+  // Near-duplicates around a few bases (numeric values moved by up to 200 thresholds,
+  // sometimes another categorical value), so that many pairs sit on either side of it.
+  const ParameterSpace space = Space();
+  const int alpha = space.IndexOf("alpha"), beta = space.IndexOf("beta"), algo = space.IndexOf("algo");
+  int found = 0, total = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Rng rng(seed);
+    std::vector<Configuration> bases;
+    for (int b = 0; b < 6; ++b) bases.push_back(SampleUniform(space, rng));
+    std::vector<Configuration> c;
+    for (int k = 0; k < 400; ++k) {
+      Configuration x = bases[static_cast<size_t>(rng.UniformInt(0, 5))];
+      if (!IsInactive(x[alpha])) x[alpha] += rng.Uniform(-2e-2, 2e-2) * 4.0;
+      x[beta] = std::clamp(x[beta] + rng.Uniform(-2e-2, 2e-2) * (10 - 0.001), 0.001, 10.0);
+      if (rng.Bernoulli(0.05) && !IsInactive(x[algo]) && x[algo] == 2) x[algo] = 1;  // cat -> bee
+      c.push_back(std::move(x));
+    }
+    if (seed % 2 == 0) c.push_back(SampleUniform(space, rng));
+    const std::vector<int> want = PairwiseSimilar(space, c, 1e-4);
+    found += static_cast<int>(want.size());
+    total += static_cast<int>(c.size());
+    EXPECT_EQ(SimilarConfigurations(space, c, 1e-4), want) << "seed " << seed;
+  }
+  EXPECT_GT(found, total / 10);  // both kinds are common
+  EXPECT_LT(found, total * 9 / 10);
 }
 
 // Marginals of 40 000 configurations sampled about one elite of bench/synthetic/mixed8.txt

@@ -95,6 +95,8 @@ class EvolutionEngine : public Engine {
     for (auto& task : *state_.mutable_tasks()) {
       if (!task.has_result()) task.set_handed_out(false);
     }
+    generation_results_ = static_cast<int>(std::count_if(
+        state_.tasks().begin(), state_.tasks().end(), [](const auto& t) { return t.has_result(); }));
     return absl::OkStatus();
   }
 
@@ -120,8 +122,7 @@ class EvolutionEngine : public Engine {
     task->set_has_result(true);
     task->set_cost(result.cost);
     state_.set_results_received(state_.results_received() + 1);
-    if (std::all_of(state_.tasks().begin(), state_.tasks().end(),
-                    [](const auto& t) { return t.has_result(); })) {
+    if (++generation_results_ == state_.tasks_size()) {
       EndGeneration();
     }
     return absl::OkStatus();
@@ -205,6 +206,7 @@ class EvolutionEngine : public Engine {
     }
     SaveRng(rng);
     state_.clear_tasks();
+    generation_results_ = 0;
     for (auto& ind : *state_.mutable_population()) {
       ind.set_generation_cost_sum(0.0);
       ind.set_generation_evaluations(0);
@@ -292,6 +294,9 @@ class EvolutionEngine : public Engine {
   proto::EvolutionState state_;
   // Genome lines of the current population by individual id; derived from state_, not saved.
   mutable std::unordered_map<std::uint64_t, std::string> genome_cache_;
+  // Tasks of the current generation with a result (derived from state_, not saved): the
+  // generation ends when it reaches tasks_size(), without scanning the tasks on every result.
+  int generation_results_ = 0;
 };
 
 }  // namespace

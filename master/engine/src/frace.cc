@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -276,7 +277,10 @@ class FRaceEngine : public Engine {
     EvaluationTask out;
     out.id = t.id;
     out.candidate = c.id;
-    out.controller = space_.ToCommandLine(c.config);
+    // A member runs on many rows: its command line is formatted once a race.
+    auto cached = controllers_.find(c.id);
+    if (cached == controllers_.end()) cached = controllers_.emplace(c.id, space_.ToCommandLine(c.config)).first;
+    out.controller = cached->second;
     out.instance_index = row;
     out.instance_position = instances_[row].instance;
     out.instance = config_.instances(instances_[row].instance);
@@ -428,6 +432,7 @@ class FRaceEngine : public Engine {
       for (int r = fresh_end; r < total; ++r) order.push_back(r);
     }
     race_ = Race(std::move(members), std::move(order), budget, seen_instances_, candidates_);
+    controllers_.clear();
     in_race_ = true;
   }
 
@@ -490,6 +495,8 @@ class FRaceEngine : public Engine {
   std::uint64_t next_task_id_ = 1;
   std::uint64_t next_unhanded_task_id_ = 1;
   std::vector<EvaluationResult> log_;
+  // The current race's members' command lines by candidate id (derived, not saved).
+  mutable std::unordered_map<std::uint64_t, std::string> controllers_;
 };
 
 absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <numbers>
+#include <optional>
 
 namespace shepherd::engine {
 namespace {
@@ -267,47 +270,118 @@ Model RestartModel(const ParameterSpace& space, Model model, int new_configurati
   return model;
 }
 
+namespace {
+
+// irace's similarity of two configurations: equal categorical/ordinal values and every numeric
+// value within `threshold` of its range (both inactive counts as equal). Symmetric.
+bool Similar(const ParameterSpace& space, const Configuration& x, const Configuration& y,
+             double threshold) {
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed || IsNumeric(p)) continue;
+    const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+    if (xi != yi || (!xi && x[i] != y[i])) return false;
+  }
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed || !IsNumeric(p)) continue;
+    const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+    if (xi && yi) continue;
+    if (xi != yi) return false;
+    const double xl = space.Lower(i, x), xr = space.Upper(i, x) - xl;
+    double d;
+    if (IsDependent(p)) {
+      const double yl = space.Lower(i, y), yr = space.Upper(i, y) - yl;
+      const double dx = xr == 0 ? 0 : (x[i] - xl) / xr;
+      const double dy = yr == 0 ? 0 : (y[i] - yl) / yr;
+      d = std::fabs(dx - dy);
+    } else {
+      d = std::fabs((x[i] - y[i]) / xr);
+    }
+    if (d > threshold) return false;
+  }
+  return true;
+}
+
+// What two configurations must share to be similar: their active categorical/ordinal values
+// and which numeric parameters are inactive. Empty when the configuration can be similar to
+// none (an active discrete value that is NaN never compares equal).
+std::optional<std::vector<double>> SimilarityKey(const ParameterSpace& space, const Configuration& x) {
+  std::vector<double> key;
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed) continue;
+    const bool inactive = IsInactive(x[i]);
+    key.push_back(inactive ? 1.0 : 0.0);
+    if (IsNumeric(p) || inactive) continue;
+    if (std::isnan(x[i])) return std::nullopt;
+    key.push_back(x[i] == 0 ? 0.0 : x[i]);  // -0 == 0, as the pairwise check says
+  }
+  return key;
+}
+
+}  // namespace
+
 std::vector<int> SimilarConfigurations(const ParameterSpace& space,
                                        const std::vector<Configuration>& configurations,
                                        double threshold) {
+  // The same answer as checking every pair with Similar(), in O(n log n) for sampled
+  // configurations: only configurations with one SimilarityKey can be similar, and within such a
+  // group, along one independent numeric parameter of positive range, |x - y| / range must be at
+  // most `threshold`; so a sweep over the group sorted by that parameter meets only the pairs
+  // that can be similar (differences of sorted values grow monotonically, rounding included).
   const int n = static_cast<int>(configurations.size());
   std::vector<bool> similar(n, false);
-  auto same_discrete = [&](const Configuration& x, const Configuration& y) {
-    for (int i = 0; i < space.size(); ++i) {
-      const Parameter& p = space.parameters()[i];
-      if (p.fixed || IsNumeric(p)) continue;
-      const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
-      if (xi != yi || (!xi && x[i] != y[i])) return false;
-    }
-    return true;
-  };
-  auto close_numeric = [&](const Configuration& x, const Configuration& y) {
-    for (int i = 0; i < space.size(); ++i) {
-      const Parameter& p = space.parameters()[i];
-      if (p.fixed || !IsNumeric(p)) continue;
-      const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
-      if (xi && yi) continue;
-      if (xi != yi) return false;
-      const double xl = space.Lower(i, x), xr = space.Upper(i, x) - xl;
-      double d;
-      if (IsDependent(p)) {
-        const double yl = space.Lower(i, y), yr = space.Upper(i, y) - yl;
-        const double dx = xr == 0 ? 0 : (x[i] - xl) / xr;
-        const double dy = yr == 0 ? 0 : (y[i] - yl) / yr;
-        d = std::fabs(dx - dy);
-      } else {
-        d = std::fabs((x[i] - y[i]) / xr);
-      }
-      if (d > threshold) return false;
-    }
-    return true;
-  };
+  std::map<std::vector<double>, std::vector<int>> groups;
   for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      if (similar[a] && similar[b]) continue;
-      if (same_discrete(configurations[a], configurations[b]) &&
-          close_numeric(configurations[a], configurations[b])) {
-        similar[a] = similar[b] = true;
+    if (auto key = SimilarityKey(space, configurations[a])) groups[*std::move(key)].push_back(a);
+  }
+  auto check = [&](int a, int b) {
+    if (similar[a] && similar[b]) return;
+    if (Similar(space, configurations[a], configurations[b], threshold)) similar[a] = similar[b] = true;
+  };
+  for (auto& [key, members] : groups) {
+    const int m = static_cast<int>(members.size());
+    if (m < 2) continue;
+    // The sweep's parameter: the one that leaves the fewest candidate pairs.
+    int best = -1;
+    std::int64_t best_pairs = std::int64_t{m} * (m - 1) / 2;
+    std::vector<int> best_order;
+    for (int i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters()[i];
+      if (p.fixed || !IsNumeric(p) || IsDependent(p)) continue;
+      const double range = p.upper - p.lower;
+      if (!(range > 0) || !std::isfinite(range)) continue;
+      bool finite = true;
+      for (int a : members) finite = finite && std::isfinite(configurations[a][i]);
+      if (!finite) continue;  // inactive in this group, or a value the sweep cannot order
+      std::vector<int> order = members;
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return configurations[a][i] < configurations[b][i];
+      });
+      std::int64_t pairs = 0;
+      for (int s = 0, e = 0; s < m; ++s) {
+        e = std::max(e, s + 1);
+        while (e < m && (configurations[order[e]][i] - configurations[order[s]][i]) / range <= threshold) ++e;
+        pairs += e - s - 1;
+      }
+      if (best < 0 || pairs < best_pairs) {
+        best = i;
+        best_pairs = pairs;
+        best_order = std::move(order);
+      }
+    }
+    if (best < 0) {
+      for (int s = 0; s < m; ++s) {
+        for (int t = s + 1; t < m; ++t) check(members[s], members[t]);
+      }
+      continue;
+    }
+    const double range = space.parameters()[best].upper - space.parameters()[best].lower;
+    for (int s = 0; s < m; ++s) {
+      const double v = configurations[best_order[s]][best];
+      for (int t = s + 1; t < m && (configurations[best_order[t]][best] - v) / range <= threshold; ++t) {
+        check(best_order[s], best_order[t]);
       }
     }
   }
