@@ -288,7 +288,8 @@ void JobLifecycle::Fail(Job& job, const std::string& why) {
   job.status.set_state(proto::JOB_FAILED);
   job.status.set_error(why);
   job.status.set_finished_unix_ms(clock_.UnixMillis());
-  workers_.ForgetJob(job.status.job_id());
+  const std::vector<std::string> holders = workers_.ForgetJob(job.status.job_id());
+  if (stopped_ && !holders.empty()) stopped_(job.status.job_id(), holders);  // their simulations stop
   job.work.queue.clear();
   job.work.outstanding.clear();
   job.work.in_flight = 0;
@@ -304,7 +305,8 @@ absl::Status JobLifecycle::Cancel(Job& job) {
   Checkpoint(job);
   job.status.set_state(proto::JOB_CANCELLED);
   job.status.set_finished_unix_ms(clock_.UnixMillis());
-  workers_.ForgetJob(job_id);
+  const std::vector<std::string> holders = workers_.ForgetJob(job_id);
+  if (stopped_ && !holders.empty()) stopped_(job_id, holders);  // their simulations stop
   job.work.queue.clear();
   job.work.outstanding.clear();
   job.work.in_flight = 0;

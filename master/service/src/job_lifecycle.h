@@ -61,6 +61,11 @@ class JobLifecycle {
       : options_(options), store_(store), clock_(clock), publisher_(publisher),
         workers_(workers), job_stored_(std::move(job_stored)) {}
 
+  // Called when a running job fails or is cancelled, with the identities of the workers that
+  // held some of its evaluations (the master tells them to stop those simulations).
+  using StoppedListener = std::function<void(std::uint64_t job_id, const std::vector<std::string>& holders)>;
+  void OnJobStopped(StoppedListener listener) { stopped_ = std::move(listener); }
+
   // Reports what the journal lost (a torn write-ahead log, jobs with fewer evaluations than
   // they recorded: logged as errors, never silent), then resumes every unfinished job of the
   // store from its checkpoint with its journaled results; an unreadable checkpoint is rebuilt
@@ -119,6 +124,7 @@ class JobLifecycle {
   StatusPublisher& publisher_;
   WorkerRegistry& workers_;
   std::function<void()> job_stored_;
+  StoppedListener stopped_;
   std::map<std::uint64_t, Job> jobs_;  // unfinished jobs (and finished ones of this session)
   absl::Status fatal_;
 };

@@ -132,6 +132,9 @@ absl::Status Master::Impl::Init() {
                 [this] { state_dir_->JobStored(); });
   worker_handlers_.emplace(options_, clock_, transport_, workers_, *jobs_, scheduler_,
                            publisher_);
+  jobs_->OnJobStopped([this](std::uint64_t job_id, const std::vector<std::string>& holders) {
+    worker_handlers_->CancelEvaluations(job_id, holders);
+  });
   requests_.emplace(options_, clock_, *store_, *jobs_, workers_, *worker_handlers_, *access_,
                     transport_);
   router_.emplace(clock_, transport_, peer_log_, *access_, workers_, *worker_handlers_,

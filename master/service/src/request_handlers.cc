@@ -133,10 +133,10 @@ proto::Envelope RequestHandlers::OnJobEvaluations(const proto::GetJobEvaluations
 proto::Envelope RequestHandlers::OnCancel(std::uint64_t job_id, std::uint64_t rid) {
   Job* live = jobs_.Find(job_id);
   if (live != nullptr && live->status.state() == proto::JOB_RUNNING) {
+    // Cancel tells the workers holding its evaluations to stop them (JobLifecycle::OnJobStopped).
     if (absl::Status st = jobs_.Cancel(*live); !st.ok()) {
       return wire::MakeError(proto::ERROR_INTERNAL, st.message(), rid);
     }
-    worker_handlers_.CancelEvaluations(job_id);  // its running simulations stop
   }
   return OnJobStatus(job_id, rid);
 }

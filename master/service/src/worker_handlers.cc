@@ -92,10 +92,12 @@ void WorkerHandlers::Dispatch() {
   scheduler_.Dispatch(jobs_.RunningQueues(), workers_.All(), *this);
 }
 
-void WorkerHandlers::CancelEvaluations(std::uint64_t job_id) {
+void WorkerHandlers::CancelEvaluations(std::uint64_t job_id, const std::vector<std::string>& holders) {
   proto::Envelope cancel = wire::NewEnvelope();
   cancel.mutable_cancel_evaluations()->set_job_id(job_id);
-  for (Worker* w : workers_.All()) SendToWorker(*w, cancel);
+  for (const std::string& identity : holders) {
+    if (Worker* w = workers_.Find(identity)) SendToWorker(*w, cancel);
+  }
 }
 
 bool WorkerHandlers::SendToWorker(Worker& w, const proto::Envelope& e) {

@@ -39,8 +39,9 @@ class WorkerHandlers final : private BatchSink {
   void SendHeartbeats(std::int64_t now);
   // Sends the acknowledgements no batch carried this round.
   void FlushAcks();
-  // Tells every worker to stop and drop its evaluations of `job_id` (cancelled).
-  void CancelEvaluations(std::uint64_t job_id);
+  // Tells the workers `holders` (identities) to stop and drop their evaluations of `job_id`
+  // (the job failed or was cancelled); a holder that is gone is skipped.
+  void CancelEvaluations(std::uint64_t job_id, const std::vector<std::string>& holders);
   // Runs the scheduler over the running jobs and the workers.
   void Dispatch();
 

@@ -41,12 +41,21 @@ void WorkerRegistry::AddCredit(Worker& w, std::int64_t slots) {
   w.credit = std::clamp<std::int64_t>(w.credit + slots, 0, kMaxCredit);
 }
 
-void WorkerRegistry::ForgetJob(std::uint64_t job_id) {
+std::vector<std::string> WorkerRegistry::ForgetJob(std::uint64_t job_id) {
+  std::vector<std::string> holders;
   for (auto& [id, w] : workers_) {
+    bool held = false;
     for (auto it = w.in_flight.begin(); it != w.in_flight.end();) {
-      it = it->first == job_id ? w.in_flight.erase(it) : std::next(it);
+      if (it->first == job_id) {
+        held = true;
+        it = w.in_flight.erase(it);
+      } else {
+        ++it;
+      }
     }
+    if (held) holders.push_back(w.identity);
   }
+  return holders;
 }
 
 std::vector<std::string> WorkerRegistry::Silent(std::int64_t now) const {

@@ -49,8 +49,9 @@ class WorkerRegistry {
 
   // Adds `slots` (negative takes away) to the worker's credit, within [0, kMaxCredit].
   static void AddCredit(Worker& w, std::int64_t slots);
-  // The worker holds nothing more of `job_id` (the job failed or was cancelled).
-  void ForgetJob(std::uint64_t job_id);
+  // The worker holds nothing more of `job_id` (the job failed or was cancelled). Returns the
+  // identities of the workers that held some of its evaluations, in identity order.
+  std::vector<std::string> ForgetJob(std::uint64_t job_id);
 
   // The workers silent for longer than the deadline at `now`, in identity order.
   std::vector<std::string> Silent(std::int64_t now) const;
