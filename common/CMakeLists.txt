@@ -14,7 +14,7 @@ shepherd_library(shepherd_common
           src/parameter_space.cc src/irace_format.cc src/irace_text.cc src/condition.cc
           src/condition_parser.cc src/evaluations_csv.cc
           src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
-          src/bounded_file.cc src/utf8.cc src/endpoint.cc
+          src/bounded_file.cc src/utf8.cc src/endpoint.cc src/start_disc.cc
           ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
   PRIVATE_LIBS absl::str_format)

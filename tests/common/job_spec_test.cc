@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "gtest/gtest.h"
+#include "shepherd/common/start_disc.h"
 
 namespace shepherd {
 namespace {
@@ -88,6 +90,31 @@ TEST(JobSpecTest, SettingsTheSimulatorAcceptsAreAccepted) {
                            " simulation { position_iterations: 0 }",
                            "job");
   EXPECT_TRUE(spec.ok()) << spec.status();
+}
+
+// Issue 13: 1 000 robots passed every setting's maximum and failed at the first placement.
+TEST(JobSpecTest, RobotsThatDoNotFitTheStartDiscAreRefused) {
+  auto job = [](const std::string& scenario, int sheep, const std::string& more = "") {
+    return ParseJobSpec("method: METHOD_EVOCMY scenario: \"" + scenario + "\" budget: 5" +
+                            " simulation { shepherds: 5 sheep: " + std::to_string(sheep) + " }" + more,
+                        "job");
+  };
+  auto many = job("herding-c2", 995);
+  ASSERT_FALSE(many.ok());
+  EXPECT_EQ(many.status().message(),
+            "job: simulation: shepherds + sheep: 1000 robots do not fit the start disc of radius "
+            "0.25 m (at most 23) of herding-c2");
+  EXPECT_TRUE(job("herding-c2", 18).ok());   // 23 robots
+  EXPECT_FALSE(job("herding-c2", 19).ok());  // 24
+  EXPECT_TRUE(job("aggregation-c1", 194).ok());  // the larger disc: 199
+  EXPECT_FALSE(job("aggregation-c1", 195).ok());
+  // Every instance's scenario counts, not only the job's.
+  auto instance = job("aggregation-c1", 100, " engine { instances: \"aggregation-c2\" instances: \"dispersion-c3\" }");
+  ASSERT_FALSE(instance.ok());
+  EXPECT_NE(instance.status().message().find("of dispersion-c3"), std::string::npos) << instance.status();
+  EXPECT_EQ(MaxRobotsInStartDisc(0.25), 23);
+  EXPECT_EQ(MaxRobotsInStartDisc(0.0), 0);
+  EXPECT_TRUE(CheckRobotsFitStartDisc(15, StartDiscRadius(Mission::kHerding)).ok());  // SPEC's swarm
 }
 
 TEST(JobSpecTest, MissingFileIsNamed) {

@@ -124,7 +124,7 @@ TEST(PlacementTest, ImpossiblePlacementIsAClearError) {
   auto poses = PlaceRobots(MissionArena(Mission::kHerding), 0.1, 40, 1);
   ASSERT_FALSE(poses.ok());
   EXPECT_EQ(poses.status().code(), absl::StatusCode::kFailedPrecondition);
-  EXPECT_NE(poses.status().message().find("cannot place robot"), std::string_view::npos);
+  EXPECT_EQ(poses.status().message(), "40 robots do not fit the start disc of radius 0.1 m (at most 5)");
   EXPECT_EQ(PlaceRobots(MissionArena(Mission::kHerding), 0.0, 4, 1).status().code(),
             absl::StatusCode::kInvalidArgument);
 }

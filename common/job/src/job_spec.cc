@@ -1,9 +1,13 @@
 #include "shepherd/job/job_spec.h"
 
+#include <string>
+#include <vector>
+
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/bounded_file.h"
 #include "shepherd/common/scenario.h"
 #include "shepherd/common/simulation_settings.h"
+#include "shepherd/common/start_disc.h"
 #include "shepherd/job/settings_proto.h"
 #include "shepherd/job/text_format.h"
 #include "shepherd/job/utf8_fields.h"
@@ -65,7 +69,20 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
     return absl::InvalidArgumentError(
         absl::StrCat("engine.budget: must be at most ", kMaxJobBudget, ", got ", engine.budget()));
   }
-  return ValidateSimulationSettings(SimulationSettingsFromProto(spec.simulation()));
+  const SimulationSettings settings = SimulationSettingsFromProto(spec.simulation());
+  if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
+  // The robots must fit the start disc of every scenario the job evaluates on.
+  std::vector<std::string> scenarios(engine.instances().begin(), engine.instances().end());
+  if (!spec.scenario().empty()) scenarios.insert(scenarios.begin(), spec.scenario());
+  for (const std::string& name : scenarios) {
+    const Mission mission = ParseScenario(name)->mission;  // parsed above
+    absl::Status fits = CheckRobotsFitStartDisc(settings.shepherds + settings.sheep, StartDiscRadius(mission));
+    if (!fits.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("simulation: shepherds + sheep: ", fits.message(), " of ", name));
+    }
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace shepherd

@@ -1,10 +1,10 @@
 #include "shepherd/sim/missions.h"
 
+#include "shepherd/common/start_disc.h"
+
 namespace shepherd::sim {
 
-double StartRadius(Mission mission, double scale) {
-  return (mission == Mission::kAggregation ? 0.80 : 0.25) * scale;
-}
+double StartRadius(Mission mission, double scale) { return StartDiscRadius(mission, scale); }
 
 double MeanDistanceToCentroid(std::span<const Vec2> points) {
   if (points.empty()) return 0.0;

@@ -5,14 +5,19 @@
 #include <string>
 
 #include "shepherd/common/rng.h"
+#include "shepherd/common/start_disc.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sim {
+
+static_assert(kRobotRadius == kRobotBodyRadius, "the start disc's rule is for this robot");
 
 absl::StatusOr<std::vector<Pose>> PlaceRobots(const ArenaModel& arena, double radius, int count,
                                               std::uint64_t seed) {
   if (count < 0) return absl::InvalidArgumentError("robot count must be >= 0");
   if (!(radius > 0.0)) return absl::InvalidArgumentError("start radius must be > 0");
+  // More robots than the start disc's rule allows would fail here more often than not.
+  if (absl::Status fits = CheckRobotsFitStartDisc(count, radius); !fits.ok()) return fits;
   const std::vector<Wall> walls = arena.Walls();
   Rng rng(seed);
   std::vector<Pose> poses;

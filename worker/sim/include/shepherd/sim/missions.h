@@ -11,7 +11,8 @@
 namespace shepherd::sim {
 
 // Radius (m) of the disc about the centre in which the robots start, for the paper's arena;
-// multiplied by `scale` for a scaled arena (see MissionArena).
+// multiplied by `scale` for a scaled arena (see MissionArena). common/start_disc.h's
+// StartDiscRadius, where the master's submit check reads it too.
 double StartRadius(Mission mission, double scale = 1.0);
 
 // F1: mean distance (m) of the points to their centre of mass; 0 for no points.
