@@ -6,6 +6,7 @@
 #include "gtest/gtest.h"
 #include "process.h"
 #include "shepherd/client/client.h"
+#include "shepherd/common/rng.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/local/local_runner.h"
 #include "shepherd/engine/job_config.h"
@@ -227,6 +228,66 @@ TEST_F(ServiceE2eTest, KilledMasterResumesOnItsStateDirectory) {
   EXPECT_EQ(w2->Wait(), 0);
   EXPECT_EQ(again->Wait(), 0);
   ExpectReference(s, dir, job);
+}
+
+// Issue 13's "done when": 20 worker kills and 10 master kills (SIGKILL) at random moments
+// (deterministic: Rng seed 13 picks the order and the delays), with the job running throughout;
+// the job then finishes with the evaluations and the design of the undisturbed in-process run.
+TEST(KillE2eTest, TwentyWorkerAndTenMasterKillsLeaveTheResultsUnchanged) {
+  const proto::JobSpec spec = SmallEvoJob(600, 23);
+  const Reference reference = RunInProcess(spec);
+  const std::string dir = TempDir("kills");
+  const std::string listen = "tcp://127.0.0.1:" + std::to_string(FreePort());
+  const std::string status = "tcp://127.0.0.1:" + std::to_string(FreePort());
+  MasterEndpoints ep;
+  auto master = StartMaster(dir, listen, status, &ep);
+  std::vector<std::unique_ptr<Process>> workers;
+  for (int i = 0; i < 2; ++i) workers.push_back(StartWorker(listen, 1, dir + "/w" + std::to_string(i) + ".log"));
+  std::uint64_t job = 0;
+  {
+    client::Client client(listen, 3000);
+    job = Submit(client, spec);
+  }
+  std::vector<char> kills(20, 'w');
+  kills.insert(kills.end(), 10, 'm');
+  Rng rng(13);
+  for (std::size_t i = kills.size() - 1; i > 0; --i) {
+    std::swap(kills[i], kills[static_cast<std::size_t>(rng.UniformInt(0, static_cast<std::int64_t>(i)))]);
+  }
+  int worker_kills = 0, master_kills = 0;
+  for (char what : kills) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(rng.UniformInt(100, 400)));
+    if (what == 'w') {
+      const std::size_t k = static_cast<std::size_t>(rng.UniformInt(0, 1));
+      workers[k]->Kill(SIGKILL);
+      EXPECT_EQ(workers[k]->Wait(), -SIGKILL);
+      workers[k] = StartWorker(listen, 1, dir + "/w" + std::to_string(k) + ".log");
+      ++worker_kills;
+    } else {
+      master->Kill(SIGKILL);
+      EXPECT_EQ(master->Wait(), -SIGKILL);
+      master = StartMaster(dir, listen, status, &ep);
+      ++master_kills;
+    }
+  }
+  client::Client client(listen, 3000);
+  const proto::JobStatus before_end = Status(client, job);
+  proto::JobStatus s = WaitDone(client, job, 300s);
+  for (auto& w : workers) w->Kill(SIGTERM);
+  master->Kill(SIGTERM);
+  for (auto& w : workers) EXPECT_EQ(w->Wait(), 0);
+  EXPECT_EQ(master->Wait(), 0);
+  EXPECT_EQ(worker_kills, 20);
+  EXPECT_EQ(master_kills, 10);
+  // Every kill came while the job was running (else the test would prove less than it says).
+  EXPECT_EQ(before_end.state(), proto::JOB_RUNNING) << "the job ended before the last kill";
+  EXPECT_EQ(s.state(), proto::JOB_DONE) << s.error();
+  EXPECT_EQ(s.results(), 600);
+  EXPECT_EQ(s.best().controller(), reference.best.controller);
+  EXPECT_EQ(s.best().estimated_cost(), reference.best.estimated_cost);
+  std::vector<Row> rows = Stored(dir, job);
+  EXPECT_EQ(rows.size(), reference.rows.size());
+  EXPECT_TRUE(rows == reference.rows) << "stored evaluations differ from the in-process run";
 }
 
 // Iterated F-race (Pistacchio) with its smallest budget and shorter missions: the race's
