@@ -3,7 +3,11 @@
 // runs the job to the end with the live progress bar, prints the best design and its cost,
 // and stops them.
 #include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <chrono>
 #include <filesystem>
@@ -67,6 +71,44 @@ Subprocess Spawn(const std::vector<std::string>& args) {
   return *std::move(child);
 }
 
+// SIGINT or SIGTERM to `shepherd run` stops its master and workers before it exits 130: without
+// this the default action ended `run` alone and left them running. The handler only makes
+// async-signal-safe calls (kill, waitpid, nanosleep, write, _exit) on a fixed table of pids.
+constexpr int kMaxTrackedChildren = 1024;
+volatile sig_atomic_t g_children = 0;
+pid_t g_child_pids[kMaxTrackedChildren];
+
+void Track(const Subprocess& child) {
+  if (g_children < kMaxTrackedChildren) {
+    g_child_pids[g_children] = child.pid();
+    g_children = g_children + 1;
+  }
+}
+
+extern "C" void StopChildrenAndExit(int) {
+  const int n = g_children;
+  for (int i = 0; i < n; ++i) kill(g_child_pids[i], SIGTERM);
+  // They stop within a second (their simulations check a stop flag); SIGKILL after 10 s.
+  const timespec tick = {0, 20'000'000};
+  for (int waited = 0, left = n; left > 0; waited += 20) {
+    left = 0;
+    for (int i = 0; i < n; ++i) {
+      if (g_child_pids[i] <= 0) continue;
+      if (waitpid(g_child_pids[i], nullptr, WNOHANG) != 0) {
+        g_child_pids[i] = -1;  // reaped, or not ours any more
+      } else if (waited >= 10'000) {
+        kill(g_child_pids[i], SIGKILL);
+      } else {
+        ++left;
+      }
+    }
+    if (left > 0) nanosleep(&tick, nullptr);
+  }
+  static const char kMessage[] = "shepherd: interrupted; the master and workers were stopped\n";
+  (void)!write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
+  _exit(130);
+}
+
 // SIGTERM, then SIGKILL after a grace period.
 void StopAll(std::vector<Subprocess>& children) {
   for (Subprocess& c : children) c.Signal(SIGTERM);
@@ -88,7 +130,8 @@ void StopAll(std::vector<Subprocess>& children) {
 
 void AddRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run a job to the end on this machine (starts a master and local workers)");
+      "run", "Run a job to the end on this machine (starts a master and local workers; Ctrl-C stops "
+             "them and exits 130)");
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("JOBFILE", o->job_file, "job file, protobuf text format (configs/jobs/)")
       ->required();
@@ -132,7 +175,11 @@ void AddRunCommand(CLI::App& app) {
     std::vector<std::string> master_args = {master_bin, "--listen", "tcp://127.0.0.1:*",
                                             "--status", "tcp://127.0.0.1:*", "--state-dir",
                                             o->state_dir, "--log-level", o->log_level};
+    // From the first child on, an interrupt stops the children too (StopChildrenAndExit).
+    std::signal(SIGINT, StopChildrenAndExit);
+    std::signal(SIGTERM, StopChildrenAndExit);
     children.push_back(Spawn(master_args));
+    Track(children.back());
     Subprocess& master = children.front();
     std::string listen;
     for (int waited = 0; listen.empty(); waited += 20) {
@@ -153,6 +200,7 @@ void AddRunCommand(CLI::App& app) {
                                        std::to_string(threads), "--log-level", o->log_level};
       if (o->zero_cost) args.push_back("--zero-cost");
       children.push_back(Spawn(args));
+      Track(children.back());
     }
     proto::JobResult result;
     try {
@@ -164,6 +212,8 @@ void AddRunCommand(CLI::App& app) {
       StopAll(children);
       throw;
     }
+    std::signal(SIGINT, SIG_IGN);  // stopping them already
+    std::signal(SIGTERM, SIG_IGN);
     StopAll(children);
     PrintResult(result, o->service.json);
     if (result.status().state() != proto::JOB_DONE) {

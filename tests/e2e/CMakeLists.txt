@@ -33,3 +33,6 @@ set_tests_properties(e2e_memory_test PROPERTIES RUN_SERIAL TRUE)
 shepherd_test(e2e_worker_stop_test SOURCES worker_stop_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 180)
 add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)
+shepherd_test(e2e_interrupt_test SOURCES interrupt_e2e_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 300)
+add_dependencies(e2e_interrupt_test shepherd-master shepherd-worker shepherd)
