@@ -3,18 +3,16 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <system_error>
 #include <thread>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "evaluation_queue.h"
 #include "shepherd/common/clock.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/wire/wire.h"
@@ -30,7 +28,6 @@ using wire::Decode;
 using wire::Encode;
 using wire::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
-using StopFlag = std::shared_ptr<std::atomic<bool>>;
 // The worker's evaluator: eval::Evaluate's outcome, or Cancelled once `stop` is true.
 using StoppableFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
     const proto::Evaluation&, const proto::SimulationSettings&, const std::atomic<bool>*)>;
@@ -46,19 +43,6 @@ std::string DefaultWorkerId() {
   return absl::StrCat(host, ":", getpid(), ":", MixBits(t) % 100000);
 }
 
-struct Item {
-  std::uint64_t session = 0;
-  std::uint64_t job_id = 0;
-  proto::Evaluation evaluation;
-  std::shared_ptr<const proto::SimulationSettings> simulation;
-  StopFlag stop;  // the job's: set when it is cancelled or the worker stops
-};
-
-struct Done {
-  std::uint64_t session = 0;
-  proto::EvaluationResult result;
-};
-
 }  // namespace
 
 EvaluateFn ZeroCostEvaluator() {
@@ -70,7 +54,8 @@ EvaluateFn ZeroCostEvaluator() {
 
 class Worker::Impl {
  public:
-  Impl(Worker* owner, const WorkerOptions& options) : owner_(owner), options_(options) {
+  Impl(Worker* owner, const WorkerOptions& options)
+      : owner_(owner), options_(options), queue_(options.threads) {
     if (options_.evaluate || options_.zero_cost) {
       EvaluateFn plain = options_.evaluate ? options_.evaluate : ZeroCostEvaluator();
       evaluate_ = [plain](const proto::Evaluation& e, const proto::SimulationSettings& s,
@@ -101,15 +86,11 @@ class Worker::Impl {
   void QueueBatch(const proto::EvaluationBatch& batch);
   // The master's CancelEvaluations: stops the job's running evaluations, drops its queued ones.
   void CancelJob(std::uint64_t job_id);
-  // Stops every running evaluation (the worker stops). Requires mu_.
-  void StopAllLocked();
   // Asks the master for the slots stopped or dropped evaluations left free.
   void SendFreedSlots();
   // Sends the finished results if it is time (see WorkerOptions::result_linger_ms); returns
   // the milliseconds until held results must go (-1: none held).
   int SendFinished(bool force);
-  // True when fewer evaluations are queued than there are threads. Requires mu_.
-  bool RunningLow() const { return queue_.size() < static_cast<std::size_t>(options_.threads); }
   void SendResults(std::vector<proto::EvaluationResult> results, int slots);
   // The result, or nullopt when the evaluation was stopped (`stop` turned true).
   std::optional<proto::EvaluationResult> RunOne(std::uint64_t job_id,
@@ -136,15 +117,7 @@ class Worker::Impl {
   std::int64_t last_hello_ms_ = 0;
   bool connected_ = false;
 
-  std::mutex mu_;
-  std::condition_variable cv_;
-  std::deque<Item> queue_;
-  std::vector<Done> done_;
-  std::int64_t first_done_ms_ = 0;  // when the oldest held result finished
-  std::map<std::uint64_t, StopFlag> stops_;  // by job: the flag its queued items carry
-  int freed_slots_ = 0;  // of this session, by stopped or dropped evaluations: ask for them
-  bool stopping_ = false;
-  std::atomic<std::uint64_t> session_{0};
+  EvaluationQueue queue_;  // shared with the evaluation threads
   std::vector<std::thread> threads_;
 
   std::map<Key, proto::EvaluationResult> unacked_;
@@ -186,34 +159,13 @@ void Worker::Impl::EvaluationThread(zmq::socket_t notify) {
     }
   };
   for (;;) {
-    Item item;
-    bool running_low;
-    {
-      std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-      if (stopping_) return;
-      item = std::move(queue_.front());
-      queue_.pop_front();
-      // Taking this item leaves too little queued work: held results must go now, so that the
-      // master's refill arrives while this evaluation runs.
-      running_low = !done_.empty() && RunningLow();
-    }
-    if (running_low) wake_loop();
+    bool flush_now = false;
+    std::optional<EvaluationQueue::Item> item = queue_.Take(&flush_now);
+    if (!item) return;  // the worker stops
+    if (flush_now) wake_loop();
     std::optional<proto::EvaluationResult> r =
-        RunOne(item.job_id, item.evaluation, *item.simulation, item.stop.get());
-    bool wake;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (!r) {
-        if (item.session == session_.load()) ++freed_slots_;  // the loop asks for it again
-        wake = true;
-      } else {
-        if (done_.empty()) first_done_ms_ = NowMs();
-        wake = done_.empty() || RunningLow();  // start the linger clock, or flush now
-        done_.push_back({item.session, std::move(*r)});
-      }
-    }
-    if (wake) wake_loop();
+        RunOne(item->job_id, item->evaluation, *item->simulation, item->stop.get());
+    if (queue_.Finish(*item, std::move(r), NowMs())) wake_loop();
   }
 }
 
@@ -229,14 +181,9 @@ void Worker::Impl::Send(const proto::Envelope& e) {
 }
 
 void Worker::Impl::SendHello() {
-  {
-    // A new session: evaluations queued for the previous one will be dispatched again by the
-    // master, so they are dropped here (the running ones finish and are reported).
-    std::lock_guard<std::mutex> lock(mu_);
-    queue_.clear();
-    freed_slots_ = 0;
-    session_.fetch_add(1);
-  }
+  // A new session: evaluations queued for the previous one will be dispatched again by the
+  // master, so they are dropped here (the running ones finish and are reported).
+  queue_.NewSession();
   proto::Envelope hello = NewEnvelope();
   proto::Hello* h = hello.mutable_hello();
   h->set_worker_id(worker_id_);
@@ -326,58 +273,23 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
     SendResults(std::move(results), n);
     return;
   }
-  auto sim = std::make_shared<const proto::SimulationSettings>(batch.simulation());
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    StopFlag& stop = stops_[batch.job_id()];
-    if (!stop) stop = std::make_shared<std::atomic<bool>>(false);
-    for (const proto::Evaluation& ev : batch.evaluations()) {
-      queue_.push_back({session_.load(), batch.job_id(), ev, sim, stop});
-    }
-  }
-  cv_.notify_all();
+  queue_.Add(batch.job_id(), batch.evaluations(),
+             std::make_shared<const proto::SimulationSettings>(batch.simulation()));
 }
 
 void Worker::Impl::CancelJob(std::uint64_t job_id) {
-  int dropped = 0;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (auto it = stops_.find(job_id); it != stops_.end()) {
-      it->second->store(true);  // running ones stop at their next control step
-      stops_.erase(it);
-    }
-    const std::uint64_t session = session_.load();
-    for (auto it = queue_.begin(); it != queue_.end();) {
-      if (it->job_id != job_id) {
-        ++it;
-        continue;
-      }
-      if (it->session == session) ++dropped;
-      it = queue_.erase(it);
-    }
-    freed_slots_ += dropped;
-  }
+  const int dropped = queue_.Cancel(job_id);
   spdlog::info("worker {}: job {} cancelled; {} queued evaluations dropped", worker_id_, job_id,
                dropped);
   SendFreedSlots();
 }
 
 void Worker::Impl::SendFreedSlots() {
-  int slots;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    slots = freed_slots_;
-    freed_slots_ = 0;
-  }
+  const int slots = queue_.TakeFreedSlots();
   if (slots <= 0) return;
   proto::Envelope e = NewEnvelope();
   e.mutable_work_request()->set_slots(slots);
   Send(e);
-}
-
-void Worker::Impl::StopAllLocked() {
-  stopping_ = true;
-  for (auto& [job, stop] : stops_) stop->store(true);
 }
 
 void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int slots) {
@@ -389,22 +301,15 @@ void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int
 }
 
 int Worker::Impl::SendFinished(bool force) {
-  std::vector<Done> done;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (done_.empty()) return -1;
-    const std::int64_t wait = first_done_ms_ + options_.result_linger_ms - NowMs();
-    if (!force && wait > 0 && !RunningLow() &&
-        done_.size() < static_cast<std::size_t>(capacity_)) {
-      return static_cast<int>(wait);
-    }
-    done.swap(done_);
-  }
-  const std::uint64_t session = session_.load();
+  int wait_ms = -1;
+  std::vector<EvaluationQueue::Done> done =
+      queue_.TakeDone(force, NowMs(), options_.result_linger_ms, capacity_, &wait_ms);
+  if (done.empty()) return wait_ms;
+  const std::uint64_t session = queue_.session();
   int slots = 0;
   std::vector<proto::EvaluationResult> results;
   results.reserve(done.size());
-  for (Done& d : done) {
+  for (EvaluationQueue::Done& d : done) {
     if (d.session == session) ++slots;  // a slot of this session is free again
     unacked_[{d.result.job_id(), d.result.evaluation_id()}] = d.result;
     results.push_back(std::move(d.result));
@@ -542,12 +447,8 @@ absl::Status Worker::Impl::Run(const std::atomic<bool>& stop) {
     }
     backoff = std::min(backoff * 2, options_.max_backoff_ms);
   }
-  {
-    // Running simulations stop at their next control step; queued ones are not started.
-    std::lock_guard<std::mutex> lock(mu_);
-    StopAllLocked();
-  }
-  cv_.notify_all();
+  // Running simulations stop at their next control step; queued ones are not started.
+  queue_.StopAll();
   for (std::thread& t : threads_) t.join();
   threads_.clear();
   if (socket_) {
