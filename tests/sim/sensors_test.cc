@@ -1,6 +1,7 @@
 // RM 3.3 sensors and the differential drive against hand-placed scenes (SPEC 1).
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -26,23 +27,36 @@ TEST(ProximityValueTest, MatchesTheSpecCurve) {
   EXPECT_DOUBLE_EQ(ProximityValue(0.05), 0.0);
 }
 
+// Reading of ray k of a robot at p facing `heading` against the wall x = 0.905 (SPEC 1: the
+// ray starts at 0.036 m at 11.25 + 45 k degrees; a start beyond the wall line reads 0).
+double WallZeroReading(Vec2 p, double heading, int k) {
+  const double a = heading + ProximityRayAngles()[k];
+  const double start = p.x + kProximityRayStart * std::cos(a);
+  if (start >= 0.905 || std::cos(a) <= 0.0) return 0.0;
+  const double along = (0.905 - start) / std::cos(a);
+  return along <= kProximityRange ? ProximityValue(along) : 0.0;
+}
+
+TEST(ProximityTest, RaysLeaveAt11Point25PlusMultiplesOf45Degrees) {
+  for (int k = 0; k < kNumProximity; ++k) {
+    EXPECT_NEAR(ProximityRayAngles()[k], (11.25 + 45.0 * k) * kDeg, 1e-12) << k;
+  }
+  const double api[] = {17, 50, 90, 150, 210, 270, 310, 343};
+  for (int k = 0; k < kNumProximity; ++k) EXPECT_NEAR(ProximityAngles()[k], api[k] * kDeg, 1e-12);
+}
+
 TEST(ProximityTest, WallAheadAtKnownDistance) {
   // Wall 0 is x = 0.905. The robot faces it with its front 2 cm away.
-  const double gap = 0.02;
-  const double x = 0.905 - kR - gap;
+  const double x = 0.905 - kR - 0.02;
   auto world = Scene({{Role::kShepherd, {x, 0.0}, 0.0}});
   world->Sense();
   const Readings& in = world->readings(0);
-  const double a17 = 17 * kDeg;
-  const double along_17 = (0.905 - (x + kR * std::cos(a17))) / std::cos(a17);
-  EXPECT_NEAR(in.proximity[0], ProximityValue(along_17), 1e-6);
-  EXPECT_NEAR(in.proximity[7], ProximityValue(along_17), 1e-6);
-  const double a50 = 50 * kDeg;
-  const double along_50 = (0.905 - (x + kR * std::cos(a50))) / std::cos(a50);
-  EXPECT_NEAR(in.proximity[1], along_50 <= 0.05 ? ProximityValue(along_50) : 0.0, 1e-6);
+  for (int k = 0; k < kNumProximity; ++k) {
+    EXPECT_NEAR(in.proximity[k], WallZeroReading({x, 0.0}, 0.0, k), 1e-6) << k;
+  }
+  EXPECT_GT(in.proximity[0], in.proximity[7]);  // ray 0 at 11.25, ray 7 at -33.75 degrees
   for (int k = 2; k <= 5; ++k) EXPECT_EQ(in.proximity[k], 0.0) << k;
   EXPECT_GT(in.proximity_vector.x, 0.2);
-  EXPECT_NEAR(in.proximity_vector.y, 0.0, 1e-9);
 }
 
 TEST(ProximityTest, NothingWithinRangeReadsZero) {
@@ -52,15 +66,16 @@ TEST(ProximityTest, NothingWithinRangeReadsZero) {
   EXPECT_EQ(world->readings(0).proximity_vector, (Vec2{0.0, 0.0}));
 }
 
-TEST(ProximityTest, RobotOnTheLeftAtKnownDistances) {
+TEST(ProximityTest, RobotOnRayTwoAtKnownDistances) {
+  const double a = ProximityRayAngles()[2];  // 101.25 degrees
   for (double gap : {0.005, 0.02, 0.03, 0.045}) {
-    // Ray 2 (90 degrees) starts at (0, R) and meets the other disc after `gap`.
+    // Ray 2 starts at 0.036 (cos a, sin a) and meets the other disc after `gap`.
     auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0},
-                        {Role::kSheep, {0.0, 2 * kR + gap}, 1.0}});
+                        {Role::kSheep, (kProximityRayStart + gap + kR) * Vec2::FromAngle(a), 1.0}});
     world->Sense();
     const Readings& in = world->readings(0);
-    EXPECT_NEAR(in.proximity[2], ProximityValue(gap), 1e-6) << gap;  // float poses
-    // P = sum prox_i (cos a_i, sin a_i) over the rays that hit.
+    EXPECT_NEAR(in.proximity[2], ProximityValue(gap), 1e-5) << gap;  // float poses
+    // P = sum prox_i (cos a_i, sin a_i) with the API angles, not the rays'.
     Vec2 expected{};
     for (int k = 0; k < kNumProximity; ++k) {
       expected += in.proximity[k] * Vec2::FromAngle(ProximityAngles()[k]);
@@ -69,21 +84,32 @@ TEST(ProximityTest, RobotOnTheLeftAtKnownDistances) {
     EXPECT_NEAR(in.proximity_vector.y, expected.y, 1e-12);
     EXPECT_GT(in.proximity_vector.y, 0.0);
   }
-  auto far = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}, {Role::kSheep, {0.0, 2 * kR + 0.06}, 1.0}});
+  auto far = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0},
+                    {Role::kSheep, (kProximityRayStart + 0.051 + kR) * Vec2::FromAngle(a), 1.0}});
   far->Sense();
   for (double p : far->readings(0).proximity) EXPECT_EQ(p, 0.0);
 }
 
 TEST(ProximityTest, RotatedRobotUsesItsOwnFrame) {
-  // Heading 90 degrees: the other robot straight "north" is dead ahead (between rays 0 and 7).
+  // Heading 90 degrees: the other robot 9 cm "north" is straight ahead: sensor 0 only.
   auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 90 * kDeg},
-                      {Role::kSheep, {0.0, 2 * kR + 0.01}, 0.0}});
+                      {Role::kSheep, {0.0, 0.09}, 0.0}});
   world->Sense();
   const Readings& in = world->readings(0);
-  EXPECT_GT(in.proximity[0], 0.0);
-  EXPECT_NEAR(in.proximity[0], in.proximity[7], 1e-6);
-  EXPECT_GT(in.proximity_vector.x, 0.0);
-  EXPECT_NEAR(in.proximity_vector.y, 0.0, 1e-6);
+  EXPECT_NEAR(in.proximity[0], 0.415, 1e-3);
+  for (int k = 1; k < kNumProximity; ++k) EXPECT_EQ(in.proximity[k], 0.0) << k;
+  EXPECT_NEAR(in.proximity_vector.Angle(), 17 * kDeg, 1e-9);
+}
+
+TEST(ProximityTest, ARayStartingInsideARobotDoesNotSeeIt) {
+  // Overlapping by 2 mm straight ahead: ray 0's start (0.0353 ahead) lies inside the other.
+  // Ray 0 is the only one that meets it: the robot reads nothing at all; 4 mm further it reads 0.99.
+  auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}, {Role::kSheep, {0.068, 0.0}, 0.0}});
+  world->Sense();
+  for (double p : world->readings(0).proximity) EXPECT_EQ(p, 0.0);
+  auto apart = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}, {Role::kSheep, {0.072, 0.0}, 0.0}});
+  apart->Sense();
+  EXPECT_GT(apart->readings(0).proximity[0], 0.98);
 }
 
 TEST(ProximityTest, VectorLengthIsCappedAtOne) {
@@ -119,16 +145,28 @@ const ColorSignal& Signal(const World& w, int id, CameraColor c) {
   return w.readings(id).color(c);
 }
 
-TEST(CameraTest, SeesALitRobotAt39cmButNotAt41cm) {
+TEST(CameraTest, DefaultRangeIsTheApertureTest) {
+  const double range = CameraLedRange(kCameraHeight, kLedHeight, kCameraApertureDegrees);
+  EXPECT_NEAR(range, 0.39644, 1e-5);
+  EXPECT_NEAR(SimulationSettings{}.camera_range, range, 1e-15);
+}
+
+TEST(CameraTest, SeesEachLedWithinRange) {
+  // The other robot faces away: its rear LED is 3.6 cm nearer than its front two.
+  const double range = SimulationSettings{}.camera_range;
   for (Led led : {Led::kCyan, Led::kMagenta, Led::kYellow}) {
     const CameraColor colour = static_cast<CameraColor>(static_cast<int>(led) - 1);
-    auto near = Scene({{Role::kSheep, {0.0, 0.0}, 0.0}, {Role::kShepherd, {0.39, 0.0}, 0.0, led}});
-    near->Sense();
-    EXPECT_TRUE(Signal(*near, 0, colour).seen);
-    auto far = Scene({{Role::kSheep, {0.0, 0.0}, 0.0}, {Role::kShepherd, {0.41, 0.0}, 0.0, led}});
-    far->Sense();
-    EXPECT_FALSE(Signal(*far, 0, colour).seen);
-    EXPECT_EQ(Signal(*far, 0, colour).vector, (Vec2{0.0, 0.0}));
+    for (auto [x, blobs] : {std::pair{0.30, 3}, {range + 0.03, 1}, {range + 0.037, 0}}) {
+      auto world = Scene({{Role::kSheep, {0.0, 0.0}, 0.0}, {Role::kShepherd, {x, 0.0}, 0.0, led}});
+      world->RecordBlobs(true);
+      world->Sense();
+      EXPECT_EQ(static_cast<int>(world->blobs(0).size()), blobs) << x;
+      EXPECT_EQ(Signal(*world, 0, colour).seen, blobs > 0) << x;
+      if (blobs == 0) {
+        EXPECT_EQ(Signal(*world, 0, colour).vector, (Vec2{0.0, 0.0}));
+      }
+      EXPECT_TRUE(world->blobs(1).empty());  // robot 0 is unlit; nobody sees its own LEDs
+    }
   }
 }
 
@@ -152,39 +190,50 @@ TEST(CameraTest, SeesARobotBehindAnother) {
 }
 
 TEST(CameraTest, VectorMatchesTheFormula) {
-  // Observer at (0.1, -0.2) facing 30 degrees; two magenta robots and one cyan.
+  // Observer at (0.1, -0.2) facing 30 degrees; two magenta robots and one cyan, each 3 LEDs.
   const Vec2 o{0.1, -0.2};
   const double heading = 30 * kDeg;
-  const std::vector<Vec2> magenta = {{0.3, -0.1}, {-0.1, 0.05}};
+  const std::vector<std::pair<Vec2, double>> magenta = {{{0.3, -0.1}, 1.0}, {{-0.1, 0.05}, -2.0}};
   auto world = Scene({{Role::kSheep, o, heading},
-                      {Role::kShepherd, magenta[0], 0.0, Led::kMagenta},
-                      {Role::kShepherd, magenta[1], 0.0, Led::kMagenta},
+                      {Role::kShepherd, magenta[0].first, magenta[0].second, Led::kMagenta},
+                      {Role::kShepherd, magenta[1].first, magenta[1].second, Led::kMagenta},
                       {Role::kShepherd, {0.1, 0.1}, 0.0, Led::kCyan}});
   world->Sense();
   Vec2 expected{};
-  for (Vec2 m : magenta) {
-    const Vec2 d = m - o;
-    const double d_cm = 100 * d.Length();
-    const double theta = d.Angle() - heading;
-    expected += (1.0 / (d_cm + 1.0)) * Vec2::FromAngle(theta);
+  for (auto [m, h] : magenta) {
+    for (Vec2 led : kLedOffsets) {
+      const Vec2 d = m + Vec2{std::cos(h) * led.x - std::sin(h) * led.y,
+                              std::sin(h) * led.x + std::cos(h) * led.y} - o;
+      expected += (1.0 / (100 * d.Length() + 1.0)) * Vec2::FromAngle(d.Angle() - heading);
+    }
   }
   const ColorSignal& s = Signal(*world, 0, CameraColor::kMagenta);
   EXPECT_TRUE(s.seen);
   EXPECT_NEAR(s.vector.x, expected.x, 1e-6);
   EXPECT_NEAR(s.vector.y, expected.y, 1e-6);
-  const ColorSignal& cyan = Signal(*world, 0, CameraColor::kCyan);
-  const Vec2 dc = Vec2{0.1, 0.1} - o;
-  EXPECT_NEAR(cyan.vector.Length(), 1.0 / (100 * dc.Length() + 1.0), 1e-6);
-  EXPECT_NEAR(cyan.vector.Angle(), dc.Angle() - heading, 1e-6);
+  EXPECT_TRUE(Signal(*world, 0, CameraColor::kCyan).seen);
 }
 
 TEST(CameraTest, BlobsCloserThan6cmAreSeenButNotSummed) {
-  // Centres 5 cm apart (an overlap no physics step has resolved yet).
+  // Touching side by side, the other facing away: its rear LED is 3.5 cm from the centre.
   auto world = Scene({{Role::kSheep, {0.0, 0.0}, 0.0},
-                      {Role::kShepherd, {0.05, 0.0}, 0.0, Led::kCyan}});
+                      {Role::kShepherd, {0.0, 0.07}, 90 * kDeg, Led::kCyan}});
+  world->RecordBlobs(true);
   world->Sense();
+  Vec2 expected{};
+  int near = 0;
+  for (const Blob& b : world->blobs(0)) {
+    if (b.distance_cm < 6.0) {
+      ++near;
+      continue;
+    }
+    expected += (1.0 / (b.distance_cm + 1.0)) * Vec2::FromAngle(b.angle);
+  }
+  EXPECT_EQ(near, 1);
+  EXPECT_EQ(world->blobs(0).size(), 3u);
   EXPECT_TRUE(Signal(*world, 0, CameraColor::kCyan).seen);
-  EXPECT_EQ(Signal(*world, 0, CameraColor::kCyan).vector, (Vec2{0.0, 0.0}));
+  EXPECT_NEAR(Signal(*world, 0, CameraColor::kCyan).vector.x, expected.x, 1e-9);
+  EXPECT_NEAR(Signal(*world, 0, CameraColor::kCyan).vector.y, expected.y, 1e-9);
 }
 
 TEST(CameraTest, LedChangesAreSeenAtTheNextSense) {
@@ -234,31 +283,55 @@ TEST(GroundTest, SensorsSitAheadOfTheCentre) {
   auto behind = Scene({{Role::kSheep, {0.29, 0.0}, std::numbers::pi}},
                       WithDisc(FloorColor::kGray, FloorColor::kWhite));
   behind->Sense();
-  for (double g : behind->readings(0).ground_samples) EXPECT_EQ(g, 0.5);
+  for (double g : behind->readings(0).ground_samples) EXPECT_EQ(g, 127.0 / 255.0);
 }
 
-TEST(DriveTest, NoiselessWheelsFollowTheIdealDifferentialDrive) {
+TEST(DriveTest, SteadyTicksMoveAlongTheLaggedStartHeading) {
+  // After a first tick the robot keeps driving: each tick goes v dt straight along its start
+  // heading minus kHeadingLag of the tick's turn, and turns w dt.
   auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}});
   const double left = 0.06, right = 0.12;
-  for (int step = 0; step < 10; ++step) {  // 1 s
-    world->SetActuators(0, Actuators{left, right, Led::kOff});
-    world->Advance();
-  }
-  const double v = 0.5 * (left + right);
-  const double w = (right - left) / kWheelDistance;
-  EXPECT_NEAR(world->position(0).x, v / w * std::sin(w), 1e-5);
-  EXPECT_NEAR(world->position(0).y, v / w * (1 - std::cos(w)), 1e-5);
-  EXPECT_NEAR(world->heading(0), w, 1e-5);
+  world->SetActuators(0, Actuators{left, right, Led::kOff});
+  world->Advance();
+  const Vec2 p = world->position(0);
+  const double h = world->heading(0);
+  world->SetActuators(0, Actuators{left, right, Led::kOff});
+  world->Advance();
+  const double v = 0.5 * (left + right), w = (right - left) / kWheelDistance;
+  const Vec2 expected = p + 0.1 * v * Vec2::FromAngle(h - kHeadingLag * w * 0.1);
+  EXPECT_NEAR(world->position(0).x, expected.x, 1e-6);
+  EXPECT_NEAR(world->position(0).y, expected.y, 1e-6);
+  EXPECT_NEAR(world->heading(0), h + w * 0.1, 1e-6);
 }
 
 TEST(DriveTest, TargetsAreClampedToTheMaximumSpeed) {
   auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}});
+  auto full = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}});
   for (int step = 0; step < 10; ++step) {
     world->SetActuators(0, Actuators{0.5, 0.7, Led::kOff});
     world->Advance();
+    full->SetActuators(0, Actuators{kMaxWheelSpeed, kMaxWheelSpeed, Led::kOff});
+    full->Advance();
   }
-  EXPECT_NEAR(world->position(0).x, kMaxWheelSpeed, 1e-5);
+  EXPECT_EQ(world->position(0), full->position(0));
   EXPECT_NEAR(world->position(0).y, 0.0, 1e-6);
+}
+
+TEST(DriveTest, OnlyATickFromRestIsShort) {
+  // Stop for one step, then go again: the tick after the stop is short again.
+  auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}});
+  const double steps[] = {0.12, 0.12, 0.0, 0.12};
+  std::vector<double> x;
+  for (double v : steps) {
+    world->SetActuators(0, Actuators{v, v, Led::kOff});
+    world->Advance();
+    x.push_back(world->position(0).x);
+  }
+  const double short_tick = 0.012 - 0.12 * 0.12 / (2 * kWheelAcceleration);
+  EXPECT_NEAR(x[0], short_tick, 1e-7);
+  EXPECT_NEAR(x[1] - x[0], 0.012, 1e-7);
+  EXPECT_EQ(x[2], x[1]);
+  EXPECT_NEAR(x[3] - x[2], short_tick, 1e-7);
 }
 
 TEST(DriveTest, WheelNoiseScattersTheDistance) {

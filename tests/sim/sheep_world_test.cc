@@ -84,9 +84,12 @@ TEST(SheepWorldTest, StandingSheepSleepsAndATouchWakesItAndItMovesAway) {
   EXPECT_TRUE(world->IsAsleep(0));
   EXPECT_EQ(world->position(0), (Vec2{0.0, 0.0}));
   RunSheep(*world, sheep, 60, /*pushers=*/true);
-  // The shepherd would be at x = 0.32 had it passed through; the sheep went ahead of it.
-  EXPECT_GT(world->position(0).x, world->position(1).x + 2 * kRobotRadius - 0.003);
-  EXPECT_GT(world->position(0).x, 0.3);
+  // The shepherd went on to x = 0.317 (0.32 less its first tick's ramp); the sheep, woken,
+  // got out of its way (sideways: its rear rays see the shepherd off its axis) and never
+  // let it through.
+  EXPECT_NEAR(world->position(1).x, 0.3174, 1e-3);
+  EXPECT_GT((world->position(0) - world->position(1)).Length(), 2 * kRobotRadius - 0.003);
+  EXPECT_GT(world->position(0).Length(), 0.1);
   EXPECT_LT(world->MaxOverlap(), 0.003);
 }
 

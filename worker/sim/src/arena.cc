@@ -33,10 +33,10 @@ double ArenaModel::Area() const { return sides * apothem * apothem * std::tan(st
 double FloorValue(FloorColor c) {
   switch (c) {
     case FloorColor::kBlack: return 0.0;
-    case FloorColor::kGray: return 0.5;
+    case FloorColor::kGray: return 127.0 / 255.0;
     case FloorColor::kWhite: return 1.0;
   }
-  return 0.5;
+  return 127.0 / 255.0;
 }
 
 ArenaModel MissionArena(Mission mission, double scale) {

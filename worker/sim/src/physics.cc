@@ -66,10 +66,10 @@ void Physics::AddBody(Vec2 position, double heading) {
   fixture.restitution = 0.0f;
   body->CreateFixture(&fixture);
   bodies_.push_back(body);
-  speed_.push_back(0.0);
-  turn_rate_.push_back(0.0);
-  half_cos_.push_back(1.0);
-  half_sin_.push_back(0.0);
+  vx_.push_back(0.0f);
+  vy_.push_back(0.0f);
+  turn_rate_.push_back(0.0f);
+  at_rest_.push_back(1);  // an episode starts from rest
 }
 
 bool Physics::IsAsleep(int id) const { return !bodies_[id]->IsAwake(); }
@@ -89,11 +89,14 @@ void Physics::ReadPoses(std::vector<RobotState>& robots) const {
 void Physics::Advance(std::vector<RobotState>& robots) {
   const int n = static_cast<int>(robots.size());
   const int substeps = settings_.physics_substeps;
-  const double h = settings_.control_period / substeps;
+  const double period = settings_.control_period;
+  const double h = period / substeps;
   for (int i = 0; i < n; ++i) {
     RobotState& r = robots[i];
     double left = r.target_left, right = r.target_right;
-    if (settings_.noise && (left != 0.0 || right != 0.0)) {
+    const bool from_rest = at_rest_[i] != 0;
+    at_rest_[i] = left == 0.0 && right == 0.0;
+    if (settings_.noise && !at_rest_[i]) {
       // Both wheels' N(0, 1) factors from one Box-Muller pair (one log, one sqrt, one
       // sincos); wheels that stand draw nothing, since noise scales the target.
       const double radius = std::sqrt(-2.0 * std::log(1.0 - r.noise.Uniform()));
@@ -101,23 +104,36 @@ void Physics::Advance(std::vector<RobotState>& robots) {
       left *= 1.0 + kWheelNoiseSd * radius * std::cos(angle);
       right *= 1.0 + kWheelNoiseSd * radius * std::sin(angle);
     }
-    speed_[i] = 0.5 * (left + right);
-    turn_rate_[i] = (right - left) / kWheelDistance;
-    // Driving along the chord of each sub-step's arc (the heading half a turn ahead) makes
-    // Box2D's straight-line position update land exactly on the differential-drive arc.
-    const double half_turn = 0.5 * turn_rate_[i] * h;
-    half_cos_[i] = 1.0;
-    half_sin_[i] = 0.0;
-    if (half_turn != 0.0) {
-      half_cos_[i] = std::cos(half_turn);
-      half_sin_[i] = std::sin(half_turn);
-      speed_[i] *= half_sin_[i] / half_turn;  // chord / arc length
+    const double v = 0.5 * (left + right);
+    const double w = (right - left) / kWheelDistance;
+    double speed = v, turn_rate = w;
+    if (from_rest) {
+      // The speed ramps up at kWheelAcceleration: the tick loses v^2 / (2 a) of its distance
+      // (the whole ramp if it outlasts the tick), and kFirstTickTurnLoss of its turn.
+      const double ramp = std::abs(v) / kWheelAcceleration;
+      const double distance = ramp <= period ? std::abs(v) * (period - 0.5 * ramp)
+                                             : 0.5 * kWheelAcceleration * period * period;
+      speed = std::copysign(distance / period, v);
+      turn_rate = (1.0 - kFirstTickTurnLoss) * w;
     }
+    // The tick moves straight along its start heading turned back by kHeadingLag of the
+    // tick's turn (the reference's update, not the arc): one direction for the whole tick.
+    double dir_c = r.cos_heading, dir_s = r.sin_heading;
+    const double lag = kHeadingLag * w * period;
+    if (lag != 0.0) {
+      const double lc = std::cos(lag), ls = std::sin(lag);
+      dir_c = r.cos_heading * lc + r.sin_heading * ls;
+      dir_s = r.sin_heading * lc - r.cos_heading * ls;
+    }
+    const double units = speed * kUnitsPerMetre;
+    vx_[i] = static_cast<float>(units * dir_c);
+    vy_[i] = static_cast<float>(units * dir_s);
+    turn_rate_[i] = static_cast<float>(turn_rate);
   }
   for (int step = 0; step < substeps; ++step) {
     for (int i = 0; i < n; ++i) {
       b2Body* body = bodies_[i];
-      if (speed_[i] == 0.0 && turn_rate_[i] == 0.0) {
+      if (vx_[i] == 0.0f && vy_[i] == 0.0f && turn_rate_[i] == 0.0f) {
         // A robot whose wheels stand holds its place; a sleeping one stays asleep.
         if (body->IsAwake()) {
           body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
@@ -125,12 +141,10 @@ void Physics::Advance(std::vector<RobotState>& robots) {
         }
         continue;
       }
-      const b2Rot& q = body->GetTransform().q;
-      const double dir_c = q.c * half_cos_[i] - q.s * half_sin_[i];
-      const double dir_s = q.s * half_cos_[i] + q.c * half_sin_[i];
-      const double v = speed_[i] * kUnitsPerMetre;
-      body->SetLinearVelocity(b2Vec2(static_cast<float>(v * dir_c), static_cast<float>(v * dir_s)));
-      body->SetAngularVelocity(static_cast<float>(turn_rate_[i]));
+      // The same velocity at every sub-step: a contact's push in one sub-step does not carry
+      // into the next (the drive is kinematic, SPEC 1).
+      body->SetLinearVelocity(b2Vec2(vx_[i], vy_[i]));
+      body->SetAngularVelocity(turn_rate_[i]);
     }
     world_->Step(static_cast<float>(h), settings_.velocity_iterations,
                  settings_.position_iterations);

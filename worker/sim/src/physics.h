@@ -24,8 +24,9 @@ class Physics {
   // Adds the body of the next robot (ids in order of addition).
   void AddBody(Vec2 position, double heading);
 
-  // One control period: draws each robot's wheel noise once (from its own generator), then
-  // settings.physics_substeps Box2D steps with velocities set from the wheels at each.
+  // One control period: draws each robot's wheel noise once (from its own generator), works
+  // out the tick's velocity from the wheels (the reference's transient and heading lag, world.h),
+  // then settings.physics_substeps Box2D steps with that velocity set at each.
   void Advance(std::vector<RobotState>& robots);
 
   // Copies every body's pose into its robot.
@@ -37,9 +38,10 @@ class Physics {
   SimulationSettings settings_;
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> bodies_;  // by robot id
-  // Per robot, for the current control period: actual wheel speeds and the rotation by half
-  // a sub-step's turn (the chord direction of a sub-step's arc, see Advance).
-  std::vector<double> speed_, turn_rate_, half_cos_, half_sin_;
+  // Per robot, for the current control period: the velocity in Box2D units (fixed for the
+  // tick), and whether the robot starts the next tick from rest (its targets were both zero).
+  std::vector<float> vx_, vy_, turn_rate_;
+  std::vector<char> at_rest_;
 };
 
 }  // namespace shepherd::sim

@@ -8,16 +8,21 @@
 namespace shepherd::sim {
 namespace {
 
-constexpr std::array<double, kNumProximity> kProximityDegrees = {17, 50, 90, 150,
-                                                                 210, 270, 310, 343};
+// The API angles that come with the readings (for P), and the rays' own directions (SPEC 1).
+constexpr std::array<double, kNumProximity> kApiDegrees = {17, 50, 90, 150, 210, 270, 310, 343};
+constexpr double kFirstRayDegrees = 11.25, kRaySpacingDegrees = 45.0;
 
 struct RayTable {
-  std::array<double, kNumProximity> angle{}, cos{}, sin{};
+  std::array<double, kNumProximity> api{}, api_cos{}, api_sin{};  // for P
+  std::array<double, kNumProximity> ray{}, cos{}, sin{};          // the rays
   RayTable() {
     for (int k = 0; k < kNumProximity; ++k) {
-      angle[k] = kProximityDegrees[k] * std::numbers::pi / 180.0;
-      cos[k] = std::cos(angle[k]);
-      sin[k] = std::sin(angle[k]);
+      api[k] = kApiDegrees[k] * std::numbers::pi / 180.0;
+      api_cos[k] = std::cos(api[k]);
+      api_sin[k] = std::sin(api[k]);
+      ray[k] = (kFirstRayDegrees + kRaySpacingDegrees * k) * std::numbers::pi / 180.0;
+      cos[k] = std::cos(ray[k]);
+      sin[k] = std::sin(ray[k]);
     }
   }
 };
@@ -30,15 +35,23 @@ constexpr std::array<Vec2, kNumGround> kGroundSensors = {
 // Distance from the centre beyond which no ground sensor lies (sqrt(0.03^2 + 0.009^2) < 0.032).
 constexpr double kGroundSensorReach = 0.032;
 
-// Reach within which another robot's disc can cut a proximity ray (centre to centre).
-constexpr double kProximityReach = 2.0 * kRobotRadius + kProximityRange;
+// Reach of a ray's end from its robot's centre, and within which another robot's disc can cut
+// a ray (centre to centre).
+constexpr double kRayReach = kProximityRayStart + kProximityRange;
+constexpr double kProximityReach = kRayReach + kRobotRadius;
+// The LEDs' largest distance from their robot's centre.
+const double kLedReach = [] {
+  double r = 0.0;
+  for (Vec2 led : kLedOffsets) r = std::max(r, led.Length());
+  return r;
+}();
 
 // Distance t >= 0 along the unit ray o + t u to the disc (centre c, radius r); +inf if none.
-// A ray starting inside the disc hits at 0.
+// A ray starting inside the disc does not see it (SPEC 1).
 inline double RayDisc(Vec2 o, Vec2 u, Vec2 c, double r) {
   const Vec2 w = o - c;
   const double cc = w.SquaredLength() - r * r;
-  if (cc <= 0.0) return 0.0;
+  if (cc <= 0.0) return std::numeric_limits<double>::infinity();
   const double b = Dot(w, u);
   if (b >= 0.0) return std::numeric_limits<double>::infinity();  // pointing away
   const double disc = b * b - cc;
@@ -58,29 +71,42 @@ int CameraIndex(Led led) {
 
 }  // namespace
 
-std::span<const double> ProximityAngles() { return Rays().angle; }
+std::span<const double> ProximityAngles() { return Rays().api; }
+std::span<const double> ProximityRayAngles() { return Rays().ray; }
+
+double CameraLedRange(double camera_height, double led_height, double aperture_degrees) {
+  const double range = camera_height * std::tan(aperture_degrees * std::numbers::pi / 180.0);
+  const double dz = camera_height - led_height;
+  return std::sqrt(std::max(0.0, range * range - dz * dz));
+}
 
 double ProximityValue(double d) {
   return std::clamp(298.701 * d * d - 36.8961 * d + 1.08212, 0.0, 1.0);
 }
 
-// The grid's cells are as wide as the camera range (or the proximity reach if larger), so a
-// 3 x 3 block of cells holds every robot a robot can see or touch.
+// The grid's cells are as wide as the camera's reach (an LED's range plus its offset from the
+// centre) or the proximity reach if larger, so a 3 x 3 block of cells holds every robot a
+// robot can see or touch, and one pair visit finds all three LEDs of each robot.
 Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
     : arena_(arena),
       noise_(settings.noise),
       walls_(arena.Walls()),
-      grid_(arena.CircumRadius() + kRobotRadius, std::max(settings.camera_range, kProximityReach)) {
+      grid_(arena.CircumRadius() + kRobotRadius,
+            std::max(settings.camera_range + kLedReach, kProximityReach)) {
   base_floor_value_ = FloorValue(arena_.base_floor);
   camera_range2_ = settings.camera_range * settings.camera_range;
-  const double wall_free = arena_.apothem - (kRobotRadius + kProximityRange);
+  const double reach = settings.camera_range + kLedReach;
+  camera_reach2_ = reach * reach;
+  const double wall_free = arena_.apothem - kRayReach;
   wall_free_radius2_ = wall_free > 0.0 ? wall_free * wall_free : 0.0;
 }
 
 void Sensors::AddRobot() {
   positions_.emplace_back();
   colours_.push_back(-1);
+  leds_.emplace_back();
   cameras_.emplace_back();
+  blobs_.emplace_back();
   near_count_.push_back(0);
   near_.resize(near_.size() + kMaxNear, 0);
 }
@@ -95,6 +121,27 @@ void Sensors::Sense(std::vector<RobotState>& robots) {
   robots_ = nullptr;
 }
 
+void Sensors::SeeLeds(int viewer, int owner, int colour, Vec2 rel) {
+  ColorSignal& signal = cameras_[viewer][colour];
+  for (int k = 0; k < kNumLeds; ++k) {
+    const Vec2 q = rel + leds_[owner][k];
+    const double q2 = q.SquaredLength();
+    if (q2 >= camera_range2_) continue;
+    signal.seen = true;
+    const double dist = std::sqrt(q2);
+    const double dist_cm = 100.0 * dist;
+    // (cos t, sin t) / (d_cm + 1) = q / (d (d_cm + 1)), summed in the world frame.
+    if (dist_cm >= 6.0) signal.vector += q * (1.0 / (dist * (dist_cm + 1.0)));
+    if (record_blobs_) {
+      const RobotState& v = robots_[viewer];
+      const Vec2 local{v.cos_heading * q.x + v.sin_heading * q.y,
+                       -v.sin_heading * q.x + v.cos_heading * q.y};
+      blobs_[viewer].push_back(
+          Blob{owner, k, static_cast<CameraColor>(colour), dist_cm, local.Angle()});
+    }
+  }
+}
+
 void Sensors::VisitPair(int i, int j) {
   const Vec2 d = positions_[j] - positions_[i];
   const double d2 = d.SquaredLength();
@@ -104,38 +151,26 @@ void Sensors::VisitPair(int i, int j) {
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
   }
   const int colour_i = colours_[i], colour_j = colours_[j];
-  if (d2 > camera_range2_ || (colour_i < 0 && colour_j < 0)) return;
-  const double dist = std::sqrt(d2);
-  const double dist_cm = 100.0 * dist;
-  const bool summed = dist_cm >= 6.0;
-  // (cos t, sin t) / (d_cm + 1) = offset / (d (d_cm + 1)), rotated into the viewer's frame.
-  const double weight = summed ? 1.0 / (dist * (dist_cm + 1.0)) : 0.0;
-  if (colour_j >= 0) {
-    const RobotState& viewer = robots_[i];
-    ColorSignal& signal = cameras_[i][colour_j];
-    signal.seen = true;
-    if (summed) {
-      const double c = viewer.cos_heading, s = viewer.sin_heading;
-      signal.vector += weight * Vec2{c * d.x + s * d.y, -s * d.x + c * d.y};
-    }
-  }
-  if (colour_i >= 0) {
-    const RobotState& viewer = robots_[j];
-    ColorSignal& signal = cameras_[j][colour_i];
-    signal.seen = true;
-    if (summed) {
-      const double c = viewer.cos_heading, s = viewer.sin_heading;
-      signal.vector += weight * Vec2{-(c * d.x + s * d.y), -(-s * d.x + c * d.y)};
-    }
-  }
+  if (d2 >= camera_reach2_ || (colour_i < 0 && colour_j < 0)) return;
+  if (colour_j >= 0) SeeLeds(i, j, colour_j, d);
+  if (colour_i >= 0) SeeLeds(j, i, colour_i, -d);
 }
 
 void Sensors::FindNeighbours() {
   const int n = static_cast<int>(positions_.size());
   for (int i = 0; i < n; ++i) {
-    colours_[i] = static_cast<std::int8_t>(CameraIndex(robots_[i].led));
+    const RobotState& r = robots_[i];
+    colours_[i] = static_cast<std::int8_t>(CameraIndex(r.led));
+    if (colours_[i] >= 0) {
+      for (int k = 0; k < kNumLeds; ++k) {
+        const Vec2 o = kLedOffsets[k];
+        leds_[i][k] = {r.cos_heading * o.x - r.sin_heading * o.y,
+                       r.sin_heading * o.x + r.cos_heading * o.y};
+      }
+    }
     near_count_[i] = 0;
     cameras_[i] = {};
+    if (record_blobs_) blobs_[i].clear();
   }
   grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
 }
@@ -144,14 +179,16 @@ double Sensors::RayReading(Vec2 p, double c, double s, int k, std::span<const in
                            std::span<const int> near) const {
   const RayTable& rays = Rays();
   const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
-  const Vec2 o = p + kRobotRadius * u;
+  const Vec2 o = p + kProximityRayStart * u;
   double t = std::numeric_limits<double>::infinity();
   for (int w : wall_ids) {
     const Wall& wall = walls_[w];
     const double towards = Dot(wall.normal, u);
-    if (towards <= 0.0) continue;
-    // The arena is convex: the nearest wall line the ray crosses is the wall it hits.
-    t = std::min(t, std::max(0.0, (wall.offset - Dot(wall.normal, o)) / towards));
+    const double gap = wall.offset - Dot(wall.normal, o);
+    // A ray starting inside the wall's half-plane does not see that wall (SPEC 1). The arena
+    // is convex: the nearest wall line the ray crosses is the wall it hits.
+    if (towards <= 0.0 || gap <= 0.0) continue;
+    t = std::min(t, gap / towards);
   }
   for (int j : near) t = std::min(t, RayDisc(o, u, positions_[j], kRobotRadius));
   return t <= kProximityRange ? ProximityValue(t) : 0.0;
@@ -165,7 +202,12 @@ void Sensors::SenseRobot(RobotState& self, int id) {
 
   // The camera's blobs and the robots close enough to cut a ray, from FindNeighbours. The
   // nearest hit is a minimum, so the order of the near list does not matter.
-  out.camera = cameras_[id];
+  // V_c was summed in the world frame; into the robot's frame once per colour.
+  for (int colour = 0; colour < kNumColors; ++colour) {
+    const ColorSignal& world = cameras_[id][colour];
+    out.camera[colour] = {world.seen, {c * world.vector.x + s * world.vector.y,
+                                       -s * world.vector.x + c * world.vector.y}};
+  }
   const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
   const int num_near = near_count_[id];
 
@@ -174,7 +216,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
   int num_walls = 0;
   const int walls_to_check = p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
   for (int w = 0; w < walls_to_check; ++w) {
-    if (Dot(walls_[w].normal, p) > walls_[w].offset - (kRobotRadius + kProximityRange) &&
+    if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
         num_walls < static_cast<int>(wall_ids.size())) {
       wall_ids[num_walls++] = w;
     }
@@ -192,7 +234,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = std::clamp(value + self.noise.Uniform(-kProximityNoise, kProximityNoise), 0.0, 1.0);
     }
     out.proximity[k] = value;
-    sum += value * Vec2{rays.cos[k], rays.sin[k]};
+    sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
   }
   const double length = std::sqrt(sum.SquaredLength());
   out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;

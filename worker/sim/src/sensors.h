@@ -1,6 +1,6 @@
 // The RM 3.3 sensors of every robot (SPEC 1): eight proximity rays against the walls and the
 // nearby robots, three ground sensors with the 5-step majority filter, and the omnidirectional
-// camera's coloured blobs. Private to shepherd_sim (World::Sense is the way in).
+// camera's blobs (three LEDs a robot, SPEC 1). Private to shepherd_sim (World::Sense is the way in).
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 #include "robot_state.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
+#include "shepherd/sim/world.h"
 
 namespace shepherd::sim {
 
@@ -29,10 +30,16 @@ class Sensors {
 
   const std::vector<Wall>& walls() const { return walls_; }
 
+  // Whether Sense also keeps every robot's blobs (World::RecordBlobs), and those of the last Sense.
+  void RecordBlobs(bool on) { record_blobs_ = on; }
+  std::span<const Blob> blobs(int id) const { return blobs_[id]; }
+
  private:
   // The neighbour pass: for a pair of robots, who may cut whose rays, and what each camera
   // sees of the other's LED.
   void VisitPair(int i, int j);
+  // What `viewer`'s camera sees of `owner`'s LEDs (colour index `colour`); `rel` = owner - viewer.
+  void SeeLeds(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
   void SenseRobot(RobotState& self, int id);
   // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
@@ -45,7 +52,9 @@ class Sensors {
   std::vector<Wall> walls_;
   double wall_free_radius2_ = 0.0;  // inside this radius (squared) no ray reaches a wall
   double base_floor_value_ = 0.5;
-  double camera_range2_ = 0.0;
+  double camera_range2_ = 0.0;        // an LED's horizontal distance, squared
+  double camera_reach2_ = 0.0;        // centre to centre within which some LED may be seen
+  bool record_blobs_ = false;
   NeighbourGrid grid_;
 
   // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
@@ -53,7 +62,10 @@ class Sensors {
   const RobotState* robots_ = nullptr;  // during Sense
   std::vector<Vec2> positions_;
   std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
+  std::vector<std::array<Vec2, kNumLeds>> leds_;  // LED offsets in the world frame
+  // V_c in the world frame during the pass (rotated into each robot's frame once, in SenseRobot).
   std::vector<std::array<ColorSignal, kNumColors>> cameras_;
+  std::vector<std::vector<Blob>> blobs_;  // only with record_blobs_
   std::vector<int> near_count_;
   std::vector<int> near_;  // kMaxNear slots a robot: robots that may cut its rays
 };

@@ -38,6 +38,9 @@ void World::Sense() { state_->sensors.Sense(state_->robots); }
 
 const Readings& World::readings(int id) const { return state_->robots[id].readings; }
 
+void World::RecordBlobs(bool on) { state_->sensors.RecordBlobs(on); }
+std::span<const Blob> World::blobs(int id) const { return state_->sensors.blobs(id); }
+
 void World::SetActuators(int id, const Actuators& actuators) {
   RobotState& r = state_->robots[id];
   r.target_left = std::clamp(actuators.left_speed, -kMaxWheelSpeed, kMaxWheelSpeed);

@@ -32,7 +32,10 @@ struct SimulationSettings {
   int velocity_iterations = 4;
   int position_iterations = 2;
   bool noise = true;              // wheel, proximity and ground noise
-  double camera_range = 0.40;     // m, between centres
+  // m: an LED is seen iff its horizontal distance from the camera (the robot's centre) is below
+  // this. Default: the reference's 3-D test, 0.122 m x tan 73 deg from a camera 0.122 m up to
+  // LEDs 0.0765 m up (worker/sim world.h, CameraLedRange).
+  double camera_range = 0.39644152086134266;
   bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
 };
 

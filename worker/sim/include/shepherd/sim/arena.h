@@ -41,7 +41,8 @@ struct ArenaModel {
   double Area() const;
 };
 
-// Floor value a ground sensor reads for a colour (before noise): black 0, gray 0.5, white 1.
+// Floor value a ground sensor reads for a colour (before noise): black 0, gray 127/255 (the
+// reference's floor), white 1.
 double FloorValue(FloorColor c);
 
 // The paper's arena for a mission (SPEC 2), optionally scaled by `scale` in every length

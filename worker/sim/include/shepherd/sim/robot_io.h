@@ -23,7 +23,7 @@ enum class CameraColor : std::uint8_t { kCyan = 0, kMagenta = 1, kYellow = 2 };
 
 // What the camera reports for one colour.
 struct ColorSignal {
-  bool seen = false;  // cam_c: some robot showing this colour is within camera range
+  bool seen = false;  // cam_c: some LED of this colour is within camera range
   Vec2 vector{};      // V_c: sum over blobs at >= 6 cm of (1/(d_cm+1)) (cos t, sin t), robot frame
 };
 

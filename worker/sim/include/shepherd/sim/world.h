@@ -10,6 +10,7 @@
 // Not thread-safe; different World objects are independent.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -23,19 +24,53 @@ namespace shepherd::sim {
 inline constexpr double kRobotRadius = 0.035;       // m (SPEC 1)
 inline constexpr double kRobotMass = 0.2;           // kg
 inline constexpr double kWheelDistance = 0.053;     // m, between the wheels
-inline constexpr double kProximityRange = 0.05;     // m, from the body's edge
+inline constexpr double kProximityRayStart = 0.036; // m from the centre, where each ray starts
+inline constexpr double kProximityRange = 0.05;     // m, from the ray's start
 inline constexpr double kProximityNoise = 0.05;     // uniform +- this
 inline constexpr double kGroundNoise = 0.05;        // uniform +- this
 inline constexpr double kWheelNoiseSd = 0.05;       // actual = target (1 + N(0, sd))
 inline constexpr int kGroundHistorySteps = 5;
+// The camera and the LEDs (SPEC 1): heights above the floor, the aperture, and the LEDs' body
+// offsets (m, x ahead, y left). The horizontal range that follows, sqrt((0.122 tan 73)^2 -
+// (0.122 - 0.0765)^2) = 0.39644 m, is SimulationSettings::camera_range's default.
+inline constexpr double kCameraHeight = 0.122;
+inline constexpr double kLedHeight = 0.0765;
+inline constexpr double kCameraApertureDegrees = 73.0;
+inline constexpr int kNumLeds = 3;
+inline constexpr std::array<Vec2, kNumLeds> kLedOffsets = {
+    Vec2{0.018, 0.03118}, Vec2{0.018, -0.03118}, Vec2{-0.036, 0.0}};
+// The wheels' transient, fitted to the reference's measured poses (docs/simulator.md, "Wheels"):
+// a tick that starts from rest (the previous step's targets both zero) loses v^2 / (2 a) of its
+// distance (a linear ramp of the speed at kWheelAcceleration: 2.55 mm at 0.12 m/s) and
+// kFirstTickTurnLoss of its turn; every tick moves along its start heading minus
+// kHeadingLag x (its turn rate x the control period).
+inline constexpr double kWheelAcceleration = 0.12 * 0.12 / (2.0 * 0.00255);  // m/s^2, 2.8235
+inline constexpr double kFirstTickTurnLoss = 0.10;
+inline constexpr double kHeadingLag = 0.07925;
 
-// Body angles of the proximity rays (rad, counter-clockwise from the heading; SPEC 1).
+// API angles of the proximity readings (rad, counter-clockwise from the heading; SPEC 1): the
+// angle a_i that P gives reading i, not the ray's direction.
 std::span<const double> ProximityAngles();
-// The proximity reading for an obstacle at distance d (m) along a ray, before noise.
+// Body angles of the proximity rays (rad): 11.25 + 45 i degrees.
+std::span<const double> ProximityRayAngles();
+// The proximity reading for an obstacle at distance d (m) from a ray's start, before noise.
 double ProximityValue(double d);
+// A camera's horizontal LED range (m) for the given heights and aperture: the 3-D distance
+// camera-LED below kCameraHeight tan(aperture).
+double CameraLedRange(double camera_height, double led_height, double aperture_degrees);
 
 // Whether Box2D's per-step profiling timer is switched off (see box2d_timer.cc); for tests.
 bool Box2dTimerDisabled();
+
+// One LED a camera sees (SPEC 1): what the camera's blob list would hold. Recorded only for
+// inspection (World::RecordBlobs); controllers get the sums in Readings::camera.
+struct Blob {
+  int robot = 0;             // whose LED
+  int led = 0;               // which of its kNumLeds LEDs
+  CameraColor colour = CameraColor::kCyan;
+  double distance_cm = 0.0;  // horizontal, from the viewer's centre to the LED
+  double angle = 0.0;        // rad, counter-clockwise from the viewer's heading
+};
 
 class World {
  public:
@@ -58,6 +93,10 @@ class World {
   // ground filter). Allocates nothing after the first call.
   void Sense();
   const Readings& readings(int id) const;
+  // With `on`, every later Sense() also keeps each robot's blobs (in the order the neighbour
+  // pass meets them), read by blobs(id). Off by default (it costs a vector append per blob).
+  void RecordBlobs(bool on);
+  std::span<const Blob> blobs(int id) const;
 
   // Sets robot `id`'s wheel targets (clamped to +-kMaxWheelSpeed) and LED.
   void SetActuators(int id, const Actuators& actuators);
