@@ -1,13 +1,14 @@
 # The client side: the `shepherd` command-line client (one NAME_command.cc per subcommand, each
 # defining an AddNameCommand(CLI::App&) declared in commands.h) and the libraries only clients
 # use: the client of a master (client/), local runs (local/), experiments (experiment/), the
-# report (report/) and the replay viewer (replay/). None of them runs in shepherd-master
-# (docs/architecture.md).
+# report (report/), the replay viewer (replay/) and `shepherd sense`'s scenes (sense/). None of
+# them runs in shepherd-master (docs/architecture.md).
 add_subdirectory(client)
 add_subdirectory(local)
 add_subdirectory(report)
 add_subdirectory(replay)
 add_subdirectory(experiment)
+add_subdirectory(sense)
 
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
@@ -15,6 +16,6 @@ add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
 # through shepherd_client and runs engines in-process through shepherd_engine.
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
                       shepherd_engine shepherd_job shepherd_local shepherd_client shepherd_curve
-                      shepherd_experiment shepherd_report shepherd_replay shepherd_command_line CLI11::CLI11
+                      shepherd_experiment shepherd_report shepherd_replay shepherd_sense shepherd_command_line CLI11::CLI11
                       spdlog::spdlog)
 shepherd_defaults(shepherd)

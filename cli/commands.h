@@ -9,6 +9,7 @@
 namespace shepherd::cli {
 
 void AddSimulateCommand(CLI::App& app);
+void AddSenseCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddSubmitCommand(CLI::App& app);
 void AddJobsCommand(CLI::App& app);

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "shepherd 0.1.0");
   app.require_subcommand(1);
   shepherd::cli::AddSimulateCommand(app);
+  shepherd::cli::AddSenseCommand(app);
   shepherd::cli::AddRunCommand(app);
   shepherd::cli::AddSubmitCommand(app);
   shepherd::cli::AddJobsCommand(app);
