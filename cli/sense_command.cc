@@ -63,7 +63,7 @@ void AddSenseCommand(CLI::App& app) {
       "and its blobs), or with --steps/--wheels every robot's pose each tick");
   cmd->add_option("--scene", opt->scene,
                   "the scene: a protobuf text file (proto/shepherd/scene.proto, e.g. "
-                  "configs/scenes/three.txtpb)")
+                  "configs/scenes/example.txtpb)")
       ->required();
   cmd->add_option("--steps", opt->steps, "drive N ticks of 0.1 s from rest and print the poses");
   cmd->add_option("--wheels", opt->wheels,

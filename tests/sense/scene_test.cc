@@ -43,20 +43,21 @@ TEST(SceneTest, DrivingChecksStepsAndWheels) {
 
 TEST(SceneTest, TheExampleSceneLoadsAndReports) {
   const char* source = std::getenv("SHEPHERD_SOURCE_DIR");
-  auto scene = LoadSceneFile(std::string(source ? source : ".") + "/configs/scenes/three.txtpb");
+  auto scene = LoadSceneFile(std::string(source ? source : ".") + "/configs/scenes/example.txtpb");
   ASSERT_TRUE(scene.ok()) << scene.status();
   auto robots = SenseScene(*scene);
   ASSERT_TRUE(robots.ok()) << robots.status();
-  ASSERT_EQ(robots->size(), 3u);
+  ASSERT_EQ(robots->size(), 4u);
   EXPECT_NEAR((*robots)[0].readings.proximity[0], 0.415, 1e-3);  // what its comment says
   EXPECT_EQ((*robots)[2].readings.proximity[0], 0.0);
+  EXPECT_EQ((*robots)[3].readings.ground, sim::FloorColor::kWhite);
   const std::string text = SenseText(*robots);
   EXPECT_NE(text.find("robot 2 sheep"), std::string::npos) << text;
   const std::string json = SenseJson(*robots);
   EXPECT_EQ(json.rfind("{\"robots\":[{\"id\":0,", 0), 0u) << json;
   auto poses = DriveScene(*scene, 3, 0.0, 0.12);
   ASSERT_TRUE(poses.ok());
-  EXPECT_EQ(poses->size(), 9u);  // 3 ticks x 3 robots
+  EXPECT_EQ(poses->size(), 12u);  // 3 ticks x 4 robots
   EXPECT_EQ(PosesText(*poses).rfind("tick robot x_cm y_cm yaw_deg\n1 0 ", 0), 0u);
 }
 
