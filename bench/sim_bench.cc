@@ -4,13 +4,17 @@
 // controllers and physics, scoring) with a fresh seed.
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
+#include "shepherd/common/rng.h"
 #include "shepherd/sim/testing/scenes.h"
+#include "shepherd/sim/world.h"
 
 namespace shepherd::sim {
 namespace {
@@ -80,6 +84,32 @@ void BM_ScaledAggregationEpisode(benchmark::State& state) {
               ScaledLayout(Mission::kAggregation, robots), ScaledSettings(robots));
 }
 BENCHMARK(BM_ScaledAggregationEpisode)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
+
+// The camera alone, on a fixed scene: 15 robots (a lit third of each colour) in the herding
+// start disc (radius 0.25 m, all within camera range of each other), 1000 Sense() calls an
+// iteration, noise off. The same scene and calls before and after a model change, so the
+// camera's cost can be compared (docs/performance.md).
+void BM_SenseLitCrowd(benchmark::State& state) {
+  std::vector<ScenePlacement> robots;
+  Rng rng(7);
+  const Led leds[] = {Led::kCyan, Led::kMagenta, Led::kYellow};
+  while (robots.size() < 15) {
+    const Vec2 p = 0.25 * std::sqrt(rng.Uniform()) * Vec2::FromAngle(6.283185307179586 * rng.Uniform());
+    bool free = true;
+    for (const ScenePlacement& r : robots) free = free && (r.position - p).Length() > 0.075;
+    if (free) robots.push_back({Role::kSheep, p, 6.283185307179586 * rng.Uniform(), leds[robots.size() % 3]});
+  }
+  auto world = MakeScene(MissionArena(Mission::kHerding), robots);
+  double sum = 0.0;
+  for (auto _ : state) {
+    for (int i = 0; i < 1000; ++i) {
+      world->Sense();
+      sum += world->readings(0).camera[0].vector.x;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_SenseLitCrowd)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shepherd::sim

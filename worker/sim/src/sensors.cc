@@ -39,6 +39,8 @@ constexpr double kGroundSensorReach = 0.032;
 // a ray (centre to centre).
 constexpr double kRayReach = kProximityRayStart + kProximityRange;
 constexpr double kProximityReach = kRayReach + kRobotRadius;
+// Blobs at d >= 6 cm are summed into V_c (squared, in m^2).
+constexpr double kSummedFrom2 = 0.06 * 0.06;
 // The LEDs' largest distance from their robot's centre.
 const double kLedReach = [] {
   double r = 0.0;
@@ -121,23 +123,25 @@ void Sensors::Sense(std::vector<RobotState>& robots) {
   robots_ = nullptr;
 }
 
-void Sensors::SeeLeds(int viewer, int owner, int colour, Vec2 rel) {
+// Inlined into the pair pass (a call per robot of a pair measured 20% of the camera's cost).
+[[gnu::always_inline]] inline void Sensors::SeeLeds(int viewer, int owner, int colour, Vec2 rel) {
   ColorSignal& signal = cameras_[viewer][colour];
+  const std::array<Vec2, kNumLeds>& leds = leds_[owner];
   for (int k = 0; k < kNumLeds; ++k) {
-    const Vec2 q = rel + leds_[owner][k];
+    const Vec2 q = rel + leds[k];
     const double q2 = q.SquaredLength();
     if (q2 >= camera_range2_) continue;
     signal.seen = true;
     const double dist = std::sqrt(q2);
-    const double dist_cm = 100.0 * dist;
-    // (cos t, sin t) / (d_cm + 1) = q / (d (d_cm + 1)), summed in the world frame.
-    if (dist_cm >= 6.0) signal.vector += q * (1.0 / (dist * (dist_cm + 1.0)));
-    if (record_blobs_) {
+    // d_cm >= 6: (cos t, sin t) / (d_cm + 1) = q / (d (100 d + 1)) = q / (100 d^2 + d), summed
+    // in the world frame.
+    if (q2 >= kSummedFrom2) signal.vector += q * (1.0 / (100.0 * q2 + dist));
+    if (record_blobs_) [[unlikely]] {
       const RobotState& v = robots_[viewer];
       const Vec2 local{v.cos_heading * q.x + v.sin_heading * q.y,
                        -v.sin_heading * q.x + v.cos_heading * q.y};
-      blobs_[viewer].push_back(
-          Blob{owner, k, static_cast<CameraColor>(colour), dist_cm, local.Angle()});
+      blobs_[viewer].push_back(Blob{owner, k, static_cast<CameraColor>(colour), 100.0 * dist,
+                                    local.Angle()});
     }
   }
 }
