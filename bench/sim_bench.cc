@@ -85,10 +85,10 @@ void BM_ScaledAggregationEpisode(benchmark::State& state) {
 }
 BENCHMARK(BM_ScaledAggregationEpisode)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
 
-// The camera alone, on a fixed scene: 15 robots (a lit third of each colour) in the herding
-// start disc (radius 0.25 m, all within camera range of each other), 1000 Sense() calls an
-// iteration, noise off. The same scene and calls before and after a model change, so the
-// camera's cost can be compared (docs/performance.md).
+// Sensing on a fixed scene: 15 robots in the herding start disc (radius 0.25 m, all within
+// camera range of each other), 1000 Sense() calls an iteration, noise off; Arg 1: a third of
+// them lit in each colour, Arg 0: all unlit. Lit minus unlit is the camera's cost; the same
+// scene and calls before and after a model change compare it (docs/performance.md).
 void BM_SenseLitCrowd(benchmark::State& state) {
   std::vector<ScenePlacement> robots;
   Rng rng(7);
@@ -97,7 +97,8 @@ void BM_SenseLitCrowd(benchmark::State& state) {
     const Vec2 p = 0.25 * std::sqrt(rng.Uniform()) * Vec2::FromAngle(6.283185307179586 * rng.Uniform());
     bool free = true;
     for (const ScenePlacement& r : robots) free = free && (r.position - p).Length() > 0.075;
-    if (free) robots.push_back({Role::kSheep, p, 6.283185307179586 * rng.Uniform(), leds[robots.size() % 3]});
+    const Led led = state.range(0) != 0 ? leds[robots.size() % 3] : Led::kOff;
+    if (free) robots.push_back({Role::kSheep, p, 6.283185307179586 * rng.Uniform(), led});
   }
   auto world = MakeScene(MissionArena(Mission::kHerding), robots);
   double sum = 0.0;
@@ -109,7 +110,7 @@ void BM_SenseLitCrowd(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
 }
-BENCHMARK(BM_SenseLitCrowd)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SenseLitCrowd)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shepherd::sim

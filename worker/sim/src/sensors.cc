@@ -99,6 +99,11 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
   camera_range2_ = settings.camera_range * settings.camera_range;
   const double reach = settings.camera_range + kLedReach;
   camera_reach2_ = reach * reach;
+  // Every LED of a robot at centre distance in [from, to) is in range and summed.
+  const double from = std::sqrt(kSummedFrom2) + kLedReach;
+  const double to = std::max(0.0, settings.camera_range - kLedReach);
+  inner_from2_ = from * from;
+  inner_to2_ = to * to;
   const double wall_free = arena_.apothem - kRayReach;
   wall_free_radius2_ = wall_free > 0.0 ? wall_free * wall_free : 0.0;
 }
@@ -123,26 +128,57 @@ void Sensors::Sense(std::vector<RobotState>& robots) {
   robots_ = nullptr;
 }
 
-// Inlined into the pair pass (a call per robot of a pair measured 20% of the camera's cost).
-[[gnu::always_inline]] inline void Sensors::SeeLeds(int viewer, int owner, int colour, Vec2 rel) {
-  ColorSignal& signal = cameras_[viewer][colour];
-  const std::array<Vec2, kNumLeds>& leds = leds_[owner];
+void Sensors::AppendBlobs(int viewer, int owner, int colour, Vec2 rel) {
+  const RobotState& v = robots_[viewer];
   for (int k = 0; k < kNumLeds; ++k) {
-    const Vec2 q = rel + leds[k];
-    const double q2 = q.SquaredLength();
-    if (q2 >= camera_range2_) continue;
-    signal.seen = true;
-    const double dist = std::sqrt(q2);
-    // d_cm >= 6: (cos t, sin t) / (d_cm + 1) = q / (d (100 d + 1)) = q / (100 d^2 + d), summed
-    // in the world frame.
-    if (q2 >= kSummedFrom2) signal.vector += q * (1.0 / (100.0 * q2 + dist));
-    if (record_blobs_) [[unlikely]] {
-      const RobotState& v = robots_[viewer];
-      const Vec2 local{v.cos_heading * q.x + v.sin_heading * q.y,
-                       -v.sin_heading * q.x + v.cos_heading * q.y};
-      blobs_[viewer].push_back(Blob{owner, k, static_cast<CameraColor>(colour), 100.0 * dist,
-                                    local.Angle()});
+    const Vec2 q = rel + leds_[owner][k];
+    if (q.SquaredLength() >= camera_range2_) continue;
+    const Vec2 local{v.cos_heading * q.x + v.sin_heading * q.y,
+                     -v.sin_heading * q.x + v.cos_heading * q.y};
+    blobs_[viewer].push_back(
+        Blob{owner, k, static_cast<CameraColor>(colour), 100.0 * q.Length(), local.Angle()});
+  }
+}
+
+// Inlined into the pair pass, the three LEDs unrolled and summed in registers; `inner`: the
+// pair's centres are so far apart that every LED is summed (d >= 6 cm) and so close that every
+// LED is in range, so no LED needs a test. Measured on a lit crowd (BM_SenseLitCrowd): a call
+// per robot of a pair, a store per LED and the per-LED tests cost 40% of the camera.
+[[gnu::always_inline]] inline void Sensors::SeeLeds(int viewer, int owner, int colour, Vec2 rel,
+                                                    bool inner) {
+  const std::array<Vec2, kNumLeds>& leds = leds_[owner];
+  double vx = 0.0, vy = 0.0;
+  bool seen = inner;
+  if (inner) {
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const double qx = rel.x + leds[k].x, qy = rel.y + leds[k].y;
+      const double q2 = qx * qx + qy * qy;
+      // (cos t, sin t) / (d_cm + 1) = q / (d (100 d + 1)) = q / (100 d^2 + d), world frame.
+      const double w = 1.0 / (100.0 * q2 + std::sqrt(q2));
+      vx += w * qx;
+      vy += w * qy;
     }
+  } else {
+    const double range2 = camera_range2_;
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const double qx = rel.x + leds[k].x, qy = rel.y + leds[k].y;
+      const double q2 = qx * qx + qy * qy;
+      if (q2 >= range2) continue;
+      seen = true;
+      if (q2 >= kSummedFrom2) {  // d_cm >= 6
+        const double w = 1.0 / (100.0 * q2 + std::sqrt(q2));
+        vx += w * qx;
+        vy += w * qy;
+      }
+    }
+  }
+  if (seen) {
+    ColorSignal& signal = cameras_[viewer][colour];
+    signal.seen = true;
+    signal.vector += Vec2{vx, vy};
+    if (record_blobs_) [[unlikely]] AppendBlobs(viewer, owner, colour, rel);
   }
 }
 
@@ -156,8 +192,9 @@ void Sensors::VisitPair(int i, int j) {
   }
   const int colour_i = colours_[i], colour_j = colours_[j];
   if (d2 >= camera_reach2_ || (colour_i < 0 && colour_j < 0)) return;
-  if (colour_j >= 0) SeeLeds(i, j, colour_j, d);
-  if (colour_i >= 0) SeeLeds(j, i, colour_i, -d);
+  const bool inner = d2 >= inner_from2_ && d2 < inner_to2_;
+  if (colour_j >= 0) SeeLeds(i, j, colour_j, d, inner);
+  if (colour_i >= 0) SeeLeds(j, i, colour_i, -d, inner);
 }
 
 void Sensors::FindNeighbours() {

@@ -39,7 +39,10 @@ class Sensors {
   // sees of the other's LED.
   void VisitPair(int i, int j);
   // What `viewer`'s camera sees of `owner`'s LEDs (colour index `colour`); `rel` = owner - viewer.
-  void SeeLeds(int viewer, int owner, int colour, Vec2 rel);
+  // `inner`: the centres' distance is such that every LED is in range and summed.
+  void SeeLeds(int viewer, int owner, int colour, Vec2 rel, bool inner);
+  // Appends the blobs `viewer` sees of `owner`'s LEDs to blobs_ (only with record_blobs_).
+  void AppendBlobs(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
   void SenseRobot(RobotState& self, int id);
   // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
@@ -54,6 +57,7 @@ class Sensors {
   double base_floor_value_ = 0.5;
   double camera_range2_ = 0.0;        // an LED's horizontal distance, squared
   double camera_reach2_ = 0.0;        // centre to centre within which some LED may be seen
+  double inner_from2_ = 0.0, inner_to2_ = 0.0;  // centre to centre: every LED seen and summed
   bool record_blobs_ = false;
   NeighbourGrid grid_;
 
