@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
-"""Median cost over seeds of shepherd controllers, per scenario (hand-design helper).
+"""Median cost of the manual designs against R-Walk, per scenario (hand-design helper).
 
-  scripts/manual_designs.py [--shepherd-bin B] [--seeds 1-20] [--scenario S ...]
-        [--candidate 'FSM string' ...] [--markdown]
+  scripts/manual_designs.py [--shepherd-bin B] [--design-seeds 1-100] [--seeds 1000-1099]
+        [--scenario S ...] [--candidate 'FSM string' ...] [--markdown]
 
-For each scenario: R-Walk, the shipped manual design (configs/manual/<scenario>.fsm) and
-each candidate, as `shepherd simulate --seeds A-B --json` reports them. Lower cost is better.
+Designs are made on the design seeds and reported on fresh seeds nobody tuned them on
+(--seeds, the report range; default 1000-1099). For each scenario: the shipped manual design
+(configs/manual/<scenario>.fsm) and R-Walk on both ranges, as `shepherd simulate --seeds A-B
+--json` reports them, and each candidate on the design range (candidates are what a designer is
+still choosing between, so they never see the report range). Lower cost is better. Exits 1 if
+some design does not beat R-Walk by median on the report range.
 """
 import argparse
 import json
@@ -25,30 +29,45 @@ def costs(binary, scenario, shepherd, seeds):
     return [json.loads(line)["cost"] for line in out.splitlines() if line.strip()]
 
 
+def median_cost(binary, scenario, shepherd, seeds):
+    return statistics.median(costs(binary, scenario, shepherd, seeds))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--shepherd-bin", default=os.path.join(ROOT, "build", "cli", "shepherd"))
-    ap.add_argument("--seeds", default="1-20")
+    ap.add_argument("--design-seeds", default="1-100", help="seeds the designs were made on")
+    ap.add_argument("--seeds", default="1000-1099",
+                    help="report seeds, never used while designing")
     ap.add_argument("--scenario", action="append")
-    ap.add_argument("--candidate", action="append", default=[])
+    ap.add_argument("--candidate", action="append", default=[],
+                    help="an FSM string to try, on the design seeds only")
     ap.add_argument("--markdown", action="store_true")
     args = ap.parse_args()
     scenarios = args.scenario or SCENARIOS
+    d, r = args.design_seeds, args.seeds
     if args.markdown:
-        print("| scenario | Manual (median cost) | R-Walk (median cost) | Manual better |")
-        print("|---|---|---|---|")
+        print(f"| scenario | Manual, seeds {d} | R-Walk, seeds {d} | Manual, seeds {r} | "
+              f"R-Walk, seeds {r} | margin on {r} | Manual better on {r} |")
+        print("|---|---|---|---|---|---|---|")
     ok = True
     for sc in scenarios:
-        manual = statistics.median(costs(args.shepherd_bin, sc, os.path.join(ROOT, "configs", "manual", sc + ".fsm"), args.seeds))
-        rwalk = statistics.median(costs(args.shepherd_bin, sc, "rwalk", args.seeds))
-        ok = ok and manual < rwalk
+        design = os.path.join(ROOT, "configs", "manual", sc + ".fsm")
+        m_d = median_cost(args.shepherd_bin, sc, design, d)
+        w_d = median_cost(args.shepherd_bin, sc, "rwalk", d)
+        m_r = median_cost(args.shepherd_bin, sc, design, r)
+        w_r = median_cost(args.shepherd_bin, sc, "rwalk", r)
+        better = m_r < w_r
+        ok = ok and better
         if args.markdown:
-            print(f"| {sc} | {manual:.4g} | {rwalk:.4g} | {'yes' if manual < rwalk else 'NO'} |")
+            print(f"| {sc} | {m_d:.4g} | {w_d:.4g} | {m_r:.4g} | {w_r:.4g} | {w_r - m_r:.4g} | "
+                  f"{'yes' if better else 'NO'} |")
         else:
-            print(f"{sc}: manual {manual:.4g}  rwalk {rwalk:.4g}")
+            print(f"{sc}: seeds {d}: manual {m_d:.4g} rwalk {w_d:.4g}; "
+                  f"seeds {r}: manual {m_r:.4g} rwalk {w_r:.4g}")
         for cand in args.candidate:
-            c = costs(args.shepherd_bin, sc, cand, args.seeds)
-            print(f"    {statistics.median(c):.4g}  (mean {statistics.mean(c):.4g})  {cand}")
+            c = costs(args.shepherd_bin, sc, cand, d)
+            print(f"    seeds {d}: {statistics.median(c):.4g}  (mean {statistics.mean(c):.4g})  {cand}")
     return 0 if ok else 1
 
 
