@@ -1,7 +1,7 @@
 shepherd_test(eval_test
   SOURCES evaluate_test.cc
   LIBS shepherd_eval)
-# 360 full episodes: a few seconds.
+# 1800 full episodes (9 scenarios x 2 controllers x report seeds 1000-1099): about a minute.
 shepherd_test(eval_manual_designs_test
   SOURCES manual_designs_test.cc
   LIBS shepherd_eval

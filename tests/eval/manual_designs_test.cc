@@ -1,6 +1,8 @@
-// Every hand-made design beats R-Walk on its scenario: median cost over seeds 1..20 (the
-// numbers of docs/controllers.md).
+// Every hand-made design beats R-Walk on its scenario by median cost over the report seeds
+// 1000..1099, which nobody used while designing (the designs were made on seeds 1..100; the
+// numbers of docs/controllers.md, "Manual designs").
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -9,9 +11,12 @@
 namespace shepherd::eval {
 namespace {
 
+constexpr std::uint64_t kFirstReportSeed = 1000;
+constexpr std::uint64_t kReportSeeds = 100;
+
 double MedianCost(const char* controller, const shepherd::Scenario& scenario) {
   std::vector<double> costs;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  for (std::uint64_t seed = kFirstReportSeed; seed < kFirstReportSeed + kReportSeeds; ++seed) {
     EvaluationRequest r;
     r.controller = controller;
     r.scenario = scenario;
@@ -21,10 +26,10 @@ double MedianCost(const char* controller, const shepherd::Scenario& scenario) {
     costs.push_back(outcome.ok() ? outcome->cost : 1e9);
   }
   std::sort(costs.begin(), costs.end());
-  return (costs[9] + costs[10]) / 2;
+  return (costs[kReportSeeds / 2 - 1] + costs[kReportSeeds / 2]) / 2;
 }
 
-TEST(ManualDesignsTest, EachBeatsRWalkOnItsScenario) {
+TEST(ManualDesignsTest, EachBeatsRWalkOnFreshSeeds) {
   for (const shepherd::Scenario& scenario : shepherd::AllScenarios()) {
     const double manual = MedianCost("manual", scenario);
     const double rwalk = MedianCost("rwalk", scenario);
