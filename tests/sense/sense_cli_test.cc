@@ -16,16 +16,16 @@ std::string Env(const char* name) {
   return v ? v : ".";
 }
 
-struct Run {
+struct ShellRun {
   int code = -1;
   std::string out;
 };
 
-Run Shell(const std::string& command) {
+ShellRun Shell(const std::string& command) {
   shepherd::SpawnOptions options;
   options.argv = {"/bin/sh", "-c", command};
   auto run = shepherd::RunCapturingStdout(options);
-  Run r;
+  ShellRun r;
   if (run.ok() && run->exit.signal == 0) r.code = run->exit.code;
   if (run.ok()) r.out = run->out;
   return r;
@@ -49,7 +49,7 @@ const std::string kShepherd = Env("SHEPHERD_BINARY_DIR") + "/cli/shepherd";
 
 TEST(SenseCliTest, PrintsTheMeasuredPoseAndReadings) {
   const std::string scene = Scene("one.txtpb", "arena: NONE robots { x: 0 y: 0 }");
-  const Run drive = Shell(kShepherd + " sense --scene " + scene + " --steps 10 --wheels 0,12 --json");
+  const ShellRun drive = Shell(kShepherd + " sense --scene " + scene + " --steps 10 --wheels 0,12 --json");
   ASSERT_EQ(drive.code, 0) << drive.out;
   EXPECT_NEAR(LastNumber(drive.out, "x_cm"), 2.617, 0.01);
   EXPECT_NEAR(LastNumber(drive.out, "y_cm"), 3.996, 0.01);
@@ -57,7 +57,7 @@ TEST(SenseCliTest, PrintsTheMeasuredPoseAndReadings) {
 
   const std::string two =
       Scene("two.txtpb", "arena: NONE robots { x: 0 } robots { x: 0.09 heading_deg: 180 }");
-  const Run sense = Shell(kShepherd + " sense --scene " + two + " --json");
+  const ShellRun sense = Shell(kShepherd + " sense --scene " + two + " --json");
   ASSERT_EQ(sense.code, 0) << sense.out;
   const auto at = sense.out.find("\"proximity\":[");
   ASSERT_NE(at, std::string::npos) << sense.out;
@@ -68,11 +68,11 @@ TEST(SenseCliTest, PrintsTheMeasuredPoseAndReadings) {
 
 TEST(SenseCliTest, ABadSceneIsOneLineAndExitOne) {
   const std::string scene = Scene("bad.txtpb", "robots { x: 2 }");
-  const Run bad = Shell(kShepherd + " sense --scene " + scene + " 2>&1");
+  const ShellRun bad = Shell(kShepherd + " sense --scene " + scene + " 2>&1");
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.out.find("robots[0]: its body crosses wall"), std::string::npos) << bad.out;
   EXPECT_EQ(bad.out.find('\n'), bad.out.size() - 1) << bad.out;
-  const Run wheels = Shell(kShepherd + " sense --scene " + scene + " --steps 3 2>&1");
+  const ShellRun wheels = Shell(kShepherd + " sense --scene " + scene + " --steps 3 2>&1");
   EXPECT_EQ(wheels.code, 1);
   std::remove(scene.c_str());
 }
