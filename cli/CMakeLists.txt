@@ -15,6 +15,6 @@ add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
 # through shepherd_client and runs engines in-process through shepherd_engine.
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
                       shepherd_engine shepherd_job shepherd_local shepherd_client shepherd_curve
-                      shepherd_experiment shepherd_report shepherd_replay shepherd_command_line CLI11::CLI11
+                      shepherd_experiment shepherd_report shepherd_replay shepherd_command_line shepherd_json CLI11::CLI11
                       spdlog::spdlog)
 shepherd_defaults(shepherd)

@@ -12,7 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "cli_util.h"
-#include "google/protobuf/util/json_util.h"
+#include "shepherd/json/json.h"
 #include "shepherd/client/status_watch.h"
 #include "shepherd/common/exact_double.h"
 
@@ -50,12 +50,7 @@ shepherd::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options) {
 }
 
 std::string ToJson(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string out;
-  (void)google::protobuf::util::MessageToJsonString(message, &out, options);
-  return out;
+  return json::FromMessage(message);
 }
 
 std::string JobStateName(proto::JobState state) {

@@ -8,3 +8,4 @@ protobuf_generate(TARGET shepherd_proto
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(wire)
+add_subdirectory(json)

@@ -9,27 +9,13 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "irace_settings.h"
 #include "shepherd/common/bounded_file.h"
 
 namespace shepherd::local {
 namespace {
 
 namespace fs = std::filesystem;
-
-enum class Kind { kPath, kInteger, kIgnored };
-
-// The settings read, with what their value must be; every other name is refused.
-const std::map<std::string, Kind>& Settings() {
-  static const std::map<std::string, Kind> settings = {
-      {"parameterFile", Kind::kPath},     {"trainInstancesFile", Kind::kPath},
-      {"trainInstancesDir", Kind::kPath}, {"targetRunner", Kind::kPath},
-      {"execDir", Kind::kPath},           {"maxExperiments", Kind::kInteger},
-      {"seed", Kind::kInteger},           {"parallel", Kind::kInteger},
-      {"logFile", Kind::kIgnored},        {"debugLevel", Kind::kIgnored},
-      {"quiet", Kind::kIgnored},
-  };
-  return settings;
-}
 
 std::string Trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -59,9 +45,10 @@ std::string_view WithoutComment(std::string_view line) {
 }
 
 struct Value {
-  enum { kString, kInteger, kOther } type = kOther;
+  enum { kString, kInteger, kReal, kOther } type = kOther;
   std::string text;
   std::int64_t integer = 0;
+  double real = 0.0;  // kInteger and kReal; TRUE and FALSE are 1 and 0 (irace's logicals)
 };
 
 bool ParseValue(const std::string& raw, Value* out) {
@@ -78,9 +65,21 @@ bool ParseValue(const std::string& raw, Value* out) {
   const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), out->integer);
   if (ec == std::errc() && end == number.data() + number.size() && !number.empty()) {
     out->type = Value::kInteger;
+    out->real = static_cast<double>(out->integer);
     return true;
   }
-  if (raw == "TRUE" || raw == "FALSE" || raw == "NA" || raw == "NULL") {
+  const auto [rend, rec] = std::from_chars(raw.data(), raw.data() + raw.size(), out->real);
+  if (rec == std::errc() && rend == raw.data() + raw.size() && !raw.empty()) {
+    out->type = Value::kReal;
+    return true;
+  }
+  if (raw == "TRUE" || raw == "FALSE" || raw == "T" || raw == "F") {
+    out->type = Value::kInteger;
+    out->integer = raw[0] == 'T' ? 1 : 0;
+    out->real = static_cast<double>(out->integer);
+    return true;
+  }
+  if (raw == "NA" || raw == "NULL") {
     out->type = Value::kOther;
     out->text = raw;
     return true;
@@ -98,6 +97,42 @@ std::string Resolve(const std::string& path, const fs::path& base) {
   }
   if (p.is_relative()) p = base / p;
   return p.lexically_normal().string();
+}
+
+// Whether `v` is irace's default `irace_default` (R code): the same string, or the same number.
+bool IsDefault(const Value& v, std::string_view irace_default) {
+  Value d;
+  if (!ParseValue(std::string(irace_default), &d)) return false;
+  if (d.type == Value::kString || v.type == Value::kString) {
+    return d.type == v.type && d.text == v.text;
+  }
+  if (d.type == Value::kOther || v.type == Value::kOther) return d.type == v.type && d.text == v.text;
+  return d.real == v.real;
+}
+
+// Stores a read setting in `s`.
+void Store(const std::string& name, const Value& v, const std::string& resolved, IraceScenario* s) {
+  const int i = static_cast<int>(v.integer);
+  if (name == "parameterFile") s->parameter_file = resolved;
+  if (name == "trainInstancesFile") s->train_instances_file = resolved;
+  if (name == "trainInstancesDir") s->train_instances_dir = resolved;
+  if (name == "testInstancesFile") s->test_instances_file = resolved;
+  if (name == "testInstancesDir") s->test_instances_dir = resolved;
+  if (name == "targetRunner") s->target_runner = resolved;
+  if (name == "execDir") s->exec_dir = resolved;
+  if (name == "logFile") s->log_file = resolved;
+  if (name == "maxExperiments") s->max_experiments = v.integer;
+  if (name == "seed") s->seed = static_cast<std::uint64_t>(v.integer);
+  if (name == "parallel") s->parallel = i;
+  if (name == "digits") s->digits = i;
+  if (name == "firstTest") s->first_test = i;
+  if (name == "eachTest") s->each_test = i;
+  if (name == "testNbElites") s->test_nb_elites = i;
+  if (name == "mu") s->mu = i;
+  if (name == "minNbSurvival") s->min_survivors = i;
+  if (name == "nbIterations") s->nb_iterations = i;
+  if (name == "elitistNewInstances") s->elitist_new_instances = i;
+  if (name == "confidence") s->confidence = v.real;
 }
 
 }  // namespace
@@ -129,46 +164,55 @@ absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
     const std::string raw = Trim(std::string_view(text).substr(op + op_len));
     if (name.empty()) return fail(absl::StrCat("not a setting: '", text, "'"));
     if (name[0] == '.') continue;  // the user's own variable (irace ignores these too)
-    auto setting = Settings().find(name);
-    if (setting == Settings().end()) {
-      std::vector<std::string> known;
-      for (const auto& [k, kind] : Settings()) known.push_back(k);
-      return fail(absl::StrCat("'", name,
-                               "' is not supported by shepherd tune, which runs irace 3.5's "
-                               "defaults (it reads: ",
-                               absl::StrJoin(known, ", "), ")"));
+    const IraceSetting* setting = FindIraceSetting(name);
+    if (setting == nullptr) {
+      return fail(absl::StrCat("'", name, "' is not an irace 3.5 scenario setting"));
     }
     Value v;
     if (!ParseValue(raw, &v)) {
       return fail(absl::StrCat(name, ": cannot read the value '", raw,
-                               "' (a quoted string, an integer, TRUE or FALSE)"));
+                               "' (a quoted string, a number, TRUE or FALSE)"));
     }
-    if (setting->second == Kind::kIgnored) continue;
-    if (setting->second == Kind::kPath) {
-      if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted path"));
-      const std::string resolved = Resolve(v.text, base);
-      if (name == "parameterFile") s.parameter_file = resolved;
-      if (name == "trainInstancesFile") s.train_instances_file = resolved;
-      if (name == "trainInstancesDir") s.train_instances_dir = resolved;
-      if (name == "targetRunner") s.target_runner = resolved;
-      if (name == "execDir") s.exec_dir = resolved;
-      continue;
+    switch (setting->use) {
+      case SettingUse::kAny:
+        continue;
+      case SettingUse::kDefault:
+        if (IsDefault(v, setting->irace_default)) continue;
+        return fail(absl::StrCat("'", name,
+                                 "' is not supported by shepherd tune, which runs irace 3.5's "
+                                 "algorithm with ", name, " = ", std::string(setting->irace_default)));
+      case SettingUse::kPath:
+        if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted path"));
+        Store(name, v, Resolve(v.text, base), &s);
+        continue;
+      case SettingUse::kInteger:
+        if (v.type != Value::kInteger || v.integer < setting->min) {
+          return fail(absl::StrCat(name, ": must be ",
+                                   setting->min > 0 ? "a positive" : "a non-negative",
+                                   " integer, not '", raw, "'"));
+        }
+        Store(name, v, "", &s);
+        continue;
+      case SettingUse::kReal:
+        if ((v.type != Value::kReal && v.type != Value::kInteger) || !(v.real > 0 && v.real < 1)) {
+          return fail(absl::StrCat(name, ": must be a number in (0, 1), not '", raw, "'"));
+        }
+        Store(name, v, "", &s);
+        continue;
     }
-    if (v.type != Value::kInteger || v.integer < (name == "seed" ? 0 : 1)) {
-      return fail(absl::StrCat(name, ": must be ", name == "seed" ? "a non-negative" : "a positive",
-                               " integer, not '", raw, "'"));
-    }
-    if (name == "maxExperiments") s.max_experiments = v.integer;
-    if (name == "seed") s.seed = static_cast<std::uint64_t>(v.integer);
-    if (name == "parallel") s.parallel = static_cast<int>(v.integer);
   }
   return s;
 }
 
-absl::StatusOr<std::vector<std::string>> ReadIraceInstances(const IraceScenario& s) {
+namespace {
+
+// The instances listed in `file` (prefixed "dir/" when dir is set), else every regular file
+// under `dir`, sorted; `what` names the settings in errors ("train", "test").
+absl::StatusOr<std::vector<std::string>> ReadInstances(const std::string& file, const std::string& dir,
+                                                       const std::string& what) {
   std::vector<std::string> out;
-  if (!s.train_instances_file.empty()) {
-    auto text = ReadBoundedFile(s.train_instances_file, "trainInstancesFile");
+  if (!file.empty()) {
+    auto text = ReadBoundedFile(file, what + "InstancesFile");
     if (!text.ok()) return text.status();
     std::istringstream in(*text);
     std::string line;
@@ -180,35 +224,46 @@ absl::StatusOr<std::vector<std::string>> ReadIraceInstances(const IraceScenario&
       line.erase(0, first);
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       if (!line.empty() && line.back() == '\r') line.pop_back();
-      out.push_back(s.train_instances_dir.empty() ? line
-                                                  : absl::StrCat(s.train_instances_dir, "/", line));
+      out.push_back(dir.empty() ? line
+                                                  : absl::StrCat(dir, "/", line));
     }
     if (out.empty()) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "trainInstancesFile: no instance in '", s.train_instances_file,
+          what + "InstancesFile: no instance in '", file,
           "' (blank lines and comments starting with '#' are skipped)"));
     }
     return out;
   }
-  if (s.train_instances_dir.empty()) {
+  if (dir.empty()) {
     return absl::InvalidArgumentError(
-        "no instances: the scenario sets neither trainInstancesFile nor trainInstancesDir");
+        absl::StrCat("no instances: the scenario sets neither ", what, "InstancesFile nor ", what, "InstancesDir"));
   }
   std::error_code ec;
-  for (fs::recursive_directory_iterator it(s.train_instances_dir, ec), end; !ec && it != end;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
        it.increment(ec)) {
     if (it->is_regular_file()) out.push_back(it->path().string());
   }
   if (ec) {
-    return absl::InvalidArgumentError(absl::StrCat("trainInstancesDir: cannot read '",
-                                                   s.train_instances_dir, "': ", ec.message()));
+    return absl::InvalidArgumentError(absl::StrCat(what + "InstancesDir: cannot read '",
+                                                   dir, "': ", ec.message()));
   }
   if (out.empty()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("trainInstancesDir: no instance file in '", s.train_instances_dir, "'"));
+        absl::StrCat(what + "InstancesDir: no instance file in '", dir, "'"));
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<std::string>> ReadIraceInstances(const IraceScenario& s) {
+  return ReadInstances(s.train_instances_file, s.train_instances_dir, "train");
+}
+
+absl::StatusOr<std::vector<std::string>> ReadIraceTestInstances(const IraceScenario& s) {
+  if (s.test_instances_file.empty() && s.test_instances_dir.empty()) return std::vector<std::string>{};
+  return ReadInstances(s.test_instances_file, s.test_instances_dir, "test");
 }
 
 }  // namespace shepherd::local

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -58,7 +59,8 @@ class WorkQueue {
 }  // namespace
 
 absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvaluator& evaluator,
-                                         int threads, const ProgressCallback& progress) {
+                                         int threads, const ProgressCallback& progress,
+                                         const ResultCallback& on_result) {
   if (threads < 1) return absl::InvalidArgumentError("threads must be at least 1");
   WorkQueue queue;
   std::vector<std::thread> workers;
@@ -73,8 +75,10 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
   }
   absl::Status error;
   std::int64_t in_flight = 0;
+  std::unordered_map<std::uint64_t, engine::EvaluationTask> running;  // by id, for on_result
   while (!engine.Done()) {
     for (engine::EvaluationTask& t : engine.TakeReadyTasks()) {
+      if (on_result) running.emplace(t.id, t);
       queue.Push(std::move(t));
       ++in_flight;
     }
@@ -91,6 +95,13 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
     if (absl::Status s = engine.AddResult(*outcome); !s.ok()) {
       error = s;
       break;
+    }
+    if (on_result) {
+      auto task = running.find(outcome->task_id);
+      if (task != running.end()) {
+        on_result(task->second, *outcome);
+        running.erase(task);
+      }
     }
     if (progress) progress(engine.GetProgress());
   }

@@ -49,9 +49,11 @@ class FRaceEngine : public Engine {
   absl::Status Init() {
     const auto& f = config_.frace();
     if (f.iterations() < 0 || f.min_survivors() < 0 || f.first_test() < 0 || f.mu() < 0 ||
-        f.elitist_new_instances() < 0 || f.max_configurations() < 0 || f.confidence() < 0 ||
+        f.elitist_new_instances() < 0 || f.max_configurations() < 0 || f.each_test() < 0 ||
+        f.digits() < 0 || f.digits() > 15 || f.confidence() < 0 ||
         f.confidence() >= 1) {
-      return absl::InvalidArgumentError("frace: options must be >= 0 and confidence < 1");
+      return absl::InvalidArgumentError(
+          "frace: options must be >= 0, digits <= 15 and confidence < 1");
     }
     if (config_.instances_size() == 0) return absl::InvalidArgumentError("instances: none given");
     n_param_ = space_.NumFreeParameters();
@@ -60,6 +62,7 @@ class FRaceEngine : public Engine {
     options_.iterations = f.iterations();
     options_.min_survivors = f.min_survivors() > 0 ? f.min_survivors() : static_cast<int>(derived);
     if (f.first_test() > 0) options_.first_test = f.first_test();
+    if (f.each_test() > 0) options_.each_test = f.each_test();
     if (f.mu() > 0) options_.mu = f.mu();
     if (f.confidence() > 0) options_.confidence = f.confidence();
     if (f.elitist_new_instances() > 0) options_.elitist_new_instances = f.elitist_new_instances();
@@ -504,7 +507,8 @@ absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {
           "parameter_space: Pistacchio's space (configs/pistacchio/parameters.txt) was not compiled in");
     }
   }
-  auto space = ParameterSpace::ParseIrace(text);
+  const int digits = config.frace().digits();
+  auto space = ParameterSpace::ParseIrace(text, digits > 0 && digits <= 15 ? digits : 4);
   if (!space.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("parameter_space: ", space.status().message()));
   }

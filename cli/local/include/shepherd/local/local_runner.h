@@ -22,10 +22,16 @@ using TaskEvaluator = std::function<absl::StatusOr<engine::EvaluationResult>(con
 // Called on the driving thread after each result the engine accepted.
 using ProgressCallback = std::function<void(const engine::Progress&)>;
 
+// Called on the driving thread with each task and its result, after the engine accepted it
+// (and before `progress`).
+using ResultCallback =
+    std::function<void(const engine::EvaluationTask&, const engine::EvaluationResult&)>;
+
 // Runs `engine` until Done(), `threads` evaluations at a time (>= 1). Returns the engine's
 // final design, or the first evaluation error (the engine is left as it was at that point).
 absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvaluator& evaluator,
-                                         int threads, const ProgressCallback& progress = nullptr);
+                                         int threads, const ProgressCallback& progress = nullptr,
+                                         const ResultCallback& on_result = nullptr);
 
 // irace 3.x target runner: runs `command CONFIG_ID INSTANCE_ID SEED INSTANCE switches...`
 // (INSTANCE_ID 1-based, the switches split at spaces) and reads the cost as the first number
