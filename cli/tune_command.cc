@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -120,7 +121,11 @@ void RunTune(TuneOptions o) {
   if (o.instances.empty() && config.instances_size() == 0) {
     ExitWithError("--instances: required (or --scenario with trainInstancesFile)");
   }
-  if (!o.seed) ExitWithError("--seed: required (or seed = N in the scenario): every seed is recorded");
+  if (!o.seed) {
+    // irace's seed = NA: one drawn at random, and said, so that the run can be repeated.
+    o.seed = std::random_device{}() & 0x7fffffffu;
+    std::fprintf(stderr, "tune: no seed given: drawn at random, --seed %" PRIu64 " repeats this run\n", *o.seed);
+  }
   if (o.parallel == 0) o.parallel = 1;
   config.set_parameter_space(ReadFileOrExit(o.parameters, "--parameters"));
   if (!o.instances.empty()) {
@@ -208,7 +213,7 @@ void RunTune(TuneOptions o) {
                       ",\"switches\":", json::String(elites[i].switches), "}");
     }
     absl::StrAppend(&out, "],\"iterations\":", record.iterations(), ",\"runs_used\":", used,
-                    ",\"budget\":", o.budget, ",\"test_runs\":", test_runs, ",\"test\":[");
+                    ",\"budget\":", o.budget, ",\"seed\":", *o.seed, ",\"test_runs\":", test_runs, ",\"test\":[");
     for (std::size_t i = 0; i < tests.size(); ++i) {
       absl::StrAppend(&out, i ? "," : "", "{\"configuration\":", tests[i].configuration,
                       ",\"mean_cost\":", json::Number(tests[i].mean), ",\"costs\":[");
@@ -253,6 +258,7 @@ void RunTune(TuneOptions o) {
   std::printf("configuration: %" PRIu64 "\n", design->candidate);
   std::printf("mean cost: %.10g (%d runs)\n", design->estimated_cost, design->evaluations);
   std::printf("runs used: %" PRId64 " of %" PRId64 "\n", used, o.budget);
+  std::printf("seed: %" PRIu64 "\n", *o.seed);
   if (test_runs > 0) std::printf("test runs: %" PRId64 " (not counted in the budget)\n", test_runs);
   std::printf("controller: %s\n", design->controller.c_str());
 }
@@ -275,7 +281,7 @@ void AddTuneCommand(CLI::App& app) {
                   "the cost is the first number of the last line it prints");
   cmd->add_option("--instances", options->instances, "instances file, one a line");
   cmd->add_option("--budget", options->budget, "target-runner calls allowed");
-  cmd->add_option("--seed", options->seed, "seed of the tuning run");
+  cmd->add_option("--seed", options->seed, "seed of the tuning run (none: one drawn at random and printed, as irace)");
   cmd->add_option("--parallel", options->parallel, "target runners at a time (default 1)");
   cmd->add_option("--exec-dir", options->exec_dir, "folder the target runner runs in (default: here)");
   cmd->add_option("--test-instances", options->test_instances,

@@ -33,3 +33,7 @@ set_tests_properties(e2e_memory_test PROPERTIES RUN_SERIAL TRUE)
 shepherd_test(e2e_worker_stop_test SOURCES worker_stop_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 180)
 add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)
+shepherd_test(e2e_tune_irace_test SOURCES tune_irace_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 300)
+shepherd_test_needs(e2e_tune_irace_test IRACE)
+add_dependencies(e2e_tune_irace_test shepherd synthetic_target)

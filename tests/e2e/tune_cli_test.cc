@@ -72,11 +72,77 @@ TEST_F(TuneCliTest, WhatTheScenarioCannotHaveIsOneLine) {
   EXPECT_NE(capping.output.find("scenario.txt:8: 'capping' is not supported by shepherd tune"),
             std::string::npos)
       << capping.output;
+  // No seed (irace's seed = NA): one is drawn and printed, and repeats the run.
   CommandResult no_seed = RunCli("tune --parameters " + (dir_ / "parameters.txt").string() +
                                  " --target-runner " + target_ + " --instances " +
                                  (dir_ / "instances.txt").string() + " --budget 300");
-  EXPECT_NE(no_seed.exit_code, 0);
-  EXPECT_NE(no_seed.output.find("--seed: required"), std::string::npos) << no_seed.output;
+  ASSERT_EQ(no_seed.exit_code, 0) << no_seed.output;
+  const std::string seed = Line(no_seed.output, "--seed ");
+  ASSERT_FALSE(seed.empty()) << no_seed.output;
+  CommandResult again = RunCli("tune --parameters " + (dir_ / "parameters.txt").string() +
+                               " --target-runner " + target_ + " --instances " +
+                               (dir_ / "instances.txt").string() + " --budget 300 " +
+                               seed.substr(0, seed.find(" repeats")));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(Line(again.output, "controller: "), Line(no_seed.output, "controller: "));
+}
+
+int CountLines(const std::filesystem::path& path, const std::string& with = "") {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line.find(with) != std::string::npos;
+  return n;
+}
+
+// A test phase and a race log: the log holds every experiment, the budget counts every
+// target-runner call of the race (irace's maxExperiments), the test runs are on top of it.
+TEST_F(TuneCliTest, ATestPhaseAndARaceLogAccountForEveryTargetRunnerCall) {
+  const auto wrapper = dir_ / "counting-runner";
+  std::ofstream(wrapper) << "#!/bin/sh\necho \"$@\" >> " << (dir_ / "calls.txt").string()
+                         << "\nexec " << target_ << " \"$@\"\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  std::ofstream(dir_ / "test.txt") << "sphere3/100\nsphere3/101\nsphere3/102\n";
+  const std::string scenario = WriteScenario(
+      "digits = 4\nfirstTest = 5\neachTest = 1\ntestInstancesFile = \"test.txt\"\n"
+      "testInstancesDir = \"\"\ntestNbElites = 2\nlogFile = \"race.Rdata\"\n");
+  CommandResult run = RunCli("tune --scenario " + scenario + " --target-runner " + wrapper.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string used_line = Line(run.output, "# experimentsUsedSoFar: ");
+  ASSERT_FALSE(used_line.empty()) << run.output;
+  const int used = std::stoi(used_line.substr(used_line.find(':') + 2));
+  EXPECT_GT(used, 200);
+  EXPECT_LE(used, 300);
+  EXPECT_NE(run.output.find("runs used: " + std::to_string(used) + " of 300"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("# Best configurations (first number is the configuration ID"), std::string::npos);
+  EXPECT_NE(run.output.find("# Testing of elite configurations: 2"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("\n3t "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("test runs: 6 "), std::string::npos) << run.output;
+  // Every call is in the log: the race's experiments are the budget used, then the tests.
+  const auto log = dir_ / "race.jsonl";  // irace's .Rdata name, as JSON lines
+  ASSERT_TRUE(std::filesystem::exists(log)) << run.output;
+  EXPECT_EQ(CountLines(dir_ / "calls.txt"), used + 6);
+  EXPECT_EQ(CountLines(log, "\"event\":\"experiment\""), used);
+  EXPECT_EQ(CountLines(log, "\"event\":\"test\""), 6);
+  EXPECT_GT(CountLines(log, "\"event\":\"elimination\""), 0);
+  const std::string iterations = Line(run.output, "# Iterations: ");
+  ASSERT_FALSE(iterations.empty());
+  EXPECT_EQ(CountLines(log, "\"event\":\"elites\""), std::stoi(iterations.substr(14)));
+  // The same run as JSON: numbers as numbers.
+  CommandResult json = RunCli("tune --json --scenario " + scenario + " --target-runner " + target_ +
+                              " 2>/dev/null");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_NE(json.output.find("\"runs_used\":" + std::to_string(used) + ",\"budget\":300,\"seed\":6,\"test_runs\":6,"),
+            std::string::npos)
+      << json.output;
+  EXPECT_NE(json.output.find("{\"elites\":[{\"configuration\":"), std::string::npos) << json.output;
+}
+
+// The project's own scenario file (digits = 4, irace's defaults) is read: what stops this run
+// is the budget given on the command line, not a setting.
+TEST_F(TuneCliTest, TheProjectsScenarioFileIsAccepted) {
+  CommandResult run = RunCli("tune --scenario " + SourceDir() + "/configs/irace/scenario.txt --budget 10");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("budget: 10 is too small for Iterated F-race"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -24,6 +25,11 @@ fs::path TempDir(const std::string& name) {
                   std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   fs::create_directories(dir);
   return dir;
+}
+
+std::string SourceDir() {
+  const char* dir = std::getenv("SHEPHERD_SOURCE_DIR");  // set by ctest (cmake/ShepherdTargets.cmake)
+  return dir ? dir : ".";
 }
 
 void Write(const fs::path& path, const std::string& text) {
@@ -91,6 +97,86 @@ TEST(IraceScenarioTest, SettingsThatWouldChangeTheAlgorithmAreRefusedByName) {
   EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()), HasSubstr(":1: not a setting"));
   EXPECT_THAT(std::string(ReadIraceScenario((dir / "none.txt").string()).status().message()),
               HasSubstr("no such file"));
+}
+
+TEST(IraceScenarioTest, EveryIraceSettingIsAcceptedAtItsDefault) {
+  const fs::path dir = TempDir("all-defaults");
+  const std::string path = (dir / "scenario.txt").string();
+  // irace 3.5's defaultScenario() values, written as users write them.
+  Write(path,
+        "digits = 4\nfirstTest = 5\neachTest = 1\ntestNbElites = 1\ntestIterationElites = 0\n"
+        "mu = 5\nconfidence = 0.95\nminNbSurvival = 0\nnbIterations = 0\n"
+        "elitistNewInstances = 1\nelitist = 1\nelitistLimit = 2\nsoftRestart = TRUE\n"
+        "softRestartThreshold = \"\"\ncapping = FALSE\ncappingType = \"median\"\n"
+        "boundType = \"candidate\"\nboundMax = 0\nboundDigits = 0\nboundPar = 1\n"
+        "boundAsTimeout = 1\npostselection = 0\ndeterministic = 0\nmaxTime = 0\n"
+        "budgetEstimation = 0.02\nminMeasurableTime = 0.01\nsampleInstances = 1\n"
+        "configurationsFile = \"\"\nforbiddenFile = \"\"\nrecoveryFile = \"\"\n"
+        "targetRunnerRetries = 0\ntargetRunnerLauncher = \"\"\n"
+        "targetRunnerLauncherArgs = \"{targetRunner} {targetRunnerArgs}\"\ntargetEvaluator = \"\"\n"
+        "loadBalancing = 1\nmpi = 0\nbatchmode = 0\nquiet = 0\ndebugLevel = 2\naclib = 0\n"
+        "nbExperimentsPerIteration = 0\nnbConfigurations = 0\nlogFile = \"./irace.Rdata\"\n"
+        "testInstancesFile = \"test.txt\"\ntestInstancesDir = \"\"\n");
+  auto s = ReadIraceScenario(path);
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_EQ(s->digits, 4);
+  EXPECT_EQ(s->first_test, 5);
+  EXPECT_EQ(s->each_test, 1);
+  EXPECT_EQ(s->confidence, 0.95);
+  EXPECT_EQ(s->log_file, (dir / "irace.Rdata").string());
+  EXPECT_EQ(s->test_instances_file, (dir / "test.txt").string());
+  // The project's own scenario file.
+  auto project = ReadIraceScenario(SourceDir() + "/configs/irace/scenario.txt");
+  ASSERT_TRUE(project.ok()) << project.status();
+  EXPECT_EQ(project->digits, 4);
+}
+
+TEST(IraceScenarioTest, NonDefaultsThatChangeTheAlgorithmAreRefusedNamingIracesDefault) {
+  const fs::path dir = TempDir("non-default");
+  const std::string path = (dir / "scenario.txt").string();
+  for (const std::string line : {"elitist = 0", "deterministic = TRUE", "maxTime = 3600",
+                                  "softRestart = 0", "testIterationElites = 1", "nbConfigurations = 20"}) {
+    Write(path, line + "\n");
+    auto s = ReadIraceScenario(path);
+    ASSERT_FALSE(s.ok()) << line;
+    const std::string name = line.substr(0, line.find(' '));
+    EXPECT_THAT(std::string(s.status().message()),
+                HasSubstr(path + ":1: '" + name + "' is not supported by shepherd tune, which runs "
+                          "irace 3.5's algorithm with " + name + " = "))
+        << line;
+  }
+  Write(path, "eachTest = 2\nfirstTest = 6\ndigits = 6\nmu = 8\nconfidence = 0.99\n");
+  auto read = ReadIraceScenario(path);
+  ASSERT_TRUE(read.ok()) << read.status();
+  EXPECT_EQ(read->each_test, 2);
+  EXPECT_EQ(read->first_test, 6);
+  EXPECT_EQ(read->digits, 6);
+  EXPECT_EQ(read->mu, 8);
+  EXPECT_EQ(read->confidence, 0.99);
+  Write(path, "confidence = 1.5\n");
+  EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()),
+              HasSubstr(":1: confidence: must be a number in (0, 1)"));
+  Write(path, "noSuchSetting = 1\n");
+  EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()),
+              HasSubstr(":1: 'noSuchSetting' is not an irace 3.5 scenario setting"));
+}
+
+TEST(IraceScenarioTest, TestInstancesComeFromTheirOwnSettings) {
+  const fs::path dir = TempDir("test-instances");
+  Write(dir / "train.txt", "a\n");
+  Write(dir / "test.txt", "# tests\nt1\n\nt2\n");
+  Write(dir / "scenario.txt", "trainInstancesFile = \"train.txt\"\ntrainInstancesDir = \"\"\n");
+  auto none = ReadIraceScenario((dir / "scenario.txt").string());
+  ASSERT_TRUE(none.ok()) << none.status();
+  auto no_tests = ReadIraceTestInstances(*none);
+  ASSERT_TRUE(no_tests.ok());
+  EXPECT_TRUE(no_tests->empty());
+  Write(dir / "scenario.txt", "testInstancesFile = \"test.txt\"\ntestInstancesDir = \"/d\"\n");
+  auto s = ReadIraceScenario((dir / "scenario.txt").string());
+  ASSERT_TRUE(s.ok()) << s.status();
+  auto tests = ReadIraceTestInstances(*s);
+  ASSERT_TRUE(tests.ok()) << tests.status();
+  EXPECT_EQ(*tests, (std::vector<std::string>{"/d/t1", "/d/t2"}));
 }
 
 TEST(IraceScenarioTest, InstancesComeFromTheFileOrTheFolder) {
