@@ -19,3 +19,5 @@ shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_T
 target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
 shepherd_test(service_huge_budget_test SOURCES huge_budget_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
+shepherd_test(service_queued_test SOURCES queued_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)

@@ -48,7 +48,7 @@ TEST(HugeBudgetTest, AJobAtTheBudgetCapLeavesOtherClientsServed) {
   ASSERT_TRUE(reply.ok()) << reply.status();
   auto status = other.Status(reply->job_id());
   ASSERT_TRUE(status.ok()) << status.status();
-  EXPECT_EQ(status->state(), proto::JOB_RUNNING);
+  EXPECT_EQ(status->state(), proto::JOB_QUEUED);  // open, and no worker has taken it
   EXPECT_EQ(status->budget(), kMaxJobBudget);
 
   // Above the cap: refused with one line naming the field; the master keeps serving.

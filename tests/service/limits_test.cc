@@ -256,7 +256,7 @@ TEST(LimitsTest, OversizedFramesAreRefusedWithoutHoldingMemory) {
   auto jobs = ListJobs(other);
   ASSERT_TRUE(jobs.ok()) << jobs.status();
   EXPECT_EQ(jobs->size(), 1u);
-  EXPECT_EQ(Status(other, job).state(), proto::JOB_RUNNING);
+  EXPECT_EQ(Status(other, job).state(), proto::JOB_QUEUED);  // open; no worker has taken it
   // The peer's socket reconnects and is served like anyone else.
   big.Send(ListJobsFrame(7));
   auto reply = big.Receive(3000ms);
@@ -316,7 +316,9 @@ TEST(LimitsTest, OnlyOpenJobsCountAndOwnersSurviveARestart) {
   test::MasterThread master(LimitedOptions(dir, 2, 256));
   Client a(From("127.0.0.2", master.endpoint()), 2000);
   EXPECT_EQ(Status(a, long2).owner(), "127.0.0.2");
-  EXPECT_EQ(Status(a, long3).state(), proto::JOB_RUNNING);
+  const proto::JobState resumed = Status(a, long3).state();  // open: queued, or running if
+  EXPECT_TRUE(resumed == proto::JOB_QUEUED || resumed == proto::JOB_RUNNING)  // results were kept
+      << proto::JobState_Name(resumed);
   ExpectRefused(TrySubmit(a, test::SyntheticJob(48, 9)), long_flag);
   Cancel(a, long3);
   EXPECT_TRUE(TrySubmit(a, test::SyntheticJob(48, 10)).ok());

@@ -88,6 +88,7 @@ absl::Status JobLifecycle::Restore() {
     j.engine = std::move(*engine);
     for (EvaluationRecord& r : *records) j.stored.emplace(r.evaluation_id, std::move(r));
     j.status.set_state(proto::JOB_RUNNING);
+    j.taken = j.status.results() > 0;
     spdlog::info("job {}: resumed with {} journaled evaluations{}", row.job_id(),
                  j.status.results(), from_checkpoint ? " from its checkpoint" : "");
     PullTasks(j);
@@ -385,9 +386,25 @@ void JobLifecycle::RefreshStatus(Job& job) {
                : 0.0);
 }
 
-void JobLifecycle::PublishJob(Job& job, const char* kind) {
+proto::JobStatus JobLifecycle::Reported(Job& job) {
   RefreshStatus(job);
-  publisher_.Job(job.status, kind);
+  if (job.status.state() == proto::JOB_RUNNING && !job.taken) {
+    job.taken = job.work.dispatched > 0 || job.status.results() > 0;
+  }
+  proto::JobStatus s = job.status;
+  if (s.state() == proto::JOB_RUNNING && !job.taken) s.set_state(proto::JOB_QUEUED);
+  return s;
+}
+
+void JobLifecycle::AnnounceTaken() {
+  for (auto& [id, job] : jobs_) {
+    if (job.taken || job.status.state() != proto::JOB_RUNNING || job.work.dispatched == 0) continue;
+    PublishJob(job, "state");  // sets taken: JOB_RUNNING
+  }
+}
+
+void JobLifecycle::PublishJob(Job& job, const char* kind) {
+  publisher_.Job(Reported(job), kind);
 }
 
 Job* JobLifecycle::Find(std::uint64_t job_id) {

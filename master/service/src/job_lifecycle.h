@@ -47,6 +47,7 @@ struct Job {
   std::int64_t last_progress_ms = 0;
   std::int64_t results_at_progress = -1;
   std::deque<std::pair<std::int64_t, std::int64_t>> rate_samples;  // (ms, results)
+  bool taken = false;  // a worker took one of its evaluations (or it has results): not queued
 };
 
 bool Finished(proto::JobState s);
@@ -91,6 +92,12 @@ class JobLifecycle {
 
   // Refreshes the job's live fields (engine progress, best design, workers, rates).
   void RefreshStatus(Job& job);
+  // RefreshStatus, then the status as clients see it: a running job whose evaluations no worker
+  // has taken yet (none dispatched, no result) is JOB_QUEUED.
+  proto::JobStatus Reported(Job& job);
+  // After a dispatch: publishes `job.<id>.state` (JOB_RUNNING) for each job a worker took its
+  // first evaluation of.
+  void AnnounceTaken();
 
   Job* Find(std::uint64_t job_id);
   // The queues of the running jobs, in id order (for the scheduler).

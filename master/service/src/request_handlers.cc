@@ -58,8 +58,7 @@ proto::Envelope RequestHandlers::OnListJobs(const proto::ListJobs& m, std::uint6
       break;
     }
     if (Job* live = jobs_.Find(row.job_id())) {
-      jobs_.RefreshStatus(*live);
-      row = live->status;
+      row = jobs_.Reported(*live);
     }
     row.clear_spec();
     bytes += row.ByteSizeLong();
@@ -73,8 +72,7 @@ proto::Envelope RequestHandlers::OnJobStatus(std::uint64_t job_id, std::uint64_t
   if (!row.ok()) return wire::MakeError(proto::ERROR_NOT_FOUND, row.status().message(), rid);
   proto::Envelope reply = wire::NewEnvelope(rid);
   if (Job* live = jobs_.Find(job_id)) {
-    jobs_.RefreshStatus(*live);
-    proto::JobStatus s = live->status;
+    proto::JobStatus s = jobs_.Reported(*live);
     *s.mutable_spec() = row->spec();
     s.set_created_unix_ms(row->created_unix_ms());
     *reply.mutable_job_status() = s;

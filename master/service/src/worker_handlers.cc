@@ -90,6 +90,7 @@ void WorkerHandlers::FlushAcks() {
 void WorkerHandlers::Dispatch() {
   if (workers_.empty()) return;
   scheduler_.Dispatch(jobs_.RunningQueues(), workers_.All(), *this);
+  jobs_.AnnounceTaken();
 }
 
 void WorkerHandlers::CancelEvaluations(std::uint64_t job_id) {
