@@ -7,6 +7,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "shepherd/json/json.h"
 #include "fsm_dot.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
@@ -26,23 +27,6 @@ struct DesignOptions {
   bool json = false;
   std::string dot_path;  // --dot: the FSM as a Graphviz file
 };
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 void RunDesign(const DesignOptions& o) {
   proto::JobSpec job;  // the run as a job, so that `shepherd submit` of it runs the same engine
@@ -85,9 +69,9 @@ void RunDesign(const DesignOptions& o) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
                 ", \"simulations\": %" PRId64 ", \"estimated_cost\": %s, \"evaluations\": %d, "
                 "\"controller\": %s}\n",
-                JsonString(o.method).c_str(), JsonString(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
+                json::String(o.method).c_str(), json::String(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
                 o.seed, used, Exact17g(design->estimated_cost).c_str(), design->evaluations,
-                JsonString(design->controller).c_str());
+                json::String(design->controller).c_str());
   } else {
     std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),
                 shepherd::ScenarioName(*scenario).c_str(), used, o.budget);

@@ -8,6 +8,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "shepherd/json/json.h"
 #include "service_cli.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
@@ -27,6 +28,7 @@ struct ExperimentOptions {
   std::string curve_key;
   bool local = false;
   int threads = 2;
+  bool json = false;
 };
 
 void RunExperimentCommand(const ExperimentOptions& opt) {
@@ -45,7 +47,7 @@ void RunExperimentCommand(const ExperimentOptions& opt) {
   options.master = opt.master;
   options.master_curve_key = opt.curve_master_key;
   options.curve_key = opt.curve_key;
-  options.progress = &std::cout;
+  options.progress = opt.json ? &std::cerr : &std::cout;  // --json: stdout holds the object alone
   options.stop = &g_stop;
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
@@ -53,6 +55,15 @@ void RunExperimentCommand(const ExperimentOptions& opt) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!summary.ok()) ExitWithError(summary.status());
+  if (opt.json) {
+    std::printf("{\"planned\":%d,\"done\":%d,\"done_now\":%d,\"already_done\":%d,"
+                "\"simulations\":%s,\"results\":%s,\"stopped\":%s}\n",
+                summary->planned, summary->already_done + summary->done_now, summary->done_now,
+                summary->already_done, json::Number(static_cast<std::int64_t>(summary->simulations)).c_str(),
+                json::String(out).c_str(), summary->stopped ? "true" : "false");
+    if (summary->stopped) ExitWithError("experiment stopped before the end", 3);
+    return;
+  }
   std::printf("%d of %d runs done (%d now, %d before), %lld simulations; results in %s\n",
               summary->already_done + summary->done_now, summary->planned, summary->done_now,
               summary->already_done, static_cast<long long>(summary->simulations), out.c_str());
@@ -78,6 +89,8 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_flag("--local", opt->local, "run everything in this process (the default)");
   cmd->add_option("--threads", opt->threads, "simulations at a time with --local")
       ->capture_default_str();
+  cmd->add_flag("--json", opt->json,
+                "print the summary as one JSON object (progress goes to stderr)");
   cmd->callback([opt] { RunExperimentCommand(*opt); });
 }
 

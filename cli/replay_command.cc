@@ -8,6 +8,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "shepherd/json/json.h"
 #include "controller_arg.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/control/manual_designs.h"
@@ -24,6 +25,7 @@ struct ReplayOptions {
   std::string shepherd = "rwalk";
   std::string seed = "1";
   std::string out;
+  bool json = false;
 };
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
@@ -59,6 +61,13 @@ void RunReplay(const ReplayOptions& opt) {
   out << page;
   out.close();
   if (!out) ExitWithError("--out: cannot write '" + opt.out + "'");
+  if (opt.json) {
+    std::printf("{\"scenario\":%s,\"seed\":%s,\"score\":%s,\"cost\":%s,\"out\":%s}\n",
+                json::String(shepherd::ScenarioName(*scenario)).c_str(), json::Number(seed).c_str(),
+                json::Number(trace->result.score).c_str(), json::Number(trace->result.cost).c_str(),
+                json::String(opt.out).c_str());
+    return;
+  }
   std::printf("%s seed %llu: score %s cost %s -> %s\n",
               shepherd::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
               Exact17g(trace->result.score).c_str(), Exact17g(trace->result.cost).c_str(),
@@ -78,6 +87,7 @@ void AddReplayCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", opt->seed, "the episode's seed (0 to 2^53 - 1)")->capture_default_str();
   cmd->add_option("--out", opt->out, "FILE.html (animation) or FILE.svg (still)")->required();
+  cmd->add_flag("--json", opt->json, "print the episode's result as one JSON object");
   cmd->callback([opt] { RunReplay(*opt); });
 }
 

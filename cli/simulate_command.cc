@@ -1,16 +1,21 @@
 // shepherd simulate: runs 120 s episodes of a scenario and prints their score and cost.
 #include <cerrno>
 #include <cinttypes>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "absl/status/statusor.h"
 #include "cli_util.h"
+#include "absl/strings/str_cat.h"
 #include "commands.h"
+#include "shepherd/common/statistics.h"
+#include "shepherd/json/json.h"
 #include "controller_arg.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
@@ -57,22 +62,27 @@ absl::StatusOr<SeedRange> ParseSeedRange(std::string_view text) {
   return SeedRange{*first, *last};
 }
 
-// `text` as the inside of a JSON string (the --shepherd text may be a path or an FSM string).
-std::string JsonEscape(std::string_view text) {
-  std::string out;
-  for (unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += static_cast<char>(c);
-    }
+// --seeds ends with the episodes' mean, median and quartiles (R's quantile, type 7): a text
+// line, or with --json a last object {"summary":{"episodes":N,"score":{...},"cost":{...}}}.
+void PrintSummary(const std::vector<double>& scores, const std::vector<double>& costs, bool as_json) {
+  auto stats = [](const std::vector<double>& x) {
+    double mean = 0;
+    for (double v : x) mean += v / static_cast<double>(x.size());
+    return std::array<double, 4>{mean, Quantile(x, 0.5), Quantile(x, 0.25), Quantile(x, 0.75)};
+  };
+  const auto s = stats(scores), c = stats(costs);
+  if (as_json) {
+    auto object = [](const std::array<double, 4>& v) {
+      return absl::StrCat("{\"mean\":", json::Number(v[0]), ",\"median\":", json::Number(v[1]),
+                          ",\"q1\":", json::Number(v[2]), ",\"q3\":", json::Number(v[3]), "}");
+    };
+    std::printf("{\"summary\":{\"episodes\":%zu,\"score\":%s,\"cost\":%s}}\n", scores.size(),
+                object(s).c_str(), object(c).c_str());
+    return;
   }
-  return out;
+  std::printf("summary of %zu episodes: score mean %.6g median %.6g quartiles %.6g %.6g; "
+              "cost mean %.6g median %.6g quartiles %.6g %.6g\n",
+              scores.size(), s[0], s[1], s[2], s[3], c[0], c[1], c[2], c[3]);
 }
 
 const char* RoleName(sim::Role r) { return r == sim::Role::kShepherd ? "shepherd" : "sheep"; }
@@ -146,14 +156,15 @@ void RunSimulate(const SimulateOptions& opt) {
 
   const sim::SimulationSettings settings;
   const std::string name = shepherd::ScenarioName(*scenario);
-  const std::string shepherd_json = JsonEscape(opt.shepherd);
+  const std::string shepherd_json = json::String(opt.shepherd);
+  std::vector<double> scores, costs;
   for (std::uint64_t seed = range.first;; ++seed) {
     if (trace) trace->set_seed(seed);
     auto result = sim::RunEpisode(*scenario, settings, seed, *shepherds, sheep, trace.get());
     if (!result.ok()) ExitWithError(result.status());
     if (opt.json) {
       std::printf(
-          "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":\"%s\","
+          "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":%s,"
           "\"seed\":%" PRIu64 ",\"score\":%s,\"cost\":%s}\n",
           name.c_str(), std::string(shepherd::MissionName(scenario->mission)).c_str(),
           std::string(shepherd::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
@@ -162,8 +173,11 @@ void RunSimulate(const SimulateOptions& opt) {
       std::printf("%s seed %" PRIu64 ": score %s cost %s\n", name.c_str(), seed,
                   Exact17g(result->score).c_str(), Exact17g(result->cost).c_str());
     }
+    scores.push_back(result->score);
+    costs.push_back(result->cost);
     if (seed == range.last) break;
   }
+  if (!opt.seeds.empty()) PrintSummary(scores, costs, opt.json);
   if (trace_file && std::fflush(trace_file.get()) != 0) {
     ExitWithError("--trace: cannot write '" + opt.trace + "'");
   }

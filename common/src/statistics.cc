@@ -290,4 +290,12 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vecto
   return result;
 }
 
+double Quantile(std::vector<double> x, double p) {
+  std::sort(x.begin(), x.end());
+  const double h = (static_cast<double>(x.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+}
+
 }  // namespace shepherd

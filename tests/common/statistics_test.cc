@@ -131,3 +131,24 @@ TEST(WilcoxonTest, LargeSampleMatchesR) {
 
 }  // namespace
 }  // namespace shepherd
+
+namespace shepherd {
+namespace {
+
+// R 4.2: quantile(c(4, 1, 3, 2), c(0.25, 0.5, 0.75)) = 1.75 2.5 3.25;
+// quantile(c(0, 10, 3, 3, 7), c(0, 0.25, 0.5, 0.75, 1)) = 0 3 3 7 10; quantile(5, 0.3) = 5.
+TEST(QuantileTest, MatchesRsDefaultType7) {
+  EXPECT_DOUBLE_EQ(Quantile({4, 1, 3, 2}, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(Quantile({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(Quantile({4, 1, 3, 2}, 0.75), 3.25);
+  const std::vector<double> x = {0, 10, 3, 3, 7};
+  EXPECT_EQ(Quantile(x, 0), 0);
+  EXPECT_EQ(Quantile(x, 0.25), 3);
+  EXPECT_EQ(Quantile(x, 0.5), 3);
+  EXPECT_EQ(Quantile(x, 0.75), 7);
+  EXPECT_EQ(Quantile(x, 1), 10);
+  EXPECT_EQ(Quantile({5}, 0.3), 5);
+}
+
+}  // namespace
+}  // namespace shepherd

@@ -83,13 +83,16 @@ TEST(CliE2eTest, EveryCommandAgainstALiveMaster) {
   EXPECT_NE(jobs.output.find("OWNER"), std::string::npos) << jobs.output;
   EXPECT_NE(jobs.output.find("  127.0.0.1\n"), std::string::npos) << jobs.output;  // who submitted
   CommandResult jobs_json = RunCli("jobs --json" + m);
-  EXPECT_NE(jobs_json.output.find("\"job_id\":\"1\""), std::string::npos) << jobs_json.output;
+  // One JSON convention (docs/service.md): int64 fields are numbers, not protobuf's strings.
+  EXPECT_NE(jobs_json.output.find("\"job_id\":1,"), std::string::npos) << jobs_json.output;
+  EXPECT_NE(jobs_json.output.find("\"budget\":3000,"), std::string::npos) << jobs_json.output;
+  EXPECT_EQ(jobs_json.output.find("\"budget\":\""), std::string::npos) << jobs_json.output;
   EXPECT_NE(jobs_json.output.find("\"state\":\"JOB_DONE\""), std::string::npos);
 
   status = RunCli("status 1" + m);
   EXPECT_NE(status.output.find("done"), std::string::npos) << status.output;
   EXPECT_NE(status.output.find("best design: synthetic"), std::string::npos) << status.output;
-  EXPECT_EQ(RunCli("status 1 --json" + m).output.find("{\"job_id\":\"1\""), 0u);
+  EXPECT_EQ(RunCli("status 1 --json" + m).output.find("{\"job_id\":1,"), 0u);
 
   CommandResult result = RunCli("result 1" + m);
   EXPECT_EQ(result.exit_code, 0) << result.output;

@@ -27,6 +27,10 @@ double NormalCdf(double z);
 // P(V <= v) for the exact signed-rank statistic of n untied observations (R: psignrank).
 double SignRankCdf(double v, int n);
 
+// The p-quantile of x (R: quantile(x, p), its default type 7: linear between order statistics
+// at 1 + (n - 1) p); 0 <= p <= 1, x not empty.
+double Quantile(std::vector<double> x, double p);
+
 // Ranks within one row, ties getting the average rank (R: rank(x)), 1-based.
 std::vector<double> AverageRanks(const std::vector<double>& row);
 

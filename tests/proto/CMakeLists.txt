@@ -1,0 +1,1 @@
+shepherd_test(proto_json_test SOURCES json_test.cc LIBS shepherd_json)
