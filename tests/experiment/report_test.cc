@@ -79,6 +79,34 @@ TEST(Report, WritesValidFiguresWithTheExpectedElements) {
   }
 }
 
+// Herding's axis counts sheep: integer ticks over 0..10; with n = 2 the notches reach beyond
+// the hinges and are drawn clipped, with a note (R warns there).
+TEST(Report, BoxplotAxesCountSheepAndSmallNotchesAreClipped) {
+  const auto out = testing::TempFolder("report-ticks");
+  ASSERT_TRUE(WriteReport(kData, out.string()).ok());
+  const auto box = ParseXml(ReadFile(out / "boxplots.svg"));
+  ASSERT_EQ(box.error, "");
+  std::vector<std::string> ticks;
+  bool in_cell = false;
+  for (const auto& e : box.elements) {
+    if (e.name == "g" && e.attributes.count("data-scenario")) in_cell = e.attributes.at("data-scenario") == "herding-c3";
+    if (in_cell && e.name == "text" && e.attributes.count("text-anchor") &&
+        e.attributes.at("text-anchor") == "end") {
+      ticks.push_back(e.text);
+    }
+  }
+  EXPECT_EQ(ticks, (std::vector<std::string>{"0", "2", "4", "6", "8", "10"}));
+  int notes = 0;
+  for (const auto& e : box.elements) {
+    if (e.name == "text" && e.attributes.count("class") && e.attributes.at("class") == "notch-note") {
+      ++notes;
+      EXPECT_NE(e.text.find("clipped to them"), std::string::npos) << e.text;
+      EXPECT_NE(e.text.find(", n = 2)"), std::string::npos) << e.text;
+    }
+  }
+  EXPECT_EQ(notes, 1);
+}
+
 TEST(Report, BadFolderIsNamed) {
   auto missing = WriteReport("/nonexistent/results", testing::TempFolder("report").string());
   ASSERT_FALSE(missing.ok());

@@ -45,10 +45,19 @@ struct Frame {  // a plot area inside a cell
   double Y(double v) const { return y + h * (1.0 - (v - lo) / (hi - lo)); }
 };
 
+// Ticks for counts (herding's sheep outside): integers every 1, 2, 5, 10, ... units, the
+// smallest step giving at most 6 intervals over [lo, hi].
+std::vector<double> CountTicks(double lo, double hi) {
+  double step = 1;
+  for (int k = 0; (hi - lo) / step > 6; ++k) step *= (k % 3 == 1) ? 2.5 : 2;  // 1 2 5 10 20 50
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9; t += step) ticks.push_back(t);
+  return ticks;
+}
+
 void Axis(Svg& svg, const Frame& f, bool integer_ticks) {
   svg.Rect(f.x, f.y, f.w, f.h, "fill=\"#ffffff\" stroke=\"#909090\"");
-  for (double t : NiceTicks(f.lo, f.hi, 4)) {
-    if (integer_ticks && std::abs(t - std::round(t)) > 1e-9) continue;
+  for (double t : integer_ticks ? CountTicks(f.lo, f.hi) : NiceTicks(f.lo, f.hi, 4)) {
     svg.Line(f.x, f.Y(t), f.x + f.w, f.Y(t), "stroke=\"#e4e4e4\"");
     svg.Line(f.x - 3, f.Y(t), f.x, f.Y(t), "stroke=\"#909090\"");
     svg.Text(f.x - 5, f.Y(t) + 3.5, Num(t, 3), "font-size=\"9\"", "end");
@@ -78,6 +87,7 @@ void PadRange(double& lo, double& hi) {
 
 std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& methods) {
   const AssessmentCells cells = GroupAssessments(t, false);
+  std::vector<int> clipped_n;  // n of each box whose notches were clipped to its hinges
   Svg svg(kLeft + 3 * kCellW + 10, kTop + 3 * kCellH + 40);
   svg.Rect(0, 0, svg.width(), svg.height(), "fill=\"#ffffff\"");
   for (size_t c = 0; c < 3; ++c) {
@@ -100,17 +110,26 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
       }
       std::map<std::string, BoxStats> stats;
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      const bool counts = Missions()[r] == shepherd::Mission::kHerding;
+      if (counts) RangeOf({0.0, 10.0}, lo, hi);  // sheep outside: 0 to the paper's 10 sheep
       for (const auto& m : methods) {
         auto v = found->second.find(m);
         if (v == found->second.end() || v->second.empty()) continue;
         BoxStats s = ComputeBoxStats(v->second);
+        // Notches beyond the hinges (small n: R's boxplot warns "some notches went outside
+        // hinges") are drawn clipped to them, and the caption says so.
+        if (s.notch_low < s.lower_hinge || s.notch_high > s.upper_hinge) {
+          s.notch_low = std::max(s.notch_low, s.lower_hinge);
+          s.notch_high = std::min(s.notch_high, s.upper_hinge);
+          clipped_n.push_back(s.n);
+        }
         RangeOf({s.lower_whisker, s.upper_whisker, s.notch_low, s.notch_high}, lo, hi);
         RangeOf(s.outliers, lo, hi);
         stats[m] = std::move(s);
       }
       PadRange(lo, hi);
       const Frame f{cx + 40, cy + 10, kCellW - 50, kCellH - 45, lo, hi};
-      Axis(svg, f, Missions()[r] == shepherd::Mission::kHerding);
+      Axis(svg, f, counts);
       const double slot = f.w / std::max<size_t>(1, methods.size());
       for (size_t i = 0; i < methods.size(); ++i) {
         const double mid = f.x + slot * (i + 0.5);
@@ -146,6 +165,15 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
            "Notched box-plots of the assessment scores; notches: median +- 1.58 IQR / sqrt(n) "
            "(R's boxplot). Each box: the observations of one method in one scenario.",
            "font-size=\"10\" fill=\"#444444\"");
+  if (!clipped_n.empty()) {
+    const auto [lo_n, hi_n] = std::minmax_element(clipped_n.begin(), clipped_n.end());
+    svg.Text(kLeft, svg.height() - 2,
+             absl::StrCat("Notches reaching beyond the hinges are clipped to them (", clipped_n.size(),
+                          clipped_n.size() == 1 ? " box" : " boxes", ", n = ", *lo_n,
+                          *hi_n != *lo_n ? absl::StrCat("-", *hi_n) : "",
+                          "): too few observations for a notch, where R warns."),
+             "font-size=\"9\" fill=\"#a04000\" class=\"notch-note\"");
+  }
   return svg.Finish("id=\"boxplots\"");
 }
 
