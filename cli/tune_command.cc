@@ -19,6 +19,7 @@
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
+#include "shepherd/local/irace_configurations.h"
 #include "shepherd/local/irace_scenario.h"
 #include "shepherd/json/json.h"
 #include "shepherd/local/local_runner.h"
@@ -28,7 +29,8 @@ namespace shepherd::cli {
 namespace {
 
 struct TuneOptions {
-  std::string scenario, parameters, target_runner, instances, exec_dir, test_instances, log;
+  std::string scenario, parameters, target_runner, instances, exec_dir, test_instances, log,
+      configurations;
   std::int64_t budget = 0;
   std::optional<std::uint64_t> seed;
   int parallel = 0;  // 0: the scenario's, else 1
@@ -94,6 +96,7 @@ void RunTune(TuneOptions o) {
     if (!o.seed && scenario->seed) o.seed = scenario->seed;
     if (o.parallel == 0 && scenario->parallel) o.parallel = *scenario->parallel;
     if (o.log.empty()) o.log = scenario->log_file;
+    if (o.configurations.empty()) o.configurations = scenario->configurations_file;
     if (o.test_elites == 0 && scenario->test_nb_elites) o.test_elites = *scenario->test_nb_elites;
     proto::IteratedFRaceOptions& f = *config.mutable_frace();
     if (scenario->digits) f.set_digits(*scenario->digits);
@@ -128,6 +131,13 @@ void RunTune(TuneOptions o) {
   }
   if (o.parallel == 0) o.parallel = 1;
   config.set_parameter_space(ReadFileOrExit(o.parameters, "--parameters"));
+  if (!o.configurations.empty()) {
+    const int digits = config.frace().digits() > 0 ? config.frace().digits() : 4;
+    for (std::string& c : ValueOrExit(local::ReadIraceConfigurations(o.configurations,
+                                                                      config.parameter_space(), digits))) {
+      config.add_initial_configurations(std::move(c));
+    }
+  }
   if (!o.instances.empty()) {
     for (const std::string& line : InstanceLines(ReadFileOrExit(o.instances, "--instances"))) {
       config.add_instances(line);
@@ -274,7 +284,7 @@ void AddTuneCommand(CLI::App& app) {
                   "setting at its default, and parameterFile, train/testInstancesFile/Dir, "
                   "targetRunner, execDir, maxExperiments, seed, parallel, digits, firstTest, "
                   "eachTest, mu, confidence, minNbSurvival, nbIterations, elitistNewInstances, "
-                  "testNbElites, logFile; the flags below override it");
+                  "testNbElites, logFile, configurationsFile; the flags below override it");
   cmd->add_option("--parameters", options->parameters, "irace parameters file");
   cmd->add_option("--target-runner", options->target_runner,
                   "command called as: CMD CONFIG_ID INSTANCE_ID SEED INSTANCE switches...; "
@@ -287,6 +297,9 @@ void AddTuneCommand(CLI::App& app) {
   cmd->add_option("--test-instances", options->test_instances,
                   "test instances file: after the race, the best --test-elites elites run on each");
   cmd->add_option("--test-elites", options->test_elites, "elites tested (irace's testNbElites; default 1)");
+  cmd->add_option("--configurations", options->configurations,
+                  "initial configurations of the first race (irace's configurationsFile: a table, "
+                  "a header of parameter names, one configuration a line, NA if inactive)");
   cmd->add_option("--log", options->log,
                   "write the race log here, one JSON object a line (irace's logFile; a .Rdata name "
                   "becomes .jsonl)");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package Shepherd needs to build, test and run (as root, or via sudo).
 # Usage: scripts/install-deps.sh [--with-extras]
-#   --with-extras  also the tools of the optional tests: irace (R), Chromium, Slurm.
+#   --with-extras  also the tools of the optional tests: irace (R), Chromium, Slurm, and
+#                  Graphviz (the README's `dot` command, run by scripts/readme_check.sh).
 set -euo pipefail
 
 packages=(
@@ -15,7 +16,7 @@ packages=(
   libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium)
+extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium graphviz)
 if [[ "${1:-}" == "--with-extras" ]]; then
   packages+=("${extras[@]}")
 fi

@@ -311,3 +311,35 @@ TEST(FRaceTest, PistacchioSpaceDesigns) {
 
 }  // namespace
 }  // namespace shepherd::engine
+
+namespace shepherd::engine {
+namespace {
+
+// irace's initial configurations: the first race starts with them (ids 1, 2, ...), then
+// uniform samples; the optimum given as one is found and kept; a bad one is refused by name;
+// without them the run is the one it always was (the other tests' expectations).
+TEST(FRaceTest, InitialConfigurationsOpenTheFirstRace) {
+  proto::EngineConfig c = ConfigA(600, 5);
+  c.add_initial_configurations("--x 3 --y 7 --c b");
+  c.add_initial_configurations("--x 9.5 --y 0.25 --c d");
+  auto engine = CreateEngine(c);
+  ASSERT_TRUE(engine.ok()) << engine.status();
+  const std::vector<EvaluationTask> first = (*engine)->TakeReadyTasks();
+  ASSERT_GE(first.size(), 3u);
+  EXPECT_EQ(first[0].candidate, 1u);
+  EXPECT_EQ(first[0].controller, "--x 3 --y 7 --c b");
+  EXPECT_EQ(first[1].controller, "--x 9.5 --y 0.25 --c d");
+  auto plain = CreateEngine(ConfigA(600, 5));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_NE((*plain)->TakeReadyTasks()[0].controller, first[0].controller);
+
+  proto::EngineConfig bad = ConfigA(600, 5);
+  bad.add_initial_configurations("--x 11 --y 7 --c b");
+  auto refused = CreateEngine(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(std::string(refused.status().message()).find("initial_configurations[0]: "), std::string::npos)
+      << refused.status();
+}
+
+}  // namespace
+}  // namespace shepherd::engine

@@ -72,6 +72,15 @@ class FRaceEngine : public Engine {
       if (p.type == ParameterType::kReal) digits = p.digits;
     }
     options_.soft_restart_threshold = std::pow(10.0, -digits);
+    for (int i = 0; i < config_.initial_configurations_size(); ++i) {
+      auto c = space_.FromCommandLine(config_.initial_configurations(i));
+      absl::Status valid = c.ok() ? space_.Validate(*c) : c.status();
+      if (!valid.ok()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("initial_configurations[", i, "]: ", valid.message()));
+      }
+      initial_.push_back(std::move(*c));
+    }
     nb_iterations_ = f.iterations() > 0 ? f.iterations() : static_cast<int>(derived);
     remaining_budget_ = config_.budget();
     const std::int64_t minimum = MinimumBudget();
@@ -344,7 +353,11 @@ class FRaceEngine : public Engine {
     }
     std::vector<std::uint64_t> members;
     if (first_race_) {
-      for (std::int64_t i = 0; i < n_conf; ++i) members.push_back(AddCandidate(SampleUniform(space_, rng_), 0));
+      // The given configurations first (all of them), then uniform samples up to n_conf.
+      for (const Configuration& c : initial_) members.push_back(AddCandidate(c, 0));
+      for (std::int64_t i = static_cast<std::int64_t>(initial_.size()); i < n_conf; ++i) {
+        members.push_back(AddCandidate(SampleUniform(space_, rng_), 0));
+      }
     } else {
       const int n_new = static_cast<int>(n_conf - n_elites);
       std::map<std::uint64_t, Model> updated;
@@ -484,6 +497,7 @@ class FRaceEngine : public Engine {
   int seen_instances_ = 0;  // rows 0..seen-1 have results (irace's nrow(experiments))
   int soft_restarts_ = 0;
   std::vector<InstanceRow> instances_;
+  std::vector<Configuration> initial_;  // config_.initial_configurations, parsed
   std::vector<Candidate> candidates_;  // id - 1
   std::map<std::uint64_t, Model> models_;  // by elite id
   std::vector<std::uint64_t> elites_;      // best first
