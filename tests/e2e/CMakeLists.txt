@@ -36,3 +36,7 @@ add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)
 shepherd_test(e2e_interrupt_test SOURCES interrupt_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_interrupt_test shepherd-master shepherd-worker shepherd)
+shepherd_test(e2e_tune_irace_test SOURCES tune_irace_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 300)
+shepherd_test_needs(e2e_tune_irace_test IRACE)
+add_dependencies(e2e_tune_irace_test shepherd synthetic_target)

@@ -20,3 +20,5 @@ target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/mast
 shepherd_test(service_huge_budget_test SOURCES huge_budget_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
 shepherd_test(service_job_stop_test SOURCES job_stop_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
+shepherd_test(service_queued_test SOURCES queued_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
+              TIMEOUT 120)

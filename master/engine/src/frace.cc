@@ -50,9 +50,11 @@ class FRaceEngine : public Engine {
   absl::Status Init() {
     const auto& f = config_.frace();
     if (f.iterations() < 0 || f.min_survivors() < 0 || f.first_test() < 0 || f.mu() < 0 ||
-        f.elitist_new_instances() < 0 || f.max_configurations() < 0 || f.confidence() < 0 ||
+        f.elitist_new_instances() < 0 || f.max_configurations() < 0 || f.each_test() < 0 ||
+        f.digits() < 0 || f.digits() > 15 || f.confidence() < 0 ||
         f.confidence() >= 1) {
-      return absl::InvalidArgumentError("frace: options must be >= 0 and confidence < 1");
+      return absl::InvalidArgumentError(
+          "frace: options must be >= 0, digits <= 15 and confidence < 1");
     }
     if (config_.instances_size() == 0) return absl::InvalidArgumentError("instances: none given");
     n_param_ = space_.NumFreeParameters();
@@ -61,6 +63,7 @@ class FRaceEngine : public Engine {
     options_.iterations = f.iterations();
     options_.min_survivors = f.min_survivors() > 0 ? f.min_survivors() : static_cast<int>(derived);
     if (f.first_test() > 0) options_.first_test = f.first_test();
+    if (f.each_test() > 0) options_.each_test = f.each_test();
     if (f.mu() > 0) options_.mu = f.mu();
     if (f.confidence() > 0) options_.confidence = f.confidence();
     if (f.elitist_new_instances() > 0) options_.elitist_new_instances = f.elitist_new_instances();
@@ -70,6 +73,15 @@ class FRaceEngine : public Engine {
       if (p.type == ParameterType::kReal) digits = p.digits;
     }
     options_.soft_restart_threshold = std::pow(10.0, -digits);
+    for (int i = 0; i < config_.initial_configurations_size(); ++i) {
+      auto c = space_.FromCommandLine(config_.initial_configurations(i));
+      absl::Status valid = c.ok() ? space_.Validate(*c) : c.status();
+      if (!valid.ok()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("initial_configurations[", i, "]: ", valid.message()));
+      }
+      initial_.push_back(std::move(*c));
+    }
     nb_iterations_ = f.iterations() > 0 ? f.iterations() : static_cast<int>(derived);
     remaining_budget_ = config_.budget();
     const std::int64_t minimum = MinimumBudget();
@@ -345,7 +357,11 @@ class FRaceEngine : public Engine {
     }
     std::vector<std::uint64_t> members;
     if (first_race_) {
-      for (std::int64_t i = 0; i < n_conf; ++i) members.push_back(AddCandidate(SampleUniform(space_, rng_), 0));
+      // The given configurations first (all of them), then uniform samples up to n_conf.
+      for (const Configuration& c : initial_) members.push_back(AddCandidate(c, 0));
+      for (std::int64_t i = static_cast<std::int64_t>(initial_.size()); i < n_conf; ++i) {
+        members.push_back(AddCandidate(SampleUniform(space_, rng_), 0));
+      }
     } else {
       const int n_new = static_cast<int>(n_conf - n_elites);
       std::map<std::uint64_t, Model> updated;
@@ -486,6 +502,7 @@ class FRaceEngine : public Engine {
   int seen_instances_ = 0;  // rows 0..seen-1 have results (irace's nrow(experiments))
   int soft_restarts_ = 0;
   std::vector<InstanceRow> instances_;
+  std::vector<Configuration> initial_;  // config_.initial_configurations, parsed
   std::vector<Candidate> candidates_;  // id - 1
   std::map<std::uint64_t, Model> models_;  // by elite id
   std::vector<std::uint64_t> elites_;      // best first
@@ -511,7 +528,8 @@ absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {
           "parameter_space: Pistacchio's space (configs/pistacchio/parameters.txt) was not compiled in");
     }
   }
-  auto space = ParameterSpace::ParseIrace(text);
+  const int digits = config.frace().digits();
+  auto space = ParameterSpace::ParseIrace(text, digits > 0 && digits <= 15 ? digits : 4);
   if (!space.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("parameter_space: ", space.status().message()));
   }
