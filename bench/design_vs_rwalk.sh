@@ -13,7 +13,7 @@ out=${OUT_DIR:-$(mktemp -d)}
 mkdir -p "$out"
 assess() {  # scenario controller-text -> "mean median"
   "$shepherd" simulate --scenario "$1" --seeds 100000-100019 --shepherd "$2" --json |
-    sed -E 's/.*"cost":([^,}]*).*/\1/' | sort -g |
+    grep '"cost":' | sed -E 's/.*"cost":([^,}]*).*/\1/' | sort -g |  # not the final summary object
     awk '{ v[NR] = $1; s += $1 } END { m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; printf "%.6g\t%.6g", s / NR, m }'
 }
 for scenario in $scenarios; do

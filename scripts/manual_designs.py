@@ -26,7 +26,9 @@ def costs(binary, scenario, shepherd, seeds):
     out = subprocess.run([binary, "simulate", "--scenario", scenario, "--seeds", seeds,
                           "--json", "--shepherd", shepherd],
                          check=True, capture_output=True, text=True).stdout
-    return [json.loads(line)["cost"] for line in out.splitlines() if line.strip()]
+    # One object per episode, then a final {"summary": ...} object (docs/service.md).
+    rows = [json.loads(line) for line in out.splitlines() if line.strip()]
+    return [r["cost"] for r in rows if "cost" in r]
 
 
 def median_cost(binary, scenario, shepherd, seeds):

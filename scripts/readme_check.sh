@@ -141,6 +141,8 @@ run '$B/shepherd simulate --scenario herding-c2 --seed 1 --json' | tail -1
 run '$B/shepherd simulate --scenario herding-c2 --seeds 1-20 --shepherd manual' | tail -1
 run '$B/shepherd simulate --scenario aggregation-c1 --seed 3 --shepherd "--nstates 1 --s0 8 --clr0 4 --cle0 5" \
                      --trace trace.csv'
+run '$B/shepherd sense --scene configs/scenes/example.txtpb --json' | tail -1
+run '$B/shepherd sense --scene configs/scenes/example.txtpb --steps 10 --wheels 0,12' | tail -1
 run '$B/shepherd design --method pistacchio --scenario herding-c2 --budget 2000 --seed 1' 2>/dev/null | tail -1
 run '$B/shepherd design --method evocmy --scenario dispersion-c2 --budget 2000 --seed 1' 2>/dev/null | tail -1
 run '$B/shepherd design --method pistacchio --scenario aggregation-c1 --budget 2000 --seed 1 --dot fsm.dot' 2>/dev/null | tail -1
