@@ -1,6 +1,8 @@
 // Benchmarks of the design service (docs/service.md), as processes on loopback:
-//   master_bench throughput [--workers K] [--budget N] [--engine synthetic|evocmy]
-//       master throughput with zero-cost workers (shepherd-worker --zero-cost)
+//   master_bench throughput [--workers K] [--threads T] [--budget N]
+//                           [--engine synthetic|evocmy|pistacchio]
+//       master throughput with zero-cost workers (shepherd-worker --zero-cost), and the master's
+//       CPU per evaluation
 //   master_bench scaling [--budget N]
 //       real simulations: evaluations/s with K = 1 and 2 single-thread workers
 //   master_bench overhead [--budget N] [--threads T]
@@ -180,16 +182,28 @@ proto::JobSpec EvoJob(std::int64_t budget, int population, int seeds) {
   return spec;
 }
 
-void Throughput(int workers, std::int64_t budget, const std::string& engine) {
+void Throughput(int workers, int threads, std::int64_t budget, const std::string& engine) {
   const bool synthetic = engine == "synthetic";
-  Service s = StartService("throughput", synthetic, workers, 1, true);
-  // Generations of 100 x 10 evaluations (EvoCMY's shape) for both engines.
-  const proto::JobSpec spec = EvoJob(budget, 100, 10);
+  Service s = StartService("throughput", synthetic, workers, threads, true);
+  // Generations of 100 x 10 evaluations (EvoCMY's shape) for the synthetic and EvoCMY engines;
+  // Iterated F-race with its defaults for pistacchio.
+  proto::JobSpec spec = EvoJob(budget, 100, 10);
+  if (engine == "pistacchio") {
+    spec = proto::JobSpec();
+    spec.set_name("bench");
+    spec.set_method(proto::METHOD_PISTACCHIO);
+    spec.set_scenario("herding-c2");
+    spec.set_budget(budget);
+    spec.set_seed(1);
+  }
+  const double master0 = CpuSeconds(s.pids[0].pid());
   JobRun run = RunJob(s, spec);
-  std::printf("throughput engine=%s zero-cost workers=%d evaluations=%lld seconds=%.3f "
-              "evaluations/s=%.0f\n",
-              engine.c_str(), workers, static_cast<long long>(run.results), run.seconds,
-              static_cast<double>(run.results) / run.seconds);
+  const double master_cpu = CpuSeconds(s.pids[0].pid()) - master0;
+  std::printf("throughput engine=%s zero-cost workers=%d x %d threads evaluations=%lld "
+              "seconds=%.3f evaluations/s=%.0f master_cpu=%.3fs (%.1f us/evaluation)\n",
+              engine.c_str(), workers, threads, static_cast<long long>(run.results), run.seconds,
+              static_cast<double>(run.results) / run.seconds, master_cpu,
+              1e6 * master_cpu / static_cast<double>(run.results));
   Stop(s.pids);
 }
 
@@ -326,7 +340,7 @@ int main(int argc, char** argv) {
   }
   signal(SIGPIPE, SIG_IGN);
   if (what == "throughput" || what == "all") {
-    Throughput(workers, budget > 0 ? budget : 1000000, engine);
+    Throughput(workers, threads, budget > 0 ? budget : 1000000, engine);
   }
   if (what == "scaling" || what == "all") {
     const std::int64_t b = budget > 0 ? budget : 800;

@@ -1,6 +1,9 @@
 #include "irace_text.h"
 
 #include <algorithm>
+#include <charconv>
+#include <string>
+#include <string_view>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -9,30 +12,45 @@
 
 namespace shepherd::irace {
 
+// std::to_chars with a precision is printf's %.*g / %.*e / %.*f in the C locale, and
+// std::from_chars is strtod, both exact by the standard: the same text as the printf version
+// this replaced, without printf's locale and stream set-up (the master formats every sampled
+// configuration's command line with it; ParameterSpaceTest checks it against printf).
+namespace {
+std::string_view ToChars(char* first, char* last, double x, std::chars_format format,
+                         int precision) {
+  const std::to_chars_result r = std::to_chars(first, last, x, format, precision);
+  return std::string_view(first, static_cast<size_t>(r.ptr - first));
+}
+double FromChars(std::string_view text) {
+  double v = 0;
+  std::from_chars(text.data(), text.data() + text.size(), v);
+  return v;
+}
+}  // namespace
+
 std::string FormatNumberR(double x) {
   if (std::isnan(x)) return "NA";
   if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
   if (x == 0.0) return "0";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.15g", x);
-  const double target = std::strtod(buf, nullptr);
+  const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
   for (int p = 1; p <= 15; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, x);
-    if (std::strtod(buf, nullptr) == target) {
+    if (FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, p)) == target) {
       precision = p;
       break;
     }
   }
   // Fixed notation with exactly the digits needed (format(..., scientific = FALSE)).
-  std::snprintf(buf, sizeof buf, "%.*e", precision - 1, x);
-  const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
+  const std::string_view sci =
+      ToChars(buf, buf + sizeof buf, x, std::chars_format::scientific, precision - 1);
+  const int exponent = std::atoi(std::string(sci.substr(sci.find('e') + 1)).c_str());
   const int decimals = std::max(0, precision - 1 - exponent);
   // Fixed notation of a double takes up to 309 digits before the point and about 325 after
   // (found by fuzz/parameter_space_fuzzer: a 64-byte buffer cut 1e63 and up short).
   char fixed[400];
-  std::snprintf(fixed, sizeof fixed, "%.*f", decimals, target);
-  std::string s = fixed;
+  std::string s(ToChars(fixed, fixed + sizeof fixed, target, std::chars_format::fixed, decimals));
   if (s.find('.') != std::string::npos) {
     while (!s.empty() && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();
