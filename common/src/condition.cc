@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "irace_text.h"
@@ -35,15 +36,86 @@ std::string AsString(const Value& v) {
   }
 }
 
+int CompareText(const std::string& x, const std::string& y) {
+  const int c = x.compare(y);
+  return c < 0 ? -1 : (c == 0 ? 0 : 1);
+}
+
 // R comparison of two scalars: -1/0/+1, or nullopt-like 2 for NA.
 int Compare(const Value& a, const Value& b) {
   if (a.is_na() || b.is_na()) return 2;
+  if (a.kind == Value::Kind::kString && b.kind == Value::Kind::kString) {
+    return CompareText(a.text, b.text);  // the common case, without copies
+  }
   if (a.kind == Value::Kind::kString || b.kind == Value::Kind::kString) {
-    const std::string x = AsString(a), y = AsString(b);
-    return x < y ? -1 : (x == y ? 0 : 1);
+    return CompareText(AsString(a), AsString(b));
   }
   const double x = AsNumber(a), y = AsNumber(b);
   return x < y ? -1 : (x == y ? 0 : 1);
+}
+
+// Compare(x, Value::String(text)) without building the value.
+int CompareToText(const Value& x, const std::string& text) {
+  if (x.is_na()) return 2;
+  return CompareText(x.kind == Value::Kind::kString ? x.text : AsString(x), text);
+}
+
+// A leaf's value as a view (no copies): a variable or a literal. False for other nodes.
+struct Scalar {
+  Value::Kind kind = Value::Kind::kNa;
+  double number = 0;
+  const std::string* text = nullptr;
+};
+bool LeafScalar(const Condition& e, const std::vector<Parameter>& params,
+                const Configuration& config, Scalar* out) {
+  using Op = Condition::Op;
+  if (e.op == Op::kString) {
+    *out = {Value::Kind::kString, 0, &e.text};
+    return true;
+  }
+  if (e.op == Op::kNumber) {
+    *out = std::isnan(e.number) ? Scalar{} : Scalar{Value::Kind::kNumber, e.number, nullptr};
+    return true;
+  }
+  if (e.op != Op::kVariable) return false;
+  *out = Scalar{};
+  if (e.variable < 0 || e.variable >= static_cast<int>(config.size())) return true;
+  const double v = config[e.variable];
+  if (IsInactive(v)) return true;
+  const Parameter& p = params[e.variable];
+  if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+    const int k = static_cast<int>(v);
+    if (k >= 0 && k < static_cast<int>(p.values.size())) {
+      *out = {Value::Kind::kString, 0, &p.values[k]};
+    }
+    return true;
+  }
+  if (!std::isnan(v)) *out = {Value::Kind::kNumber, v, nullptr};
+  return true;
+}
+
+// Compare of two leaves (the usual `S0 == "6"`, `N2 > 3`) without building values; nullopt
+// when a side is not a leaf or a string meets a number (then Compare decides).
+std::optional<int> CompareLeaves(const Condition& a, const Condition& b,
+                                 const std::vector<Parameter>& params,
+                                 const Configuration& config) {
+  Scalar x, y;
+  if (!LeafScalar(a, params, config, &x) || !LeafScalar(b, params, config, &y)) {
+    return std::nullopt;
+  }
+  if (x.kind == Value::Kind::kNa || y.kind == Value::Kind::kNa) return 2;
+  if (x.kind == Value::Kind::kString && y.kind == Value::Kind::kString) {
+    return CompareText(*x.text, *y.text);
+  }
+  if (x.kind == Value::Kind::kNumber && y.kind == Value::Kind::kNumber) {
+    return x.number < y.number ? -1 : (x.number == y.number ? 0 : 1);
+  }
+  return std::nullopt;
+}
+
+// One item of `x %in% set`: NA matches NA, otherwise equal values match.
+bool InMatches(const Value& x, const Value& item) {
+  return (x.is_na() && item.is_na()) || Compare(x, item) == 0;
 }
 
 }  // namespace
@@ -51,6 +123,9 @@ int Compare(const Value& a, const Value& b) {
 
 using irace::AsNumber;
 using irace::Compare;
+using irace::CompareLeaves;
+using irace::CompareToText;
+using irace::InMatches;
 using irace::Truth;
 using irace::Value;
 using Op = Condition::Op;
@@ -129,7 +204,10 @@ Value Condition::Evaluate(const std::vector<Parameter>& params,
       return Value::Logical(false);
     }
     case Op::kEq: case Op::kNe: case Op::kLt: case Op::kLe: case Op::kGt: case Op::kGe: {
-      const int c = Compare(args[0]->Evaluate(params, config), args[1]->Evaluate(params, config));
+      const std::optional<int> leaves = CompareLeaves(*args[0], *args[1], params, config);
+      const int c = leaves ? *leaves
+                           : Compare(args[0]->Evaluate(params, config),
+                                     args[1]->Evaluate(params, config));
       if (c == 2) return Value::Na();
       switch (op) {
         case Op::kEq: return Value::Logical(c == 0);
@@ -142,12 +220,30 @@ Value Condition::Evaluate(const std::vector<Parameter>& params,
     }
     case Op::kIn: {
       const Value x = args[0]->Evaluate(params, config);
-      const Value set = args[1]->Evaluate(params, config);
-      std::vector<Value> items = set.kind == Value::Kind::kVector ? set.items
-                                                                   : std::vector<Value>{set};
-      for (const auto& item : items) {
-        if (x.is_na() && item.is_na()) return Value::Logical(true);
-        if (Compare(x, item) == 0) return Value::Logical(true);
+      const Condition& set_expr = *args[1];
+      if (set_expr.op == Op::kCall && set_expr.text == "c") {
+        // The usual `x %in% c("a", "b")`: the items one by one, string literals compared in
+        // place (the same answer as building c(...)'s vector: any item that matches).
+        for (const auto& arg : set_expr.args) {
+          if (arg->op == Op::kString) {
+            if (CompareToText(x, arg->text) == 0) return Value::Logical(true);
+            continue;
+          }
+          const Value item = arg->Evaluate(params, config);
+          if (item.kind != Value::Kind::kVector) {
+            if (InMatches(x, item)) return Value::Logical(true);
+            continue;
+          }
+          for (const Value& y : item.items) {
+            if (InMatches(x, y)) return Value::Logical(true);
+          }
+        }
+        return Value::Logical(false);
+      }
+      const Value set = set_expr.Evaluate(params, config);
+      if (set.kind != Value::Kind::kVector) return Value::Logical(InMatches(x, set));
+      for (const Value& item : set.items) {
+        if (InMatches(x, item)) return Value::Logical(true);
       }
       return Value::Logical(false);
     }

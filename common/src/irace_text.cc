@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 namespace shepherd::irace {
 
@@ -29,6 +30,43 @@ double FromChars(std::string_view text) {
 }
 }  // namespace
 
+// The text below for the usual value, a double with a decimal text of at most 15 digits that is
+// not a power of two; nullopt for the others. Its shortest exact text s has d <= 15 digits; the
+// d-digit decimal nearest x is then s itself (two d-digit decimals cannot both read back as x
+// when d <= 15, and the nearest one reads back when x's rounding interval is symmetric, that
+// is, x is not a power of two), so the precision the search below finds is d, its %e exponent
+// is s's, and the fixed text has s's digits.
+namespace {
+std::optional<std::string> FormatShortDecimal(double x) {
+  if (std::fabs(x) < 1e15 && x == std::trunc(x)) {  // an integer: %.0f prints it exactly
+    char out[24];
+    const std::to_chars_result r = std::to_chars(out, out + sizeof out, static_cast<long long>(x));
+    return std::string(out, r.ptr);
+  }
+  int binary_exponent = 0;
+  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return std::nullopt;  // a power of two
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  const std::string_view text(buf, static_cast<size_t>(r.ptr - buf));
+  const size_t e = text.find('e');
+  std::string digits;
+  for (char c : text.substr(0, e)) {
+    if (c >= '0' && c <= '9') digits += c;
+  }
+  const int d = static_cast<int>(digits.size());
+  const int exponent = std::atoi(std::string(text.substr(e + 1)).c_str());
+  if (d > 15 || exponent > d - 1) return std::nullopt;  // 16-17 digits, or a large integer
+  std::string out = x < 0 ? "-" : "";
+  if (exponent >= 0) {
+    out += digits.substr(0, static_cast<size_t>(exponent + 1));
+    if (exponent + 1 < d) out += "." + digits.substr(static_cast<size_t>(exponent + 1));
+  } else {
+    out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+  }
+  return out;
+}
+}  // namespace
+
 std::string FormatNumberR(double x) {
   if (std::isnan(x)) return "NA";
   if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
@@ -36,7 +74,19 @@ std::string FormatNumberR(double x) {
   char buf[64];
   const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
-  for (int p = 1; p <= 15; ++p) {
+  int first = 1;  // the first precision worth trying
+  if (x == target) {
+    if (std::optional<std::string> text = FormatShortDecimal(x)) return *std::move(text);
+    // x has a decimal text of at most 15 digits (sampled values are rounded): no precision
+    // below the digits of its shortest exact text gives x back, so the search starts there.
+    const std::to_chars_result shortest =
+        std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+    const std::string_view text(buf, static_cast<size_t>(shortest.ptr - buf));
+    int digits = 0;
+    for (char c : text.substr(0, text.find('e'))) digits += (c >= '0' && c <= '9') ? 1 : 0;
+    first = std::clamp(digits, 1, 15);
+  }
+  for (int p = first; p <= 15; ++p) {
     if (FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, p)) == target) {
       precision = p;
       break;

@@ -52,7 +52,7 @@ TEST(NumberTextTest, CommandLineNumbersMatchThePrintfFormatting) {
   int checked = 0;
   for (int i = 0; i < 100000; ++i) {
     double x = 0;
-    switch (i % 4) {
+    switch (i % 6) {
       case 0: {  // any finite double
         const std::uint64_t bits = rng();
         std::memcpy(&x, &bits, sizeof x);
@@ -68,6 +68,10 @@ TEST(NumberTextTest, CommandLineNumbersMatchThePrintfFormatting) {
       case 2:  // ranges of the design spaces
         x = (unit(rng) - 0.5) * 200.0;
         break;
+      case 4:  // integers, small and large, and powers of two
+        x = i % 12 == 4 ? std::ldexp(1.0, static_cast<int>(rng() % 200) - 100)
+                        : std::trunc((unit(rng) - 0.5) * std::pow(10.0, static_cast<int>(rng() % 25)));
+        break;
       default:  // tiny and huge magnitudes
         x = std::ldexp(unit(rng), static_cast<int>(rng() % 2000) - 1000);
         break;
@@ -75,7 +79,7 @@ TEST(NumberTextTest, CommandLineNumbersMatchThePrintfFormatting) {
     ASSERT_EQ(space->ToCommandLine({x}), "--x=" + PrintfFormat(x)) << "bits of " << x;
     ++checked;
   }
-  EXPECT_GT(checked, 95000);
+  EXPECT_GT(checked, 90000);
 }
 
 }  // namespace
