@@ -3,6 +3,11 @@
 //                           [--engine synthetic|evocmy|pistacchio]
 //       master throughput with zero-cost workers (shepherd-worker --zero-cost), and the master's
 //       CPU per evaluation
+//   master_bench cluster [--cores C] [--emulate-ms M] [--jobs J] [--seconds S]
+//       an emulated cluster: C worker threads (up to 256 a worker) that each sleep M ms an
+//       evaluation (shepherd-worker --emulate-ms), J paper-protocol jobs at once (Pistacchio and
+//       EvoCMY, budget 100 000 each, alternating); evaluations/s over S seconds against the
+//       ideal C x 1000 / M
 //   master_bench scaling [--budget N]
 //       real simulations: evaluations/s with K = 1 and 2 single-thread workers
 //   master_bench overhead [--budget N] [--threads T]
@@ -83,7 +88,7 @@ struct Service {
 };
 
 Service StartService(const std::string& name, bool synthetic_engine, int workers, int threads,
-                     bool zero_cost) {
+                     bool zero_cost, int emulate_ms = 0) {
   Service s;
   s.dir = (fs::temp_directory_path() / ("shepherd-bench-" + name + "-" + std::to_string(getpid())))
               .string();
@@ -107,6 +112,10 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
                                       "--master", s.listen, "--threads", std::to_string(threads),
                                       "--log-level", "warn"};
     if (zero_cost) wargs.push_back("--zero-cost");
+    if (emulate_ms > 0) {
+      wargs.push_back("--emulate-ms");
+      wargs.push_back(std::to_string(emulate_ms));
+    }
     // Extra worker flags for experiments, e.g. SHEPHERD_BENCH_WORKER_ARGS="--prefetch 2".
     if (const char* extra = std::getenv("SHEPHERD_BENCH_WORKER_ARGS")) {
       std::istringstream words(extra);
@@ -218,6 +227,63 @@ double Scaling(int workers, std::int64_t budget) {
   return rate;
 }
 
+// The results of every job on the service so far.
+std::int64_t ResultsSoFar(client::Client& client, const std::vector<std::uint64_t>& jobs) {
+  std::int64_t total = 0;
+  for (std::uint64_t id : jobs) {
+    proto::Envelope req;
+    req.mutable_get_job_status()->set_job_id(id);
+    auto st = client.Call(req);
+    if (st.ok()) total += st->job_status().results();
+  }
+  return total;
+}
+
+void Cluster(int cores, int emulate_ms, int jobs, double seconds) {
+  const int workers = (cores + 255) / 256;
+  Service s = StartService("cluster", false, workers, cores / workers, false, emulate_ms);
+  client::Client client(s.listen, 10000);
+  std::vector<std::uint64_t> ids;
+  for (int j = 0; j < jobs; ++j) {
+    proto::JobSpec spec;
+    spec.set_name("cluster");
+    spec.set_method(j % 2 == 0 ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY);
+    spec.set_scenario("herding-c2");
+    spec.set_budget(100000);
+    spec.set_seed(static_cast<std::uint64_t>(j + 1));
+    proto::Envelope submit;
+    *submit.mutable_submit_job()->mutable_spec() = spec;
+    auto reply = client.Call(submit);
+    if (!reply.ok() || !reply->has_submit_job_reply()) {
+      std::fprintf(stderr, "submit failed\n");
+      std::exit(1);
+    }
+    ids.push_back(reply->submit_job_reply().job_id());
+  }
+  // Warm-up: the first evaluations take M ms to come back; then a window of S seconds.
+  std::this_thread::sleep_for(std::chrono::milliseconds(std::max(1000, 4 * emulate_ms)));
+  const double master0 = CpuSeconds(s.pids[0].pid());
+  double workers0 = 0;
+  for (size_t w = 1; w < s.pids.size(); ++w) workers0 += CpuSeconds(s.pids[w].pid());
+  const std::int64_t results0 = ResultsSoFar(client, ids);
+  const auto start = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  const std::int64_t results1 = ResultsSoFar(client, ids);
+  const double window =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double master_cpu = CpuSeconds(s.pids[0].pid()) - master0;
+  double worker_cpu = -workers0;
+  for (size_t w = 1; w < s.pids.size(); ++w) worker_cpu += CpuSeconds(s.pids[w].pid());
+  const double rate = static_cast<double>(results1 - results0) / window;
+  const double ideal = cores * 1000.0 / emulate_ms;
+  std::printf("cluster cores=%d (%d workers x %d threads) emulate-ms=%d jobs=%d window=%.1fs "
+              "evaluations/s=%.0f ideal=%.0f efficiency=%.1f%% master_cpu=%.0f%% of a core "
+              "workers_cpu=%.0f%% of a core\n",
+              cores, workers, cores / workers, emulate_ms, jobs, window, rate, ideal,
+              100 * rate / ideal, 100 * master_cpu / window, 100 * worker_cpu / window);
+  Stop(s.pids);
+}
+
 // A job run on a one-worker service, with the CPU its master and its worker used for the job
 // only (not start-up): the differences over the job.
 struct MeasuredJob {
@@ -327,12 +393,18 @@ int main(int argc, char** argv) {
   int threads = 1;  // overhead: simulation threads of its one worker
   std::int64_t budget = 0;
   std::string engine = "synthetic";
+  int cores = 16, emulate_ms = 8, jobs = 16;
+  double seconds = 20;
   for (int i = 2; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--workers") workers = std::stoi(argv[i + 1]);
     else if (flag == "--budget") budget = std::stoll(argv[i + 1]);
     else if (flag == "--threads") threads = std::stoi(argv[i + 1]);
     else if (flag == "--engine") engine = argv[i + 1];
+    else if (flag == "--cores") cores = std::stoi(argv[i + 1]);
+    else if (flag == "--emulate-ms") emulate_ms = std::stoi(argv[i + 1]);
+    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
+    else if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
     else {
       std::fprintf(stderr, "master_bench: unknown flag %s\n", flag.c_str());
       return 1;
@@ -342,6 +414,7 @@ int main(int argc, char** argv) {
   if (what == "throughput" || what == "all") {
     Throughput(workers, threads, budget > 0 ? budget : 1000000, engine);
   }
+  if (what == "cluster") Cluster(cores, emulate_ms, jobs, seconds);
   if (what == "scaling" || what == "all") {
     const std::int64_t b = budget > 0 ? budget : 800;
     const double one = Scaling(1, b);

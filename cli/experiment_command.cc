@@ -9,6 +9,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
+#include "shepherd/command_line/command_line.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 
@@ -27,6 +28,7 @@ struct ExperimentOptions {
   std::string curve_key;
   bool local = false;
   int threads = 2;
+  int jobs_at_once = 8;
 };
 
 void RunExperimentCommand(const ExperimentOptions& opt) {
@@ -43,6 +45,7 @@ void RunExperimentCommand(const ExperimentOptions& opt) {
   experiment::RunOptions options;
   options.threads = opt.threads;
   options.master = opt.master;
+  options.jobs_at_once = opt.jobs_at_once;
   options.master_curve_key = opt.curve_master_key;
   options.curve_key = opt.curve_key;
   options.progress = &std::cout;
@@ -76,6 +79,10 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_option("--master", opt->master, "run the design runs as jobs on this master (tcp://HOST:PORT)");
   AddCurveOptions(cmd, &opt->curve_master_key, &opt->curve_key);
   cmd->add_flag("--local", opt->local, "run everything in this process (the default)");
+  cmd->add_option("--jobs-at-once", opt->jobs_at_once,
+                  "with --master: design runs submitted at once (results written in plan order)")
+      ->capture_default_str()
+      ->check(command_line::IntegerRange(1, 256));
   cmd->add_option("--threads", opt->threads, "simulations at a time with --local")
       ->capture_default_str();
   cmd->callback([opt] { RunExperimentCommand(*opt); });

@@ -1,7 +1,9 @@
 // shepherd-worker: runs evaluations for a Shepherd master.
-//   shepherd-worker --master tcp://HOST:PORT [--threads K] [--zero-cost] [--log-level L]
+//   shepherd-worker --master tcp://HOST:PORT [--threads K] [--zero-cost | --emulate-ms N]
+//                   [--log-level L]
 //                   [--curve-master-key MASTER.pub --curve-key WORKER.key]
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -31,6 +33,12 @@ int main(int argc, char** argv) {
       ->check(shepherd::command_line::IntegerRange(1, shepherd::worker::kMaxThreads));
   app.add_flag("--zero-cost", options.zero_cost,
                "answer with the synthetic evaluator, instantly (benchmarks of the service)");
+  int emulate_ms = 0;
+  app.add_option("--emulate-ms", emulate_ms,
+                 "answer with the synthetic evaluator after sleeping N ms an evaluation, on the "
+                 "simulation threads (an emulated cluster: many threads on few cores)")
+      ->check(shepherd::command_line::IntegerRange(1, 600000))
+      ->excludes("--zero-cost");
   app.add_option("--prefetch", prefetch,
                  "evaluations held per thread (default 8; 512 with --zero-cost)")
       ->check(shepherd::command_line::IntegerRange(1, shepherd::worker::kMaxPrefetch));
@@ -52,6 +60,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   if (auto code = shepherd::command_line::Parse(app, argc, argv, "shepherd-worker")) return *code;
   options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 8);
+  if (emulate_ms > 0) {
+    // Sleeps, not spins: the thread stands for a core that simulates for N ms.
+    options.evaluate = [instant = shepherd::worker::ZeroCostEvaluator(),
+                        wait = std::chrono::milliseconds(emulate_ms)](
+                           const shepherd::proto::Evaluation& e,
+                           const shepherd::proto::SimulationSettings& s) {
+      std::this_thread::sleep_for(wait);
+      return instant(e, s);
+    };
+  }
   if (absl::Status st = shepherd::InitLogging(log_level, "shepherd-worker"); !st.ok()) {
     std::cerr << "shepherd-worker: " << st.message() << "\n";
     return EXIT_FAILURE;

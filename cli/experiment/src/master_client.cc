@@ -42,7 +42,7 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
                             const std::string& curve_master_key, const std::string& curve_key,
                             const Experiment& e, const PlannedRun& run,
                             const std::atomic<bool>* stop, std::ostream* progress,
-                            MasterDesign& out) {
+                            MasterDesign& out, const std::atomic<bool>* abandon) {
   auto curve = shepherd::LoadCurveClientKeys(curve_master_key, curve_key);
   if (!curve.ok()) return curve.status();
   client::Client client(endpoint, timeout_ms, *curve);
@@ -51,7 +51,7 @@ absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
   const std::uint64_t job_id = submitted->job_id();
   auto last_line = std::chrono::steady_clock::now();
   while (true) {
-    if (stop != nullptr && stop->load()) {
+    if ((stop != nullptr && stop->load()) || (abandon != nullptr && abandon->load())) {
       (void)client.Cancel(job_id);
       return absl::CancelledError("stopped");
     }

@@ -1,9 +1,11 @@
 #include "shepherd/experiment/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -93,6 +95,10 @@ class Runner {
  public:
   Runner(const Experiment& e, fs::path dir, const RunOptions& options)
       : e_(e), dir_(std::move(dir)), options_(options) {}
+  ~Runner() {
+    abandon_.store(true);
+    for (auto& [position, run] : launched_) run.wait();  // their jobs cancelled
+  }
 
   absl::StatusOr<RunSummary> Run();
 
@@ -104,8 +110,14 @@ class Runner {
   void Say(const std::string& line) {
     if (options_.progress) *options_.progress << line << std::endl;
   }
-  // Designs one automatic run; fills the rows. Cancelled if a stop was requested.
-  absl::Status Design(const PlannedRun& run, DesignRow& design, std::vector<EvaluationRow>& rows);
+  // Designs one automatic run (plan[position]); fills the rows. Cancelled if a stop was
+  // requested. On a master: waits for the job LaunchAhead started.
+  absl::Status Design(const PlannedRun& run, size_t position, DesignRow& design,
+                      std::vector<EvaluationRow>& rows);
+  // On a master: starts the automatic runs from plan[from] on, not designed yet, until
+  // jobs_at_once are under way (each waits for its job on its own thread and connection).
+  // The results are written in plan order by Run, so the folder is the same either way.
+  void LaunchAhead(const std::vector<PlannedRun>& plan, size_t from, const std::set<Key>& designed);
   absl::Status DesignLocally(const PlannedRun& run, DesignRow& design,
                              std::vector<EvaluationRow>& rows);
   absl::StatusOr<AssessmentRow> Assess(const PlannedRun& run, const std::string& controller);
@@ -116,6 +128,13 @@ class Runner {
   fs::path dir_;
   const RunOptions& options_;
   RunSummary summary_;
+  struct RemoteRun {
+    absl::Status status;
+    MasterDesign design;
+  };
+  std::map<size_t, std::future<RemoteRun>> launched_;  // by position in the plan
+  // Set when Run returns: jobs launched ahead and not needed any more are cancelled.
+  std::atomic<bool> abandon_{false};
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -246,22 +265,41 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   return WriteDesignFile(run, best->controller, design);
 }
 
-absl::Status Runner::Design(const PlannedRun& run, DesignRow& design,
+void Runner::LaunchAhead(const std::vector<PlannedRun>& plan, size_t from,
+                         const std::set<Key>& designed) {
+  if (options_.master.empty()) return;
+  const size_t at_once = static_cast<size_t>(std::max(1, options_.jobs_at_once));
+  for (size_t i = from; i < plan.size() && launched_.size() < at_once; ++i) {
+    const PlannedRun& run = plan[i];
+    if (!IsAutomatic(run.method) || designed.count(KeyOf(run)) || launched_.count(i)) continue;
+    // One connection a job; only the first in plan order prints its progress.
+    launched_[i] = std::async(std::launch::async, [this, run, first = launched_.empty()] {
+      RemoteRun r;
+      r.status = DesignOnMaster(options_.master, options_.master_timeout_ms,
+                                options_.master_curve_key, options_.curve_key, e_, run,
+                                options_.stop, first ? options_.progress : nullptr, r.design,
+                                &abandon_);
+      return r;
+    });
+  }
+}
+
+absl::Status Runner::Design(const PlannedRun& run, size_t position, DesignRow& design,
                             std::vector<EvaluationRow>& rows) {
   if (options_.master.empty()) return DesignLocally(run, design, rows);
-  MasterDesign remote;
-  absl::Status s = DesignOnMaster(options_.master, options_.master_timeout_ms,
-                                  options_.master_curve_key, options_.curve_key, e_, run,
-                                  options_.stop, options_.progress, remote);
-  if (!s.ok()) return s;
-  rows = std::move(remote.evaluations);
+  auto launched = launched_.find(position);
+  if (launched == launched_.end()) return absl::InternalError("design run not launched");
+  RemoteRun remote = launched->second.get();
+  launched_.erase(launched);
+  if (!remote.status.ok()) return remote.status;
+  rows = std::move(remote.design.evaluations);
   summary_.simulations += static_cast<std::int64_t>(rows.size());
   design.seed = run.run_seed;
   design.engine_seed = EngineSeed(run.run_seed);
   design.budget = e_.budget;
   design.evaluations = static_cast<std::int64_t>(rows.size());
-  design.estimated_cost = remote.estimated_cost;
-  return WriteDesignFile(run, remote.controller, design);
+  design.estimated_cost = remote.design.estimated_cost;
+  return WriteDesignFile(run, remote.design.controller, design);
 }
 
 absl::StatusOr<RunSummary> Runner::Run() {
@@ -285,6 +323,8 @@ absl::StatusOr<RunSummary> Runner::Run() {
                       options_.master.empty()
                           ? absl::StrFormat("%d local threads", std::max(1, options_.threads))
                           : "master " + options_.master));
+  std::set<Key> designed;
+  for (const auto& [key, design] : designs) designed.insert(key);
   int position = 0;
   for (const PlannedRun& run : plan) {
     ++position;
@@ -295,6 +335,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
       summary_.stopped = true;
       break;
     }
+    LaunchAhead(plan, static_cast<size_t>(position - 1), designed);
     const auto run_start = std::chrono::steady_clock::now();
     const std::string name = RunKey(run.method, run.scenario, run.run);
     auto found = designs.find(key);
@@ -309,7 +350,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
       if (IsAutomatic(run.method)) {
         Say(absl::StrFormat("[%d/%d] %s: designing (budget %d, seed %d)", position,
                             summary_.planned, name, e_.budget, run.run_seed));
-        absl::Status s = Design(run, design, rows);
+        absl::Status s = Design(run, static_cast<size_t>(position - 1), design, rows);
         if (absl::IsCancelled(s)) {
           summary_.stopped = true;
           Say(absl::StrFormat("stopped during %s; it starts over on resume", name));

@@ -263,7 +263,10 @@ void JobLifecycle::MaybeFinish(Job& job) {
   job.work.outstanding.clear();
   job.stored.clear();
   RefreshStatus(job);
-  Checkpoint(job);
+  if (absl::Status st = store_.FinishJob(job.status); !st.ok()) {
+    spdlog::error("job {}: cannot record its end: {}", job.status.job_id(), st.message());
+    fatal_ = st;
+  }
   spdlog::info("job {}: done, best cost {} ({} evaluations)", job.status.job_id(),
                job.status.best().estimated_cost(), job.status.results());
   PublishJob(job, "state");

@@ -518,6 +518,23 @@ absl::Status JobStore::SaveCheckpoint(const proto::JobStatus& status,
   return Exec("COMMIT");
 }
 
+absl::Status JobStore::FinishJob(const proto::JobStatus& status) {
+  if (absl::Status st = Exec("BEGIN IMMEDIATE"); !st.ok()) return st;
+  absl::Status st = UpdateJob(status);
+  if (auto p = st.ok() ? Prepare("DELETE FROM checkpoints WHERE job_id=?") : st; !p.ok()) {
+    st = p.status();
+  } else {
+    Stmt s{*p};
+    sqlite3_bind_int64(s.s, 1, ToSql(status.job_id()));
+    if (sqlite3_step(s.s) != SQLITE_DONE) st = Error("delete checkpoint");
+  }
+  if (!st.ok()) {
+    Exec("ROLLBACK").IgnoreError();
+    return st;
+  }
+  return Exec("COMMIT");
+}
+
 absl::StatusOr<std::optional<std::string>> JobStore::LoadCheckpoint(std::uint64_t job_id) {
   auto p = Prepare("SELECT engine_state FROM checkpoints WHERE job_id=?");
   if (!p.ok()) return p.status();

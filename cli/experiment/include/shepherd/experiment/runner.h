@@ -21,6 +21,9 @@ struct RunOptions {
   int master_timeout_ms = 5000;    // per request to the master
   std::string master_curve_key;    // the master's .pub file: talk to it with CURVE
   std::string curve_key;           // with master_curve_key: this client's key pair file
+  // With a master: design runs under way at once (each a job; the results are written in plan
+  // order either way). The master's --max-open-jobs-per-client (16) bounds it.
+  int jobs_at_once = 8;
   std::ostream* progress = nullptr;  // live progress lines (none if null)
   double progress_interval_s = 10.0;  // between progress lines within a design run
   // Polled between simulations: true stops the experiment (the current run is dropped).

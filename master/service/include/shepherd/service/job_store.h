@@ -95,6 +95,9 @@ class JobStore {
   // transaction.
   absl::Status SaveCheckpoint(const proto::JobStatus& status, const std::string& engine_state);
   absl::StatusOr<std::optional<std::string>> LoadCheckpoint(std::uint64_t job_id);
+  // Writes a finished job's row and drops its checkpoint (nothing restores a finished job's
+  // engine: its row and journal are its record), in one transaction.
+  absl::Status FinishJob(const proto::JobStatus& status);
 
   // Writes every evaluation of the job as CSV: job, evaluation, candidate, instance_index,
   // instance, seed, cost, score, worker, wall_seconds.
