@@ -171,6 +171,29 @@ TEST(JobStoreTest, CheckpointsReplaceEachOtherAndKeepBinaryData) {
   EXPECT_EQ((*store)->GetJob(*id)->state(), proto::JOB_RUNNING);
 }
 
+TEST(JobStoreTest, AFinishedJobKeepsItsRowAndDropsItsCheckpoint) {
+  std::string dir = test::TempDir("store");
+  auto store = JobStore::Open(dir + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  auto id = (*store)->InsertJob(test::SyntheticJob(10, 1), 0);
+  ASSERT_TRUE(id.ok());
+  proto::JobStatus s;
+  s.set_job_id(*id);
+  s.set_state(proto::JOB_RUNNING);
+  s.set_results(4);
+  ASSERT_TRUE((*store)->SaveCheckpoint(s, "state").ok());
+  s.set_state(proto::JOB_DONE);
+  s.set_results(10);
+  ASSERT_TRUE((*store)->FinishJob(s).ok());
+  auto checkpoint = (*store)->LoadCheckpoint(*id);
+  ASSERT_TRUE(checkpoint.ok());
+  EXPECT_FALSE(checkpoint->has_value());
+  EXPECT_EQ((*store)->GetJob(*id)->state(), proto::JOB_DONE);
+  EXPECT_EQ((*store)->GetJob(*id)->results(), 10);
+  s.set_job_id(*id + 1);  // no such job: refused, nothing changed
+  EXPECT_FALSE((*store)->FinishJob(s).ok());
+}
+
 TEST(JobStoreTest, CsvHasEveryEvaluationWithExactCosts) {
   std::string dir = test::TempDir("store");
   auto store = JobStore::Open(dir + "/jobs.db");
