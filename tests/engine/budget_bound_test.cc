@@ -122,7 +122,14 @@ TEST(BudgetBoundTest, AnEvoCMYGenerationIsBounded) {
   ev->set_seeds_per_generation(10);
   engine = CreateEngineForJob(spec);
   ASSERT_TRUE(engine.ok()) << engine.status();
-  EXPECT_EQ((*engine)->TakeReadyTasks().size(), 10000u);
+  // The generation of 10 000 comes in pieces of at most 1 024 a call, all of it before a result.
+  size_t handed_out = 0;
+  for (int call = 0; call < 20; ++call) {
+    const size_t n = (*engine)->TakeReadyTasks().size();
+    EXPECT_LE(n, 1024u);
+    handed_out += n;
+  }
+  EXPECT_EQ(handed_out, 10000u);
 }
 
 }  // namespace

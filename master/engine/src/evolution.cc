@@ -20,6 +20,8 @@ namespace {
 constexpr int kMaxPopulation = 10000;
 constexpr int kMaxSeedsPerGeneration = 1000;
 constexpr std::int64_t kMaxGenerationTasks = 100000;
+// Tasks a TakeReadyTasks hands out at most (docs/service.md, "Work per request").
+constexpr size_t kTasksAtOnce = 1024;
 constexpr int kGenomeSize = kEvoWeights;  // 8 outputs x 24 inputs (common/genome_text.h)
 constexpr double kWeightLimit = kEvoWeightBound;
 // The mutation treats the last 20% of the genome differently; 20% of 192 is 38.4 weights,
@@ -95,14 +97,19 @@ class EvolutionEngine : public Engine {
     for (auto& task : *state_.mutable_tasks()) {
       if (!task.has_result()) task.set_handed_out(false);
     }
+    scan_ = 0;
     generation_results_ = static_cast<int>(std::count_if(
         state_.tasks().begin(), state_.tasks().end(), [](const auto& t) { return t.has_result(); }));
     return absl::OkStatus();
   }
 
   std::vector<EvaluationTask> TakeReadyTasks() override {
+    // At most kTasksAtOnce a call, in task order (a large generation is handed out over
+    // several calls: each formats at most that many genomes, a bounded piece of the loop).
     std::vector<EvaluationTask> out;
-    for (auto& task : *state_.mutable_tasks()) {
+    auto& tasks = *state_.mutable_tasks();
+    for (; scan_ < static_cast<size_t>(tasks.size()) && out.size() < kTasksAtOnce; ++scan_) {
+      auto& task = tasks[static_cast<int>(scan_)];
       if (task.handed_out()) continue;
       task.set_handed_out(true);
       out.push_back(MakeTask(task));
@@ -206,6 +213,7 @@ class EvolutionEngine : public Engine {
     }
     SaveRng(rng);
     state_.clear_tasks();
+    scan_ = 0;
     generation_results_ = 0;
     for (auto& ind : *state_.mutable_population()) {
       ind.set_generation_cost_sum(0.0);
@@ -294,6 +302,7 @@ class EvolutionEngine : public Engine {
   proto::EvolutionState state_;
   // Genome lines of the current population by individual id; derived from state_, not saved.
   mutable std::unordered_map<std::uint64_t, std::string> genome_cache_;
+  size_t scan_ = 0;  // tasks before it were handed out (TakeReadyTasks resumes there)
   // Tasks of the current generation with a result (derived from state_, not saved): the
   // generation ends when it reaches tasks_size(), without scanning the tasks on every result.
   int generation_results_ = 0;

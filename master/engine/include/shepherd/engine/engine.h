@@ -3,13 +3,15 @@
 // local evaluator and `shepherd tune` all drive engines through this interface).
 //
 // Contract:
-// - TakeReadyTasks() returns the tasks that are ready to run and have not been returned before
-//   by this object. Results may come back in any order; the engine moves on (next race step,
+// - TakeReadyTasks() returns tasks that are ready to run and have not been returned before by
+//   this object, in task order, possibly only some of them (EvoCMY: at most 1 024 a call, so
+//   that one call is a bounded piece of work); callers call it again after results, and an
+//   empty return means every ready task was handed out. Results may come back in any order; the engine moves on (next race step,
 //   next generation) only when every task it waits for has a result, so the order of arrival
 //   never changes what it does.
 // - All randomness comes from the engine's own generator, part of its state.
 // - SaveState() may be called after any AddResult(). An engine restored from that state
-//   behaves exactly as the saved one would have: its first TakeReadyTasks() returns every task
+//   behaves exactly as the saved one would have: its first TakeReadyTasks() calls return every task
 //   that was handed out but had no result at the time of the save (so a restarted master
 //   re-dispatches them), with the same ids and seeds.
 // - Budget: the total number of tasks ever created never exceeds the configured budget.
