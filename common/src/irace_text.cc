@@ -1,38 +1,106 @@
 #include "irace_text.h"
 
 #include <algorithm>
+#include <charconv>
+#include <string>
+#include <string_view>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 namespace shepherd::irace {
+
+// std::to_chars with a precision is printf's %.*g / %.*e / %.*f in the C locale, and
+// std::from_chars is strtod, both exact by the standard: the same text as the printf version
+// this replaced, without printf's locale and stream set-up (the master formats every sampled
+// configuration's command line with it; ParameterSpaceTest checks it against printf).
+namespace {
+std::string_view ToChars(char* first, char* last, double x, std::chars_format format,
+                         int precision) {
+  const std::to_chars_result r = std::to_chars(first, last, x, format, precision);
+  return std::string_view(first, static_cast<size_t>(r.ptr - first));
+}
+double FromChars(std::string_view text) {
+  double v = 0;
+  std::from_chars(text.data(), text.data() + text.size(), v);
+  return v;
+}
+}  // namespace
+
+// The text below for the usual value, a double with a decimal text of at most 15 digits that is
+// not a power of two; nullopt for the others. Its shortest exact text s has d <= 15 digits; the
+// d-digit decimal nearest x is then s itself (two d-digit decimals cannot both read back as x
+// when d <= 15, and the nearest one reads back when x's rounding interval is symmetric, that
+// is, x is not a power of two), so the precision the search below finds is d, its %e exponent
+// is s's, and the fixed text has s's digits.
+namespace {
+std::optional<std::string> FormatShortDecimal(double x) {
+  if (std::fabs(x) < 1e15 && x == std::trunc(x)) {  // an integer: %.0f prints it exactly
+    char out[24];
+    const std::to_chars_result r = std::to_chars(out, out + sizeof out, static_cast<long long>(x));
+    return std::string(out, r.ptr);
+  }
+  int binary_exponent = 0;
+  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return std::nullopt;  // a power of two
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  const std::string_view text(buf, static_cast<size_t>(r.ptr - buf));
+  const size_t e = text.find('e');
+  std::string digits;
+  for (char c : text.substr(0, e)) {
+    if (c >= '0' && c <= '9') digits += c;
+  }
+  const int d = static_cast<int>(digits.size());
+  const int exponent = std::atoi(std::string(text.substr(e + 1)).c_str());
+  if (d > 15 || exponent > d - 1) return std::nullopt;  // 16-17 digits, or a large integer
+  std::string out = x < 0 ? "-" : "";
+  if (exponent >= 0) {
+    out += digits.substr(0, static_cast<size_t>(exponent + 1));
+    if (exponent + 1 < d) out += "." + digits.substr(static_cast<size_t>(exponent + 1));
+  } else {
+    out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+  }
+  return out;
+}
+}  // namespace
 
 std::string FormatNumberR(double x) {
   if (std::isnan(x)) return "NA";
   if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
   if (x == 0.0) return "0";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.15g", x);
-  const double target = std::strtod(buf, nullptr);
+  const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
-  for (int p = 1; p <= 15; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, x);
-    if (std::strtod(buf, nullptr) == target) {
+  int first = 1;  // the first precision worth trying
+  if (x == target) {
+    if (std::optional<std::string> text = FormatShortDecimal(x)) return *std::move(text);
+    // x has a decimal text of at most 15 digits (sampled values are rounded): no precision
+    // below the digits of its shortest exact text gives x back, so the search starts there.
+    const std::to_chars_result shortest =
+        std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+    const std::string_view text(buf, static_cast<size_t>(shortest.ptr - buf));
+    int digits = 0;
+    for (char c : text.substr(0, text.find('e'))) digits += (c >= '0' && c <= '9') ? 1 : 0;
+    first = std::clamp(digits, 1, 15);
+  }
+  for (int p = first; p <= 15; ++p) {
+    if (FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, p)) == target) {
       precision = p;
       break;
     }
   }
   // Fixed notation with exactly the digits needed (format(..., scientific = FALSE)).
-  std::snprintf(buf, sizeof buf, "%.*e", precision - 1, x);
-  const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
+  const std::string_view sci =
+      ToChars(buf, buf + sizeof buf, x, std::chars_format::scientific, precision - 1);
+  const int exponent = std::atoi(std::string(sci.substr(sci.find('e') + 1)).c_str());
   const int decimals = std::max(0, precision - 1 - exponent);
   // Fixed notation of a double takes up to 309 digits before the point and about 325 after
   // (found by fuzz/parameter_space_fuzzer: a 64-byte buffer cut 1e63 and up short).
   char fixed[400];
-  std::snprintf(fixed, sizeof fixed, "%.*f", decimals, target);
-  std::string s = fixed;
+  std::string s(ToChars(fixed, fixed + sizeof fixed, target, std::chars_format::fixed, decimals));
   if (s.find('.') != std::string::npos) {
     while (!s.empty() && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();
