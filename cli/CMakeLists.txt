@@ -1,7 +1,8 @@
 # The client side: the `shepherd` command-line client (one NAME_command.cc per subcommand, each
 # defining an AddNameCommand(CLI::App&) declared in commands.h) and the libraries only clients
 # use: the client of a master (client/), local runs (local/), experiments (experiment/), the
-# report (report/), the replay viewer (replay/) and `shepherd sense`'s scenes (sense/). None of
+# report (report/), the replay viewer (replay/), `shepherd sense`'s scenes (sense/), the live dashboard
+# (dashboard/) and Graphviz drawings (graphviz/). None of
 # them runs in shepherd-master (docs/architecture.md).
 add_subdirectory(client)
 add_subdirectory(local)
@@ -9,6 +10,8 @@ add_subdirectory(report)
 add_subdirectory(replay)
 add_subdirectory(experiment)
 add_subdirectory(sense)
+add_subdirectory(graphviz)
+add_subdirectory(dashboard)
 
 file(GLOB SHEPHERD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
@@ -16,6 +19,6 @@ add_executable(shepherd ${SHEPHERD_CLI_SOURCES})
 # through shepherd_client and runs engines in-process through shepherd_engine.
 target_link_libraries(shepherd PRIVATE shepherd_common shepherd_sim shepherd_control shepherd_eval
                       shepherd_engine shepherd_job shepherd_local shepherd_client shepherd_curve
-                      shepherd_experiment shepherd_report shepherd_replay shepherd_sense shepherd_command_line CLI11::CLI11
+                      shepherd_experiment shepherd_report shepherd_replay shepherd_sense shepherd_dashboard shepherd_graphviz shepherd_command_line CLI11::CLI11
                       spdlog::spdlog)
 shepherd_defaults(shepherd)

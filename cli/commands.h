@@ -18,6 +18,7 @@ void AddWatchCommand(CLI::App& app);
 void AddResultCommand(CLI::App& app);
 void AddCancelCommand(CLI::App& app);
 void AddWorkersCommand(CLI::App& app);
+void AddDashboardCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
 void AddDesignCommand(CLI::App& app);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   shepherd::cli::AddResultCommand(app);
   shepherd::cli::AddCancelCommand(app);
   shepherd::cli::AddWorkersCommand(app);
+  shepherd::cli::AddDashboardCommand(app);
   shepherd::cli::AddEvaluateCommand(app);
   shepherd::cli::AddTuneCommand(app);
   shepherd::cli::AddDesignCommand(app);

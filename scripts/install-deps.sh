@@ -13,6 +13,7 @@ packages=(
   libspdlog-dev libfmt-dev
   libcli11-dev
   libsqlite3-dev
+  libboost-math-dev libcpp-httplib-dev libgraphviz-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium)

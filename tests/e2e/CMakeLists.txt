@@ -36,3 +36,8 @@ add_dependencies(e2e_worker_stop_test shepherd-master shepherd-worker shepherd)
 shepherd_test(e2e_interrupt_test SOURCES interrupt_e2e_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_interrupt_test shepherd-master shepherd-worker shepherd)
+# The dashboard in headless Chromium (headless_browser.h) against shepherd-master and -worker.
+shepherd_test(e2e_dashboard_test SOURCES dashboard_e2e_test.cc LIBS shepherd_common absl::strings
+              LABELS "e2e;slow" TIMEOUT 300)
+add_dependencies(e2e_dashboard_test shepherd shepherd-master shepherd-worker)
+shepherd_test_needs(e2e_dashboard_test CHROMIUM)
