@@ -17,7 +17,7 @@ shepherd_library(shepherd_common
           src/bounded_file.cc src/utf8.cc src/endpoint.cc src/start_disc.cc
           ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog
-  PRIVATE_LIBS absl::str_format)
+  PRIVATE_LIBS absl::str_format Boost::boost)
 
 add_subdirectory(job)
 add_subdirectory(curve)

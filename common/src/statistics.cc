@@ -5,81 +5,19 @@
 #include <limits>
 #include <numeric>
 
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+
 namespace shepherd {
 namespace {
 
-constexpr double kEpsilon = 1e-16;
-constexpr double kTiny = 1e-300;
-constexpr int kMaxIterations = 10000;
-
-// Series for P(a, x), good when x < a + 1.
-double GammaPSeries(double a, double x) {
-  double term = 1.0 / a;
-  double sum = term;
-  for (int n = 1; n < kMaxIterations; ++n) {
-    term *= x / (a + n);
-    sum += term;
-    if (std::fabs(term) < std::fabs(sum) * kEpsilon) break;
-  }
-  return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
-}
-
-// Continued fraction for Q(a, x) (modified Lentz), good when x >= a + 1.
-double GammaQContinuedFraction(double a, double x) {
-  double b = x + 1.0 - a;
-  double c = 1.0 / kTiny;
-  double d = 1.0 / b;
-  double h = d;
-  for (int i = 1; i < kMaxIterations; ++i) {
-    const double an = -i * (i - a);
-    b += 2.0;
-    d = an * d + b;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = b + an / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::fabs(delta - 1.0) < kEpsilon) break;
-  }
-  return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
-}
-
-// Continued fraction of the incomplete beta function (modified Lentz).
-double BetaContinuedFraction(double x, double a, double b) {
-  const double qab = a + b, qap = a + 1.0, qam = a - 1.0;
-  double c = 1.0;
-  double d = 1.0 - qab * x / qap;
-  if (std::fabs(d) < kTiny) d = kTiny;
-  d = 1.0 / d;
-  double h = d;
-  for (int m = 1; m < kMaxIterations; ++m) {
-    const int m2 = 2 * m;
-    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
-    d = 1.0 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    h *= d * c;
-    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
-    d = 1.0 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::fabs(delta - 1.0) < kEpsilon) break;
-  }
-  return h;
-}
-
-// Upper tail P(T > t) for t >= 0.
-double StudentTUpperTail(double t, double df) {
-  const double x = df / (df + t * t);
-  return 0.5 * RegularizedBeta(x, 0.5 * df, 0.5);
-}
+// Boost.Math with errors as NaN / infinity (never an exception across this file's functions).
+using NoThrow = boost::math::policies::policy<
+    boost::math::policies::domain_error<boost::math::policies::ignore_error>,
+    boost::math::policies::pole_error<boost::math::policies::ignore_error>,
+    boost::math::policies::overflow_error<boost::math::policies::ignore_error>,
+    boost::math::policies::evaluation_error<boost::math::policies::ignore_error>>;
 
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -91,25 +29,18 @@ double Median(std::vector<double> v) {
 
 double RegularizedGammaP(double a, double x) {
   if (x <= 0.0) return 0.0;
-  if (x < a + 1.0) return GammaPSeries(a, x);
-  return 1.0 - GammaQContinuedFraction(a, x);
+  return boost::math::gamma_p(a, x, NoThrow());
 }
 
 double RegularizedGammaQ(double a, double x) {
   if (x <= 0.0) return 1.0;
-  if (x < a + 1.0) return 1.0 - GammaPSeries(a, x);
-  return GammaQContinuedFraction(a, x);
+  return boost::math::gamma_q(a, x, NoThrow());
 }
 
 double RegularizedBeta(double x, double a, double b) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                                a * std::log(x) + b * std::log1p(-x));
-  // The continued fraction converges fast for x < (a + 1) / (a + b + 2); use the symmetry
-  // I_x(a, b) = 1 - I_{1-x}(b, a) otherwise.
-  if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(x, a, b) / a;
-  return 1.0 - front * BetaContinuedFraction(1.0 - x, b, a) / b;
+  return boost::math::ibeta(a, b, x, NoThrow());
 }
 
 double ChiSquareUpperTail(double x, double df) {
@@ -118,32 +49,13 @@ double ChiSquareUpperTail(double x, double df) {
 }
 
 double StudentTCdf(double t, double df) {
-  if (t >= 0.0) return 1.0 - StudentTUpperTail(t, df);
-  return StudentTUpperTail(-t, df);
+  if (std::isnan(t) || !(df > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return boost::math::cdf(boost::math::students_t_distribution<double, NoThrow>(df), t);
 }
 
 double StudentTQuantile(double p, double df) {
   if (!(p > 0.0 && p < 1.0) || !(df > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  if (p == 0.5) return 0.0;
-  if (p < 0.5) return -StudentTQuantile(1.0 - p, df);
-  // Solve P(T > t) = 1 - p for t > 0 by bracketing and bisection on the upper tail, which is
-  // accurate in the far tail where 1 - CDF would cancel.
-  const double tail = 1.0 - p;
-  double lo = 0.0, hi = 1.0;
-  while (StudentTUpperTail(hi, df) > tail) {
-    lo = hi;
-    hi *= 2.0;
-    if (hi > 1e300) return std::numeric_limits<double>::infinity();
-  }
-  for (int i = 0; i < 2000 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (StudentTUpperTail(mid, df) > tail) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
+  return boost::math::quantile(boost::math::students_t_distribution<double, NoThrow>(df), p);
 }
 
 double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
