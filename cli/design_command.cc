@@ -25,6 +25,7 @@ struct DesignOptions {
   int threads = 0;
   bool json = false;
   std::string dot_path;  // --dot: the FSM as a Graphviz file
+  std::string svg_path;  // --svg: the FSM drawn (Graphviz in-process)
 };
 
 std::string JsonString(const std::string& s) {
@@ -80,6 +81,10 @@ void RunDesign(const DesignOptions& o) {
     WriteFsmDotOrExit(design->controller, o.dot_path);
     if (o.dot_path == "-") return;  // stdout holds the graph alone
   }
+  if (!o.svg_path.empty()) {
+    WriteFsmSvgOrExit(design->controller, o.svg_path);
+    if (o.svg_path == "-") return;  // stdout holds the drawing alone
+  }
   const std::int64_t used = (*engine)->GetProgress().budget_used;
   if (o.json) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
@@ -110,9 +115,15 @@ void AddDesignCommand(CLI::App& app) {
   cmd->add_flag("--json", options->json, "print the result as one JSON object");
   cmd->add_option("--dot", options->dot_path,
                   "also write a Pistacchio design as a Graphviz graph to FILE ('-': stdout)");
+  cmd->add_option("--svg", options->svg_path,
+                  "also draw a Pistacchio design as a state machine in SVG to FILE ('-': stdout; "
+                  "Graphviz's library, no `dot` needed)");
   cmd->callback([options] {
     if (!options->dot_path.empty() && options->method != "pistacchio") {
       ExitWithError("--dot: only a Pistacchio design is a finite-state machine");
+    }
+    if (!options->svg_path.empty() && options->method != "pistacchio") {
+      ExitWithError("--svg: only a Pistacchio design is a finite-state machine");
     }
     RunDesign(*options);
   });

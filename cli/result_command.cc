@@ -16,6 +16,7 @@ void AddResultCommand(CLI::App& app) {
   auto options = std::make_shared<ServiceOptions>();
   auto job = std::make_shared<std::uint64_t>(0);
   auto dot_path = std::make_shared<std::string>();
+  auto svg_path = std::make_shared<std::string>();
   auto evaluations_path = std::make_shared<std::string>();
   AddJobArgument(cmd, job.get(), "job id")->required();
   cmd->add_option("--evaluations", *evaluations_path,
@@ -25,14 +26,22 @@ void AddResultCommand(CLI::App& app) {
   cmd->add_option("--dot", *dot_path,
                   "also write the best design (Pistacchio) as a Graphviz graph to FILE ('-': "
                   "stdout)");
+  cmd->add_option("--svg", *svg_path,
+                  "also draw the best design (Pistacchio) as a state machine in SVG to FILE ('-': "
+                  "stdout; Graphviz's library, no `dot` needed)");
   AddServiceOptions(cmd, options.get());
-  cmd->callback([options, job, dot_path, evaluations_path] {
+  cmd->callback([options, job, dot_path, svg_path, evaluations_path] {
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
     const proto::JobResult result = ValueOrExit(client.Result(*job));
     if (!dot_path->empty()) {
       if (!result.has_best()) ExitWithError("--dot: job has no design yet");
       WriteFsmDotOrExit(result.best().controller(), *dot_path);
       if (*dot_path == "-") return;  // stdout holds the graph alone
+    }
+    if (!svg_path->empty()) {
+      if (!result.has_best()) ExitWithError("--svg: job has no design yet");
+      WriteFsmSvgOrExit(result.best().controller(), *svg_path);
+      if (*svg_path == "-") return;  // stdout holds the drawing alone
     }
     if (!evaluations_path->empty()) {
       const std::string csv = client::EvaluationsCsv(*job, ValueOrExit(client.Evaluations(*job)));

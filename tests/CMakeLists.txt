@@ -25,6 +25,6 @@ function(shepherd_test_needs test tool)
   endif()
 endfunction()
 
-foreach(dir common sim sense control eval engine local service client e2e experiment deploy)
+foreach(dir common sim sense control eval engine local service client dashboard e2e experiment deploy)
   add_subdirectory(${dir})
 endforeach()

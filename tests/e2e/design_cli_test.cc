@@ -24,7 +24,7 @@ TEST(DesignCliTest, PistacchioRunWritesItsStateMachineAsAGraph) {
   // 1 008 simulations: the smallest budget Iterated F-race accepts on the 89-parameter space.
   CommandResult r = RunCli(
       "design --method pistacchio --scenario aggregation-c1 --budget 1008 --seed 3 --threads 2 "
-      "--dot " + dot);
+      "--dot " + dot + " --svg " + dot + ".svg");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string marker = "controller: ";
   const std::size_t at = r.output.find(marker);
@@ -35,7 +35,14 @@ TEST(DesignCliTest, PistacchioRunWritesItsStateMachineAsAGraph) {
   ASSERT_TRUE(fsm.ok()) << fsm.status() << ": " << controller;
   // The file is the graph of exactly the design printed.
   EXPECT_EQ(ReadFile(dot), control::FsmToDot(*fsm, "design"));
+  // --svg: the same graph drawn by Graphviz's library, one <g class="node"> per state.
+  const std::string svg = ReadFile(dot + ".svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  std::size_t nodes = 0;
+  for (std::size_t p = 0; (p = svg.find("class=\"node\"", p)) != std::string::npos; ++p) ++nodes;
+  EXPECT_EQ(nodes, fsm->states.size()) << svg;
   std::filesystem::remove(dot);
+  std::filesystem::remove(dot + ".svg");
 }
 
 TEST(DesignCliTest, DotOfAnEvolvedNetworkIsRefusedInOneLine) {
