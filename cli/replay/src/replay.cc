@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "replay_script.h"
 #include "shepherd/report/svg.h"
 #include "shepherd/sim/missions.h"
 
@@ -112,6 +113,30 @@ std::string ScoreChart(const EpisodeTrace& trace, double width, double height) {
                                  Num(plot_w), "\" data-steps=\"", steps, "\""));
 }
 
+// Robot r's readings at every step, "in":[[17 integers] per step] (sensed.h's order: the eight
+// proximity readings x100, the filtered ground 0 black 1 gray 2 white, the camera's seen bits
+// cyan 1 magenta 2 yellow 4, then the three camera vectors x1000), and "fsm":[state per step]
+// (-1: not a state machine).
+std::string SensedJson(const EpisodeTrace& trace, size_t r) {
+  std::string in, fsm;
+  for (size_t t = 0; t < trace.steps.size(); ++t) {
+    const RobotSensed none;
+    const RobotSensed& s = t < trace.sensed.size() && r < trace.sensed[t].size() ? trace.sensed[t][r] : none;
+    std::string v;
+    for (double p : s.in.proximity) absl::StrAppend(&v, v.empty() ? "" : ",", std::lround(p * 100));
+    int seen = 0;
+    for (int c = 0; c < 3; ++c) seen |= s.in.camera[c].seen ? 1 << c : 0;
+    absl::StrAppend(&v, ",", static_cast<int>(s.in.ground), ",", seen);
+    for (int c = 0; c < 3; ++c) {
+      absl::StrAppend(&v, ",", std::lround(s.in.camera[c].vector.x * 1000), ",",
+                      std::lround(s.in.camera[c].vector.y * 1000));
+    }
+    absl::StrAppend(&in, t ? "," : "", "[", v, "]");
+    absl::StrAppend(&fsm, t ? "," : "", s.fsm_state);
+  }
+  return absl::StrCat("\"in\":[", in, "],\"fsm\":[", fsm, "]");
+}
+
 // Positions as integers of 0.1 mm and headings in milliradians keep the page small.
 std::string TraceJson(const EpisodeTrace& trace, const View& view) {
   std::string out = "{";
@@ -137,113 +162,13 @@ std::string TraceJson(const EpisodeTrace& trace, const View& view) {
       leds.push_back(static_cast<char>('0' + static_cast<int>(s.led)));
     }
     const bool shepherd = trace.steps[0][r].role == sim::Role::kShepherd;
-    absl::StrAppend(&out, r ? "," : "", "{\"shepherd\":", shepherd ? "true" : "false",
-                    ",\"x\":[", xs, "],\"y\":[", ys, "],\"h\":[", hs, "],\"led\":\"", leds,
-                    "\"}");
+    absl::StrAppend(&out, r ? "," : "", "{\"id\":", trace.steps[0][r].id,
+                    ",\"shepherd\":", shepherd ? "true" : "false", ",\"x\":[", xs, "],\"y\":[",
+                    ys, "],\"h\":[", hs, "],\"led\":\"", leds, "\",", SensedJson(trace, r), "}");
   }
   out += "]}";
   return out;
 }
-
-constexpr const char* kStyle = R"css(
-body { font-family: sans-serif; margin: 16px; background: #f3f3f3; color: #202020; }
-h1 { font-size: 18px; margin: 0 0 6px 0; }
-#info { font-size: 13px; margin-bottom: 8px; }
-#info code { background: #e4e4e4; padding: 1px 4px; word-break: break-all; }
-#main { display: flex; gap: 16px; align-items: flex-start; flex-wrap: wrap; }
-#side { font-size: 13px; max-width: 400px; }
-#controls { margin: 8px 0; display: flex; gap: 10px; align-items: center; font-size: 13px; }
-#scrub { width: 420px; }
-.legend span.swatch { display: inline-block; width: 12px; height: 12px; border-radius: 50%;
-  vertical-align: middle; margin-right: 4px; }
-#readout { font-size: 15px; margin: 8px 0; }
-)css";
-
-constexpr const char* kScript = R"js(
-(function () {
-  var D = JSON.parse(document.getElementById('trace').textContent);
-  var NS = 'http://www.w3.org/2000/svg';
-  var last = D.score.length - 1;
-  var robots = document.getElementById('robots'), trails = document.getElementById('trails');
-  var scrub = document.getElementById('scrub'), play = document.getElementById('play');
-  var speed = document.getElementById('speed'), trailMode = document.getElementById('trail');
-  var readout = document.getElementById('readout'), cursor = document.getElementById('cursor');
-  var chart = document.getElementById('score-chart');
-  var cl = parseFloat(chart.getAttribute('data-left')), cw = parseFloat(chart.getAttribute('data-width'));
-  function px(v) { return D.half + v * 1e-4 * D.ppm; }
-  function py(v) { return D.half - v * 1e-4 * D.ppm; }
-  var bodies = [], heads = [], paths = [];
-  D.robots.forEach(function (r) {
-    var p = document.createElementNS(NS, 'polyline');
-    p.setAttribute('fill', 'none');
-    p.setAttribute('stroke', r.shepherd ? '#1d4f9a' : '#8a6a10');
-    p.setAttribute('stroke-opacity', '0.55');
-    p.setAttribute('stroke-width', r.shepherd ? '1.6' : '1.2');
-    trails.appendChild(p); paths.push(p);
-    var c = document.createElementNS(NS, 'circle');
-    c.setAttribute('r', D.radius);
-    c.setAttribute('class', r.shepherd ? 'shepherd' : 'sheep');
-    c.setAttribute('stroke', r.shepherd ? '#000000' : '#505050');
-    c.setAttribute('stroke-width', r.shepherd ? '3' : '1');
-    robots.appendChild(c); bodies.push(c);
-    var l = document.createElementNS(NS, 'line');
-    l.setAttribute('stroke', '#000000'); l.setAttribute('stroke-width', '1.5');
-    robots.appendChild(l); heads.push(l);
-  });
-  var step = 0, playing = true, lastTime = null, carry = 0;
-  function show(t) {
-    step = Math.max(0, Math.min(last, t | 0));
-    var from = trailMode.value === 'all' ? 0 : Math.max(0, step - parseInt(trailMode.value, 10));
-    D.robots.forEach(function (r, i) {
-      var x = px(r.x[step]), y = py(r.y[step]), h = r.h[step] * 1e-3;
-      bodies[i].setAttribute('cx', x); bodies[i].setAttribute('cy', y);
-      bodies[i].setAttribute('fill', D.colors[r.led.charCodeAt(step) - 48]);
-      heads[i].setAttribute('x1', x); heads[i].setAttribute('y1', y);
-      heads[i].setAttribute('x2', x + D.radius * Math.cos(h));
-      heads[i].setAttribute('y2', y - D.radius * Math.sin(h));
-      var pts = [];
-      if (trailMode.value !== 'none') {
-        for (var k = from; k <= step; k += 2) pts.push(px(r.x[k]).toFixed(1) + ',' + py(r.y[k]).toFixed(1));
-        pts.push(x.toFixed(1) + ',' + y.toFixed(1));
-      }
-      paths[i].setAttribute('points', pts.join(' '));
-    });
-    scrub.value = step;
-    var cx = cl + cw * step / Math.max(1, last);
-    cursor.setAttribute('x1', cx); cursor.setAttribute('x2', cx);
-    readout.textContent = 't = ' + (step * D.period).toFixed(1) + ' s (step ' + step + ' of ' +
-        last + '), score = ' + D.score[step];
-  }
-  function setPlaying(p) {
-    playing = p; play.textContent = p ? 'Pause' : 'Play'; lastTime = null; carry = 0;
-    if (p && step >= last) show(0);
-  }
-  function tick(now) {
-    if (playing) {
-      if (lastTime !== null) {
-        carry += (now - lastTime) / 1000 / D.period * parseFloat(speed.value);
-        var n = Math.floor(carry);
-        if (n > 0) { carry -= n; show(step + n); }
-        if (step >= last) setPlaying(false);
-      }
-      lastTime = now;
-    }
-    window.requestAnimationFrame(tick);
-  }
-  play.addEventListener('click', function () { setPlaying(!playing); });
-  scrub.addEventListener('input', function () { setPlaying(false); show(parseInt(scrub.value, 10)); });
-  trailMode.addEventListener('change', function () { show(step); });
-  document.addEventListener('keydown', function (e) {
-    if (e.key === ' ') { setPlaying(!playing); e.preventDefault(); }
-    if (e.key === 'ArrowRight') { setPlaying(false); show(step + 1); }
-    if (e.key === 'ArrowLeft') { setPlaying(false); show(step - 1); }
-  });
-  scrub.max = last;
-  var m = /step=(\d+)/.exec(window.location.hash);
-  if (m) { show(parseInt(m[1], 10)); setPlaying(false); } else { show(0); setPlaying(true); }
-  window.requestAnimationFrame(tick);
-})();
-)js";
 
 }  // namespace
 
@@ -262,7 +187,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
   const double side = 2 * view.half;
   Svg arena(side, side);
   DrawArena(trace.arena, view, arena);
-  arena.Raw("<g id=\"trails\"></g>\n<g id=\"robots\"></g>\n");
+  arena.Raw("<g id=\"trails\"></g>\n<g id=\"robots\"></g>\n<g id=\"ids\"></g>\n");
   const std::string name = shepherd::ScenarioName(trace.scenario);
   const std::string title =
       absl::StrCat("Shepherd replay: ", name, ", seed ", trace.seed);
@@ -270,7 +195,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
   if (controller.size() > 400) controller = controller.substr(0, 400) + "...";
 
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
-  absl::StrAppend(&html, "<title>", XmlEscape(title), "</title>\n<style>", kStyle,
+  absl::StrAppend(&html, "<title>", XmlEscape(title), "</title>\n<style>", kReplayStyle,
                   "</style>\n</head>\n<body>\n<h1>", XmlEscape(title), "</h1>\n");
   absl::StrAppend(&html, "<div id=\"info\">", trace.shepherds, " shepherds, ", trace.sheep,
                   " sheep, ", trace.steps.empty() ? 0 : trace.steps.size() - 1,
@@ -286,9 +211,11 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
                   "<option value=\"8\">8x</option><option value=\"16\">16x</option></select></label>",
                   "<label>trails <select id=\"trail\"><option value=\"all\">all</option>"
                   "<option value=\"100\">last 10 s</option><option value=\"none\">none</option>"
-                  "</select></label></div>\n");
+                  "</select></label>",
+                  "<label><input id=\"show-ids\" type=\"checkbox\" checked=\"checked\"/> ids</label>",
+                  "<button id=\"reset-view\" type=\"button\">Reset view</button></div>\n");
   absl::StrAppend(&html, "<div id=\"main\">\n", arena.Finish("id=\"arena-view\""),
-                  "<div id=\"side\">\n<div id=\"readout\"></div>\n<div>", XmlEscape(ScoreLabel(trace.scenario.mission)),
+                  "<div id=\"side\">\n<div id=\"readout\"></div>\n<div id=\"inspect\"></div>\n<div>", XmlEscape(ScoreLabel(trace.scenario.mission)),
                   "</div>\n", ScoreChart(trace, 380, 190));
   absl::StrAppend(
       &html, "<div class=\"legend\"><p><span class=\"swatch\" style=\"background:",
@@ -302,7 +229,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
       LedColor(sim::Led::kOff), "\"></span>off</p><p>Keys: space play/pause, arrows step.",
       " Open with #step=N to start paused at step N.</p></div>\n</div>\n</div>\n");
   absl::StrAppend(&html, "<script id=\"trace\" type=\"application/json\">", TraceJson(trace, view),
-                  "</script>\n<script>//<![CDATA[", kScript, "//]]></script>\n</body>\n</html>\n");
+                  "</script>\n<script>//<![CDATA[", kReplayScript, "//]]></script>\n</body>\n</html>\n");
   return html;
 }
 

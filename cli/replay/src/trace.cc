@@ -1,7 +1,9 @@
 #include "shepherd/replay/trace.h"
 
+#include <memory>
 #include <utility>
 
+#include "shepherd/control/fsm.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/sim/missions.h"
 
@@ -26,6 +28,44 @@ class Recorder final : public sim::EpisodeObserver {
   EpisodeTrace* trace_;
 };
 
+// Passes every call to the robot's own controller and writes down what it was given (and its
+// FSM state after the step) in trace->sensed; changes nothing of what the controller does.
+class SensingController final : public sim::Controller {
+ public:
+  SensingController(std::unique_ptr<sim::Controller> inner, int robot, int robots,
+                    EpisodeTrace* trace)
+      : inner_(std::move(inner)), robot_(robot), robots_(robots), trace_(trace) {}
+  void Step(const sim::Readings& in, sim::Actuators& out) override {
+    inner_->Step(in, out);
+    ++step_;
+    if (trace_->sensed.size() <= static_cast<std::size_t>(step_)) {
+      trace_->sensed.resize(step_ + 1, std::vector<RobotSensed>(robots_));
+    }
+    RobotSensed& sensed = trace_->sensed[step_][robot_];
+    sensed.in = in;
+    if (auto* fsm = dynamic_cast<const control::FsmController*>(inner_.get())) {
+      sensed.fsm_state = fsm->current_state();
+    }
+  }
+
+ private:
+  std::unique_ptr<sim::Controller> inner_;
+  int robot_, robots_;
+  int step_ = 0;
+  EpisodeTrace* trace_;
+};
+
+sim::ControllerFactory Sensing(sim::ControllerFactory factory, int first_robot, int robots,
+                               EpisodeTrace* trace) {
+  return [factory = std::move(factory), first_robot, robots, trace](
+             int index, std::uint64_t seed) -> std::unique_ptr<sim::Controller> {
+    auto inner = factory(index, seed);
+    if (inner == nullptr) return inner;
+    return std::make_unique<SensingController>(std::move(inner), first_robot + index, robots,
+                                               trace);
+  };
+}
+
 }  // namespace
 
 absl::StatusOr<EpisodeTrace> RecordEpisode(const shepherd::Scenario& scenario,
@@ -45,8 +85,13 @@ absl::StatusOr<EpisodeTrace> RecordEpisode(const shepherd::Scenario& scenario,
   trace.steps.reserve(settings.control_steps + 1);
   trace.score.reserve(settings.control_steps + 1);
   Recorder recorder(&trace);
-  auto result = sim::RunEpisode(scenario, layout, settings, seed, shepherds,
-                                control::SheepFactory(scenario.sheep), &recorder);
+  const int robots = settings.shepherds + settings.sheep;
+  trace.sensed.assign(1, std::vector<RobotSensed>(robots));
+  auto result = sim::RunEpisode(scenario, layout, settings, seed,
+                                Sensing(shepherds, 0, robots, &trace),
+                                Sensing(control::SheepFactory(scenario.sheep), settings.shepherds,
+                                        robots, &trace),
+                                &recorder);
   if (!result.ok()) return result.status();
   trace.result = *result;
   return trace;

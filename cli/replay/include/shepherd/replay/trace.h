@@ -1,5 +1,5 @@
-// An episode recorded step by step (every robot's pose and LED, the mission's score over
-// time), for the replay viewer. Recording runs the real simulator (sim::RunEpisode) with an
+// An episode recorded step by step (every robot's pose and LED, what it sensed and its FSM
+// state, the mission's score over time), for the replay viewer. Recording runs the real simulator (sim::RunEpisode) with an
 // observer; nothing here changes what the episode does.
 #pragma once
 
@@ -15,6 +15,13 @@
 
 namespace shepherd::experiment {
 
+// What one robot's controller read at a control step, and the state its state machine was in
+// after that step (-1: the controller is not a state machine).
+struct RobotSensed {
+  sim::Readings in;
+  int fsm_state = -1;
+};
+
 struct EpisodeTrace {
   shepherd::Scenario scenario;
   sim::ArenaModel arena;
@@ -25,6 +32,9 @@ struct EpisodeTrace {
   double control_period = 0.1;  // s
   // steps[t][i]: robot i after control step t (t = 0 is the initial placement).
   std::vector<std::vector<sim::RobotSnapshot>> steps;
+  // sensed[t][i]: robot i's readings at control step t (sensed[0]: none yet, all default), in
+  // the order of `steps`. Recorded by wrapping the controllers; the episode is unchanged.
+  std::vector<std::vector<RobotSensed>> sensed;
   // The mission's score computed from the sheep's positions at every step (so score.back()
   // equals result.score).
   std::vector<double> score;
