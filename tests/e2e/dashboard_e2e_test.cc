@@ -154,6 +154,18 @@ TEST(DashboardE2eTest, RefusesABadListenAddressInOneLine) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   EXPECT_NE(r.output.find("--listen"), std::string::npos) << r.output;
+  // A port another dashboard holds: refused, not shared.
+  const std::string dir = TempDir();
+  const std::string log = dir + "/first.log";
+  Process first({CliBinary(), "dashboard", "--master", "tcp://127.0.0.1:1", "--listen",
+                 "127.0.0.1:0"}, log);
+  const int port = DashboardPort(log);
+  ASSERT_GT(port, 0) << ReadAll(log);
+  CommandResult second = RunCli("dashboard --master tcp://127.0.0.1:1 --listen 127.0.0.1:" +
+                                std::to_string(port));
+  EXPECT_EQ(second.exit_code, 1) << second.output;
+  EXPECT_NE(second.output.find("cannot listen on 127.0.0.1:" + std::to_string(port)),
+            std::string::npos) << second.output;
 }
 
 }  // namespace

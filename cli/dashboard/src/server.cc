@@ -77,6 +77,12 @@ absl::Status Serve(const DashboardOptions& options,
                    const std::function<void(int port)>& on_listening) {
   Board board(options.connection.master);
   httplib::Server server;
+  // httplib's default also sets SO_REUSEPORT, which lets a second dashboard share the port
+  // silently: only SO_REUSEADDR here, so an address in use is refused.
+  server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+  });
   server.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string(DashboardPage()), "text/html; charset=utf-8");
   });
