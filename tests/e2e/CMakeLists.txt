@@ -40,3 +40,8 @@ shepherd_test(e2e_tune_irace_test SOURCES tune_irace_test.cc LIBS shepherd_commo
               LABELS "e2e;slow" TIMEOUT 300)
 shepherd_test_needs(e2e_tune_irace_test IRACE)
 add_dependencies(e2e_tune_irace_test shepherd synthetic_target)
+# The dashboard in headless Chromium (headless_browser.h) against shepherd-master and -worker.
+shepherd_test(e2e_dashboard_test SOURCES dashboard_e2e_test.cc LIBS shepherd_common absl::strings
+              LABELS "e2e;slow" TIMEOUT 300)
+add_dependencies(e2e_dashboard_test shepherd shepherd-master shepherd-worker)
+shepherd_test_needs(e2e_dashboard_test CHROMIUM)
