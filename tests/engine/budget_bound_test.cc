@@ -113,7 +113,7 @@ TEST(BudgetBoundTest, AnEvoCMYGenerationIsBounded) {
   ev->set_seeds_per_generation(1);
   auto engine = CreateEngineForJob(spec);
   ASSERT_FALSE(engine.ok());
-  EXPECT_NE(engine.status().message().find("evolution: population must be at most 10000"),
+  EXPECT_NE(engine.status().message().find("evolution: population must be at most 2000"),
             std::string::npos)
       << engine.status();
   ev->set_population(1000);

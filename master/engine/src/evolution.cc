@@ -17,7 +17,7 @@
 namespace shepherd::engine {
 namespace {
 
-constexpr int kMaxPopulation = 10000;
+constexpr int kMaxPopulation = 2000;  // breeding a generation stays well under 50 ms (docs/service.md)
 constexpr int kMaxSeedsPerGeneration = 1000;
 constexpr std::int64_t kMaxGenerationTasks = 100000;
 // Tasks a TakeReadyTasks hands out at most (docs/service.md, "Work per request").
