@@ -80,7 +80,9 @@ TEST(ProcessDeterminismTest, BadInputIsOneLineAndNonZeroExit) {
   const std::string range = RunCommand(
       Binary() + " simulate --scenario dispersion-c1 --seeds 3-5 --shepherd still", &status);
   EXPECT_EQ(status, 0);
-  EXPECT_EQ(std::count(range.begin(), range.end(), '\n'), 3) << range;
+  // One line an episode, then the summary line (mean, median, quartiles).
+  EXPECT_EQ(std::count(range.begin(), range.end(), '\n'), 4) << range;
+  EXPECT_NE(range.find("summary of 3 episodes"), std::string::npos) << range;
   EXPECT_NE(range.find("seed 5:"), std::string::npos) << range;
 }
 
