@@ -128,6 +128,19 @@ run 'shepherd result 1 --evaluations evals.csv --master tcp://MASTER:5555'
 run 'shepherd jobs --last 5'
 run 'shepherd status 1'
 run 'shepherd workers'
+start 'shepherd dashboard --master tcp://MASTER:5555 &' dashboard
+# The page and its state over plain HTTP (bash's /dev/tcp: no curl on a bare machine).
+dashboard_state=""
+for _ in $(seq 50); do
+  if exec 3<> /dev/tcp/127.0.0.1/8080; then
+    printf 'GET /api/state HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n' >&3
+    dashboard_state=$(cat <&3)
+    exec 3<&-
+    [[ -n "$dashboard_state" ]] && break
+  fi 2> /dev/null
+  sleep 0.2
+done
+grep -q '^HTTP/1.[01] 200' <<< "$dashboard_state"
 jobs_json=$(run 'shepherd jobs --json')
 grep -q '"budget":400,' <<< "$jobs_json"  # the JSON convention: int64 fields as numbers
 second=$(shepherd submit "$scratch/pistacchio-short.txtpb")
@@ -146,6 +159,8 @@ run '$B/shepherd sense --scene configs/scenes/example.txtpb --steps 10 --wheels 
 run '$B/shepherd design --method pistacchio --scenario herding-c2 --budget 2000 --seed 1' 2>/dev/null | tail -1
 run '$B/shepherd design --method evocmy --scenario dispersion-c2 --budget 2000 --seed 1' 2>/dev/null | tail -1
 run '$B/shepherd design --method pistacchio --scenario aggregation-c1 --budget 2000 --seed 1 --dot fsm.dot' 2>/dev/null | tail -1
+run '$B/shepherd design --method pistacchio --scenario aggregation-c1 --budget 2000 --seed 1 --svg fsm.svg' 2>/dev/null | tail -1
+grep -q "<svg" fsm.svg
 if command -v dot > /dev/null; then
   run 'dot -Tsvg fsm.dot -o fsm.svg'
   grep -q "<svg" fsm.svg
