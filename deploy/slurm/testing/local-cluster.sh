@@ -17,8 +17,10 @@ nodes=${3:-2}
 cpus=${4:-4}
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
-# Ports derived from the folder so that two clusters on one machine do not collide.
-base=$(( 20000 + $(printf '%s' "$dir" | cksum | cut -d' ' -f1) % 20000 ))
+# Ports derived from the folder so that two clusters on one machine do not collide, below the
+# kernel's ephemeral range (32768-60999): a port there can be held by another program's client
+# connection (a connection storm left slurmctld unable to bind, and it died before logging).
+base=$(( 20000 + $(printf '%s' "$dir" | cksum | cut -d' ' -f1) % 12000 ))
 
 print_env() {
   echo "export SLURM_CONF=$dir/slurm.conf"
