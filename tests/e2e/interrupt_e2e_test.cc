@@ -15,13 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-int-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(Clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir(const std::string& name) { return UniqueTempDir("int", name); }
 
 // The processes whose command line mentions `text` (the children of `shepherd run`).
 int ProcessesMentioning(const std::string& text) {

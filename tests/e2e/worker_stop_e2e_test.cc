@@ -14,13 +14,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-stop-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(Clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir(const std::string& name) { return UniqueTempDir("stop", name); }
 
 std::string WriteFile(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
