@@ -15,10 +15,18 @@ namespace {
 // decimetres: 1 m = 10 units, so the slop is 0.5 mm. Only this file knows.
 constexpr double kUnitsPerMetre = 10.0;
 
+// How close (m, gap between surfaces at the end of a straight move) two bodies or a body and a
+// wall may come in a period that takes one Box2D step: Box2D makes a circle contact only once
+// the discs overlap, so any positive gap would do; 0.5 mm covers float rounding with room.
+constexpr double kContactFreeMargin = 0.0005;
+
 }  // namespace
 
 Physics::Physics(const ArenaModel& arena, const SimulationSettings& settings)
-    : settings_(settings), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+    : settings_(settings),
+      world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
+      walls_(arena.Walls()),
+      apothem_(arena.apothem) {
   KeepBox2dTimerOverride();
   b2World& w = *world_;
   w.SetContinuousPhysics(false);  // SPEC 9: costs 30%, no fewer overlaps
@@ -86,11 +94,46 @@ void Physics::ReadPoses(std::vector<RobotState>& robots) const {
   }
 }
 
-void Physics::Advance(std::vector<RobotState>& robots) {
+bool Physics::ContactFree(const std::vector<RobotState>& robots, const NearLists& near) const {
   const int n = static_cast<int>(robots.size());
-  const int substeps = settings_.physics_substeps;
   const double period = settings_.control_period;
-  const double h = period / substeps;
+  // Farthest a robot moves this period (m); a robot that stands and sleeps does not move and
+  // is not woken by this period's drive.
+  auto move = [&](int i) {
+    return std::sqrt(double(vx_[i]) * vx_[i] + double(vy_[i]) * vy_[i]) * period / kUnitsPerMetre;
+  };
+  auto frozen = [&](int i) {
+    return vx_[i] == 0.0f && vy_[i] == 0.0f && turn_rate_[i] == 0.0f && !bodies_[i]->IsAwake();
+  };
+  for (int i = 0; i < n; ++i) {
+    if (frozen(i)) continue;
+    const double m_i = move(i);
+    // The near lists see every pair that can meet only if no robot moves farther than half
+    // the free gap they cover.
+    if (2.0 * m_i + kContactFreeMargin >= near.reach - 2.0 * kRobotRadius) return false;
+    if (near.counts[i] >= near.stride) return false;
+    const Vec2 p = robots[i].position;
+    const double clear = kRobotRadius + m_i + kContactFreeMargin;
+    if (p.Length() + clear >= apothem_) {
+      for (const Wall& w : walls_) {
+        if (Dot(w.normal, p) + clear >= w.offset) return false;
+      }
+    }
+    const int* ids = near.ids + static_cast<std::ptrdiff_t>(i) * near.stride;
+    for (int a = 0; a < near.counts[i]; ++a) {
+      const int j = ids[a];
+      if (!frozen(j) && j < i) continue;  // that pair was checked from j
+      const double gap = 2.0 * kRobotRadius + m_i + move(j) + kContactFreeMargin;
+      if ((robots[j].position - p).SquaredLength() <= gap * gap) return false;
+    }
+  }
+  return true;
+}
+
+void Physics::Advance(std::vector<RobotState>& robots, const NearLists* near) {
+  const int n = static_cast<int>(robots.size());
+  int substeps = settings_.physics_substeps;
+  const double period = settings_.control_period;
   for (int i = 0; i < n; ++i) {
     RobotState& r = robots[i];
     double left = r.target_left, right = r.target_right;
@@ -130,6 +173,12 @@ void Physics::Advance(std::vector<RobotState>& robots) {
     vy_[i] = static_cast<float>(units * dir_s);
     turn_rate_[i] = static_cast<float>(turn_rate);
   }
+  if (substeps > 1 && settings_.substep_only_near_contact && near != nullptr &&
+      ContactFree(robots, *near)) {
+    substeps = 1;
+    ++contact_free_periods_;
+  }
+  const double h = period / substeps;
   for (int step = 0; step < substeps; ++step) {
     for (int i = 0; i < n; ++i) {
       b2Body* body = bodies_[i];

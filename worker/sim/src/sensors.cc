@@ -5,6 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace shepherd::sim {
 namespace {
 
@@ -38,7 +42,7 @@ constexpr double kGroundSensorReach = 0.032;
 // Reach of a ray's end from its robot's centre, and within which another robot's disc can cut
 // a ray (centre to centre).
 constexpr double kRayReach = kProximityRayStart + kProximityRange;
-constexpr double kProximityReach = kRayReach + kRobotRadius;
+constexpr double kProximityReach = Sensors::kProximityReach;
 // Blobs at d >= 6 cm are summed into V_c (squared, in m^2).
 constexpr double kSummedFrom2 = 0.06 * 0.06;
 // The LEDs' largest distance from their robot's centre.
@@ -193,9 +197,76 @@ void Sensors::VisitPair(int i, int j) {
   const int colour_i = colours_[i], colour_j = colours_[j];
   if (d2 >= camera_reach2_ || (colour_i < 0 && colour_j < 0)) return;
   const bool inner = d2 >= inner_from2_ && d2 < inner_to2_;
+#ifdef __SSE2__
+  if (colour_i >= 0 && colour_j >= 0) {
+    SeeLedsBoth(i, j, colour_i, colour_j, d, inner);
+    return;
+  }
+#endif
   if (colour_j >= 0) SeeLeds(i, j, colour_j, d, inner);
   if (colour_i >= 0) SeeLeds(j, i, colour_i, -d, inner);
 }
+
+#ifdef __SSE2__
+// SeeLeds for both robots of a pair at once: lane 0 is i seeing j's LEDs (rel = d), lane 1 is
+// j seeing i's (rel = -d). Packed SSE2 operations round exactly as the scalar ones and every
+// lane does SeeLeds' operations in SeeLeds' order (a lane's sum is kept, not added to, where
+// SeeLeds skips an LED), so the readings are bit for bit those of two SeeLeds calls; the gain
+// is one sqrt and one division instruction for two LEDs. Measured in docs/performance.md.
+[[gnu::always_inline]] inline void Sensors::SeeLedsBoth(int i, int j, int colour_i, int colour_j,
+                                                        Vec2 d, bool inner) {
+  const std::array<Vec2, kNumLeds>& leds_i = leds_[i];
+  const std::array<Vec2, kNumLeds>& leds_j = leds_[j];
+  const __m128d rx = _mm_set_pd(-d.x, d.x), ry = _mm_set_pd(-d.y, d.y);  // (lane 1, lane 0)
+  const __m128d hundred = _mm_set1_pd(100.0), one = _mm_set1_pd(1.0);
+  __m128d vx = _mm_setzero_pd(), vy = _mm_setzero_pd();
+  __m128d seen = inner ? _mm_castsi128_pd(_mm_set1_epi32(-1)) : _mm_setzero_pd();
+  if (inner) {
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const __m128d qx = _mm_add_pd(rx, _mm_set_pd(leds_i[k].x, leds_j[k].x));
+      const __m128d qy = _mm_add_pd(ry, _mm_set_pd(leds_i[k].y, leds_j[k].y));
+      const __m128d q2 = _mm_add_pd(_mm_mul_pd(qx, qx), _mm_mul_pd(qy, qy));
+      const __m128d w = _mm_div_pd(one, _mm_add_pd(_mm_mul_pd(hundred, q2), _mm_sqrt_pd(q2)));
+      vx = _mm_add_pd(vx, _mm_mul_pd(w, qx));
+      vy = _mm_add_pd(vy, _mm_mul_pd(w, qy));
+    }
+  } else {
+    const __m128d range2 = _mm_set1_pd(camera_range2_), from2 = _mm_set1_pd(kSummedFrom2);
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const __m128d qx = _mm_add_pd(rx, _mm_set_pd(leds_i[k].x, leds_j[k].x));
+      const __m128d qy = _mm_add_pd(ry, _mm_set_pd(leds_i[k].y, leds_j[k].y));
+      const __m128d q2 = _mm_add_pd(_mm_mul_pd(qx, qx), _mm_mul_pd(qy, qy));
+      const __m128d in_range = _mm_cmplt_pd(q2, range2);
+      seen = _mm_or_pd(seen, in_range);
+      const __m128d summed = _mm_and_pd(in_range, _mm_cmpge_pd(q2, from2));
+      // Lanes not summed may divide by zero or take a root of anything: their w is dropped.
+      const __m128d w = _mm_div_pd(one, _mm_add_pd(_mm_mul_pd(hundred, q2), _mm_sqrt_pd(q2)));
+      const __m128d sx = _mm_add_pd(vx, _mm_mul_pd(w, qx));
+      const __m128d sy = _mm_add_pd(vy, _mm_mul_pd(w, qy));
+      vx = _mm_or_pd(_mm_and_pd(summed, sx), _mm_andnot_pd(summed, vx));
+      vy = _mm_or_pd(_mm_and_pd(summed, sy), _mm_andnot_pd(summed, vy));
+    }
+  }
+  const int seen_mask = _mm_movemask_pd(seen);
+  alignas(16) double x[2], y[2];
+  _mm_store_pd(x, vx);
+  _mm_store_pd(y, vy);
+  if (seen_mask & 1) {
+    ColorSignal& signal = cameras_[i][colour_j];
+    signal.seen = true;
+    signal.vector += Vec2{x[0], y[0]};
+    if (record_blobs_) [[unlikely]] AppendBlobs(i, j, colour_j, d);
+  }
+  if (seen_mask & 2) {
+    ColorSignal& signal = cameras_[j][colour_i];
+    signal.seen = true;
+    signal.vector += Vec2{x[1], y[1]};
+    if (record_blobs_) [[unlikely]] AppendBlobs(j, i, colour_i, -d);
+  }
+}
+#endif
 
 void Sensors::FindNeighbours() {
   const int n = static_cast<int>(positions_.size());
@@ -298,15 +369,11 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = std::clamp(value + self.noise.Uniform(-kGroundNoise, kGroundNoise), 0.0, 1.0);
     }
     out.ground_samples[g] = value;
-    self.ground_history[self.ground_cursor] = value;
-    if (++self.ground_cursor == static_cast<int>(self.ground_history.size())) self.ground_cursor = 0;
+    self.PushGroundSample(value);
   }
-  int black = 0, white = 0;
-  for (double v : self.ground_history) {
-    black += v < 0.1;
-    white += v > 0.8;
-  }
-  out.ground = black > 10 ? FloorColor::kBlack : white > 10 ? FloorColor::kWhite : FloorColor::kGray;
+  out.ground = self.ground_black > 10   ? FloorColor::kBlack
+               : self.ground_white > 10 ? FloorColor::kWhite
+                                        : FloorColor::kGray;
 }
 
 }  // namespace shepherd::sim

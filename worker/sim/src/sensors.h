@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "neighbour_grid.h"
+#include "physics.h"
 #include "robot_state.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
@@ -18,6 +19,11 @@ namespace shepherd::sim {
 
 class Sensors {
  public:
+  // Near-list slots a robot (fewer than this many discs fit within reach of one without large
+  // overlaps), and the centre distance within which another robot's disc can cut a ray.
+  static constexpr int kMaxNear = 24;
+  static constexpr double kProximityReach = kProximityRayStart + kProximityRange + kRobotRadius;
+
   // `arena` must outlive this object.
   Sensors(const ArenaModel& arena, const SimulationSettings& settings);
 
@@ -30,6 +36,10 @@ class Sensors {
 
   const std::vector<Wall>& walls() const { return walls_; }
 
+  // The robots near each robot (within reach of a proximity ray, centre to centre) at the poses
+  // of the last Sense; valid until the robots move or are added.
+  NearLists near_lists() const { return {near_count_.data(), near_.data(), kMaxNear, kProximityReach}; }
+
   // Whether Sense also keeps every robot's blobs (World::RecordBlobs), and those of the last Sense.
   void RecordBlobs(bool on) { record_blobs_ = on; }
   std::span<const Blob> blobs(int id) const { return blobs_[id]; }
@@ -41,6 +51,8 @@ class Sensors {
   // What `viewer`'s camera sees of `owner`'s LEDs (colour index `colour`); `rel` = owner - viewer.
   // `inner`: the centres' distance is such that every LED is in range and summed.
   void SeeLeds(int viewer, int owner, int colour, Vec2 rel, bool inner);
+  // Both SeeLeds of a pair whose robots are both lit, in two SIMD lanes (x86-64's SSE2 only).
+  void SeeLedsBoth(int i, int j, int colour_i, int colour_j, Vec2 d, bool inner);
   // Appends the blobs `viewer` sees of `owner`'s LEDs to blobs_ (only with record_blobs_).
   void AppendBlobs(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
@@ -62,7 +74,7 @@ class Sensors {
   NeighbourGrid grid_;
 
   // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
-  static constexpr int kMaxNear = 24;
+
   const RobotState* robots_ = nullptr;  // during Sense
   std::vector<Vec2> positions_;
   std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off

@@ -22,11 +22,12 @@ int World::AddRobot(Role role, Vec2 position, double heading, std::uint64_t nois
   robot.role = role;
   robot.led = led;
   robot.noise = Rng(noise_seed);
-  robot.ground_history.fill(FloorValue(FloorColor::kGray));
+  robot.FillGroundHistory(FloorValue(FloorColor::kGray));
   s.robots.push_back(robot);
   s.physics.AddBody(position, heading);
   s.sensors.AddRobot();
   s.physics.ReadPoses(s.robots);
+  s.near_lists_current = false;
   return id;
 }
 
@@ -34,7 +35,10 @@ int World::num_robots() const { return static_cast<int>(state_->robots.size()); 
 const ArenaModel& World::arena() const { return state_->arena; }
 const SimulationSettings& World::settings() const { return state_->settings; }
 
-void World::Sense() { state_->sensors.Sense(state_->robots); }
+void World::Sense() {
+  state_->sensors.Sense(state_->robots);
+  state_->near_lists_current = true;
+}
 
 const Readings& World::readings(int id) const { return state_->robots[id].readings; }
 
@@ -48,7 +52,12 @@ void World::SetActuators(int id, const Actuators& actuators) {
   r.led = actuators.led;
 }
 
-void World::Advance() { state_->physics.Advance(state_->robots); }
+void World::Advance() {
+  State& s = *state_;
+  const NearLists near = s.sensors.near_lists();
+  s.physics.Advance(s.robots, s.near_lists_current ? &near : nullptr);
+  s.near_lists_current = false;
+}
 
 Vec2 World::position(int id) const { return state_->robots[id].position; }
 

@@ -24,6 +24,9 @@ struct World::State {
   std::vector<RobotState> robots;
   Physics physics;
   Sensors sensors;  // refers to `arena`
+  // Whether the sensors' near lists describe the current poses (a Sense since the last
+  // Advance or AddRobot): then the physics may take one step in a contact-free period.
+  bool near_lists_current = false;
 };
 
 }  // namespace shepherd::sim

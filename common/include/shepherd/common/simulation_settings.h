@@ -20,7 +20,7 @@ namespace shepherd {
 //   velocity_iterations      [1, kMaxSolverIterations]
 //   position_iterations      [0, kMaxSolverIterations] (0: Box2D skips position correction)
 //   camera_range             finite, > 0 m
-//   noise, sleeping          any
+//   noise, sleeping, substep_only_near_contact   any
 //   control_steps x (shepherds + sheep) x physics_substeps <= kMaxRobotSubsteps
 // The maxima bound what one evaluation may cost (a worker's thread is busy that long).
 struct SimulationSettings {
@@ -37,6 +37,10 @@ struct SimulationSettings {
   // LEDs 0.0765 m up (worker/sim world.h, CameraLedRange).
   double camera_range = 0.39644152086134266;
   bool sleeping = true;           // let Box2D put resting bodies to sleep (docs/simulator.md)
+  // One Box2D step instead of physics_substeps in a control step in which no two bodies (and no
+  // body and wall) can touch: the same motion up to float rounding (docs/simulator.md). Not on
+  // the wire, like `sleeping` (for measurements).
+  bool substep_only_near_contact = true;
 };
 
 inline constexpr int kMaxRobots = 1000;
