@@ -52,17 +52,25 @@ const double kLedReach = [] {
   return r;
 }();
 
+// std::clamp(v, 0.0, 1.0), the same value for every v, without branches: the noisy readings
+// fall on either side of 0 at random, and the mispredicted branches of std::clamp cost more
+// than the rest of a ray (perf, docs/performance.md). Compiles to maxsd/minsd.
+inline double Clamp01(double v) {
+  v = v < 0.0 ? 0.0 : v;
+  return 1.0 < v ? 1.0 : v;
+}
+
 // Distance t >= 0 along the unit ray o + t u to the disc (centre c, radius r); +inf if none.
-// A ray starting inside the disc does not see it (SPEC 1).
+// A ray starting inside the disc does not see it (SPEC 1). Without branches (the square root is
+// taken and dropped when there is no hit): which robots a ray meets is not predictable.
 inline double RayDisc(Vec2 o, Vec2 u, Vec2 c, double r) {
   const Vec2 w = o - c;
   const double cc = w.SquaredLength() - r * r;
-  if (cc <= 0.0) return std::numeric_limits<double>::infinity();
-  const double b = Dot(w, u);
-  if (b >= 0.0) return std::numeric_limits<double>::infinity();  // pointing away
+  const double b = Dot(w, u);  // b >= 0: pointing away
   const double disc = b * b - cc;
-  if (disc < 0.0) return std::numeric_limits<double>::infinity();
-  return -b - std::sqrt(disc);
+  const bool hit = (cc > 0.0) & (b < 0.0) & (disc >= 0.0);
+  const double root = std::sqrt(disc < 0.0 ? 0.0 : disc);
+  return hit ? -b - root : std::numeric_limits<double>::infinity();
 }
 
 int CameraIndex(Led led) {
@@ -87,7 +95,7 @@ double CameraLedRange(double camera_height, double led_height, double aperture_d
 }
 
 double ProximityValue(double d) {
-  return std::clamp(298.701 * d * d - 36.8961 * d + 1.08212, 0.0, 1.0);
+  return Clamp01(298.701 * d * d - 36.8961 * d + 1.08212);
 }
 
 // The grid's cells are as wide as the camera's reach (an LED's range plus its offset from the
@@ -343,7 +351,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = RayReading(p, c, s, k, std::span<const int>(wall_ids.data(), num_walls), near);
     }
     if (noise) {
-      value = std::clamp(value + self.noise.Uniform(-kProximityNoise, kProximityNoise), 0.0, 1.0);
+      value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
     }
     out.proximity[k] = value;
     sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
@@ -366,7 +374,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = FloorValue(arena_.FloorAt(at));
     }
     if (noise) {
-      value = std::clamp(value + self.noise.Uniform(-kGroundNoise, kGroundNoise), 0.0, 1.0);
+      value = Clamp01(value + self.noise.Uniform(-kGroundNoise, kGroundNoise));
     }
     out.ground_samples[g] = value;
     self.PushGroundSample(value);
