@@ -54,10 +54,17 @@ const double kLedReach = [] {
 
 // std::clamp(v, 0.0, 1.0), the same value for every v, without branches: the noisy readings
 // fall on either side of 0 at random, and the mispredicted branches of std::clamp cost more
-// than the rest of a ray (perf, docs/performance.md). Compiles to maxsd/minsd.
+// than the rest of a ray (perf, docs/performance.md). GCC keeps the branches of the ternaries,
+// so x86-64 spells out SSE2's maxsd/minsd, which are these ternaries exactly (max(a, b) =
+// a > b ? a : b, min(a, b) = a < b ? a : b, b when equal or unordered).
 inline double Clamp01(double v) {
+#ifdef __SSE2__
+  const __m128d low = _mm_max_sd(_mm_setzero_pd(), _mm_set_sd(v));  // v < 0 ? 0 : v
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), low));           // 1 < v ? 1 : v
+#else
   v = v < 0.0 ? 0.0 : v;
   return 1.0 < v ? 1.0 : v;
+#endif
 }
 
 // Distance t >= 0 along the unit ray o + t u to the disc (centre c, radius r); +inf if none.
