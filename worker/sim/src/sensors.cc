@@ -75,9 +75,21 @@ inline double RayDisc(Vec2 o, Vec2 u, Vec2 c, double r) {
   const double cc = w.SquaredLength() - r * r;
   const double b = Dot(w, u);  // b >= 0: pointing away
   const double disc = b * b - cc;
+#ifdef __SSE2__
+  // GCC keeps branches for the selects and for std::sqrt's errno; in SSE2, the same values.
+  const __m128d zero = _mm_setzero_pd(), vb = _mm_set_sd(b), vdisc = _mm_set_sd(disc);
+  const __m128d hit = _mm_and_pd(_mm_and_pd(_mm_cmpgt_sd(_mm_set_sd(cc), zero),
+                                            _mm_cmplt_sd(vb, zero)),
+                                 _mm_cmpge_sd(vdisc, zero));
+  const __m128d root = _mm_sqrt_sd(zero, _mm_max_sd(vdisc, zero));  // disc > 0 ? disc : 0
+  const __m128d t = _mm_sub_sd(_mm_sub_sd(zero, vb), root);          // -b - root
+  const __m128d none = _mm_set_sd(std::numeric_limits<double>::infinity());
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(hit, t), _mm_andnot_pd(hit, none)));
+#else
   const bool hit = (cc > 0.0) & (b < 0.0) & (disc >= 0.0);
   const double root = std::sqrt(disc < 0.0 ? 0.0 : disc);
   return hit ? -b - root : std::numeric_limits<double>::infinity();
+#endif
 }
 
 int CameraIndex(Led led) {
