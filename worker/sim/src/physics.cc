@@ -77,6 +77,7 @@ void Physics::AddBody(Vec2 position, double heading) {
   vx_.push_back(0.0f);
   vy_.push_back(0.0f);
   turn_rate_.push_back(0.0f);
+  move_.push_back(0.0);
   at_rest_.push_back(1);  // an episode starts from rest
 }
 
@@ -96,15 +97,11 @@ void Physics::ReadPoses(std::vector<RobotState>& robots) const {
 
 bool Physics::ContactFree(const std::vector<RobotState>& robots, const NearLists& near) const {
   const int n = static_cast<int>(robots.size());
-  const double period = settings_.control_period;
-  // Farthest a robot moves this period (m); a robot that stands and sleeps does not move and
-  // is not woken by this period's drive.
-  auto move = [&](int i) {
-    return std::sqrt(double(vx_[i]) * vx_[i] + double(vy_[i]) * vy_[i]) * period / kUnitsPerMetre;
-  };
+  // A robot that stands and sleeps does not move and is not woken by this period's drive.
   auto frozen = [&](int i) {
     return vx_[i] == 0.0f && vy_[i] == 0.0f && turn_rate_[i] == 0.0f && !bodies_[i]->IsAwake();
   };
+  auto move = [&](int i) { return move_[i]; };
   for (int i = 0; i < n; ++i) {
     if (frozen(i)) continue;
     const double m_i = move(i);
@@ -172,6 +169,8 @@ void Physics::Advance(std::vector<RobotState>& robots, const NearLists* near) {
     vx_[i] = static_cast<float>(units * dir_c);
     vy_[i] = static_cast<float>(units * dir_s);
     turn_rate_[i] = static_cast<float>(turn_rate);
+    // How far it goes this period (m), with room for the float velocity's rounding.
+    move_[i] = std::abs(speed) * period * (1.0 + 1e-6);
   }
   if (substeps > 1 && settings_.substep_only_near_contact && near != nullptr &&
       ContactFree(robots, *near)) {

@@ -61,6 +61,7 @@ class Physics {
   // Per robot, for the current control period: the velocity in Box2D units (fixed for the
   // tick), and whether the robot starts the next tick from rest (its targets were both zero).
   std::vector<float> vx_, vy_, turn_rate_;
+  std::vector<double> move_;  // m, the farthest each body goes this period (if it touches nothing)
   std::vector<char> at_rest_;
   std::vector<Wall> walls_;  // the real walls (not Box2D's pushed-out loop)
   double apothem_ = 0.0;
