@@ -2,6 +2,7 @@
 // and episodes are reproducible (SPEC 1-2).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -201,6 +202,62 @@ TEST(PhysicsTest, HeadOnOverlapIsBoundedBySubstepAndResolved) {
     EXPECT_LT(h.pushing, 0.003) << k;
   }
   EXPECT_GT(WorstHeadOn(1).worst, WorstHeadOn(2).worst);
+}
+
+// Adaptive sub-steps (settings.substep_only_near_contact): a period in which nothing can touch
+// takes one Box2D step; the motion is the same up to float rounding.
+TEST(PhysicsTest, ContactFreePeriodsTakeOneStepAndMoveAsSubsteps) {
+  auto drive = [](bool adaptive) {
+    SimulationSettings s = NoiselessSettings();
+    s.substep_only_near_contact = adaptive;
+    auto world = std::make_unique<World>(ArenaModel{}, s);
+    world->AddRobot(Role::kShepherd, {-0.3, 0.0}, 0.5, 1);
+    world->AddRobot(Role::kShepherd, {0.3, 0.1}, 2.0, 2);
+    for (int t = 0; t < 20; ++t) {
+      world->Sense();
+      world->SetActuators(0, Actuators{0.10, 0.12, Led::kOff});
+      world->SetActuators(1, Actuators{0.12, 0.05, Led::kOff});
+      world->Advance();
+    }
+    return world;
+  };
+  const std::unique_ptr<World> adaptive_world = drive(true), substeps_world = drive(false);
+  const World& adaptive = *adaptive_world;
+  const World& substeps = *substeps_world;
+  EXPECT_EQ(adaptive.single_step_periods(), 20);
+  EXPECT_EQ(substeps.single_step_periods(), 0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(adaptive.position(i).x, substeps.position(i).x, 1e-6) << i;
+    EXPECT_NEAR(adaptive.position(i).y, substeps.position(i).y, 1e-6) << i;
+    EXPECT_NEAR(adaptive.heading(i), substeps.heading(i), 1e-6) << i;
+    EXPECT_GT((adaptive.position(i) - Vec2{i == 0 ? -0.3 : 0.3, i == 0 ? 0.0 : 0.1}).Length(), 0.1);
+  }
+}
+
+TEST(PhysicsTest, PeriodsThatMayTouchKeepTheirSubsteps) {
+  // Head-on at full speed, sensing every step: every period from a gap the two can close in one
+  // period takes the k = 2 sub-steps, so the worst overlap is k = 2's bound; far apart, one step.
+  SimulationSettings s = NoiselessSettings();
+  double worst = 0.0;
+  std::int64_t single = 0;
+  for (int k = 0; k < 20; ++k) {
+    const double gap = 0.1 + 0.0012 * k;
+    World world(ArenaModel{}, s);
+    world.AddRobot(Role::kShepherd, {-kRobotRadius - gap / 2, 0.0}, 0.0, 1);
+    world.AddRobot(Role::kShepherd, {kRobotRadius + gap / 2, 0.0}, 3.14159265358979, 2);
+    for (int t = 0; t < 15; ++t) {
+      world.Sense();
+      world.SetActuators(0, Actuators{kMaxWheelSpeed, kMaxWheelSpeed, Led::kOff});
+      world.SetActuators(1, Actuators{kMaxWheelSpeed, kMaxWheelSpeed, Led::kOff});
+      world.Advance();
+      worst = std::max(worst, world.MaxOverlap());
+    }
+    single += world.single_step_periods();
+    EXPECT_LT(world.position(0).x, world.position(1).x);
+  }
+  EXPECT_LE(worst, 2 * kMaxWheelSpeed * 0.1 / 2 + 0.0005);
+  EXPECT_GT(single, 0);        // the first periods, 10 cm apart and more
+  EXPECT_LT(single, 20 * 15);  // not the ones near contact
 }
 
 TEST(EpisodeTest, BadSettingsNameTheField) {

@@ -4,6 +4,8 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/control/sheep.h"
+#include "shepherd/control/simple_shepherds.h"
+#include "shepherd/sim/episode.h"
 #include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
@@ -106,6 +108,52 @@ TEST(SheepWorldTest, SleepingSheepWakesWhenItsControllerDrivesIt) {
   RunSheep(*world, sheep, 15);
   EXPECT_FALSE(world->IsAsleep(0));
   EXPECT_GT(world->position(0).x, 0.1);
+}
+
+// Controller::CameraColorsRead lets the simulator skip the colours a controller never reads
+// (sheep read no yellow, R-Walk no camera). The same controllers claiming every colour must give
+// the same episode bit for bit; a sheep or R-Walk that read a colour it leaves out would not.
+class ClaimsEveryColour final : public Controller {
+ public:
+  explicit ClaimsEveryColour(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  void Step(const Readings& in, Actuators& out) override { inner_->Step(in, out); }
+  std::uint8_t CameraColorsRead() const override { return kAllCameraColors; }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+};
+
+class TraceObserver final : public EpisodeObserver {
+ public:
+  void OnStep(int, std::span<const RobotSnapshot> robots) override {
+    for (const RobotSnapshot& r : robots) trace.insert(trace.end(), {r.x, r.y, r.heading});
+  }
+  std::vector<double> trace;
+};
+
+TEST(SheepWorldTest, SkippedCameraColoursChangeNothing) {
+  const ControllerFactory rwalk = *control::BuiltinShepherdFactory("rwalk");
+  auto claiming = [](ControllerFactory f) -> ControllerFactory {
+    return [f](int index, std::uint64_t seed) -> std::unique_ptr<Controller> {
+      return std::make_unique<ClaimsEveryColour>(f(index, seed));
+    };
+  };
+  EXPECT_EQ(rwalk(0, 1)->CameraColorsRead(), 0);
+  for (SheepKind kind : {SheepKind::kRepulsion, SheepKind::kAttraction,
+                         SheepKind::kAttractionRepulsion}) {
+    const ControllerFactory sheep = control::SheepFactory(kind);
+    EXPECT_NE(sheep(0, 1)->CameraColorsRead(), kAllCameraColors);
+    const Scenario scenario{Mission::kHerding, kind};
+    for (std::uint64_t seed : {3u, 4u}) {
+      TraceObserver skipped, full;
+      auto a = RunEpisode(scenario, SimulationSettings{}, seed, rwalk, sheep, &skipped);
+      auto b = RunEpisode(scenario, SimulationSettings{}, seed, claiming(rwalk), claiming(sheep),
+                          &full);
+      ASSERT_TRUE(a.ok() && b.ok());
+      EXPECT_EQ(a->score, b->score);
+      EXPECT_EQ(skipped.trace, full.trace);  // every pose of every step, exactly
+    }
+  }
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
       return absl::InvalidArgumentError("controller factory returned no controller for robot " +
                                         std::to_string(i));
     }
+    world.SetCameraColors(i, controllers.back()->CameraColorsRead());
   }
 
   std::vector<RobotSnapshot> snapshots(total);

@@ -142,6 +142,7 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
 void Sensors::AddRobot() {
   positions_.emplace_back();
   colours_.push_back(-1);
+  reads_.push_back(kAllCameraColors);
   leds_.emplace_back();
   cameras_.emplace_back();
   blobs_.emplace_back();
@@ -221,7 +222,10 @@ void Sensors::VisitPair(int i, int j) {
     if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
   }
-  const int colour_i = colours_[i], colour_j = colours_[j];
+  // What each camera reports of the other: its LED's colour when lit and read (SetCameraColors).
+  const int led_i = colours_[i], led_j = colours_[j];
+  const int colour_j = led_j >= 0 && ((reads_[i] >> led_j) & 1) ? led_j : -1;  // i sees j
+  const int colour_i = led_i >= 0 && ((reads_[j] >> led_i) & 1) ? led_i : -1;  // j sees i
   if (d2 >= camera_reach2_ || (colour_i < 0 && colour_j < 0)) return;
   const bool inner = d2 >= inner_from2_ && d2 < inner_to2_;
 #ifdef __SSE2__

@@ -45,6 +45,10 @@ const Readings& World::readings(int id) const { return state_->robots[id].readin
 void World::RecordBlobs(bool on) { state_->sensors.RecordBlobs(on); }
 std::span<const Blob> World::blobs(int id) const { return state_->sensors.blobs(id); }
 
+void World::SetCameraColors(int id, std::uint8_t colors) {
+  state_->sensors.SetCameraColors(id, colors);
+}
+
 void World::SetActuators(int id, const Actuators& actuators) {
   RobotState& r = state_->robots[id];
   r.target_left = std::clamp(actuators.left_speed, -kMaxWheelSpeed, kMaxWheelSpeed);
@@ -75,6 +79,8 @@ RobotSnapshot World::Snapshot(int id) const {
 }
 
 bool World::IsAsleep(int id) const { return state_->physics.IsAsleep(id); }
+
+std::int64_t World::single_step_periods() const { return state_->physics.contact_free_periods(); }
 
 double World::MaxOverlap() const {
   const std::vector<RobotState>& robots = state_->robots;

@@ -17,6 +17,11 @@ class Sheep final : public sim::Controller {
  public:
   explicit Sheep(shepherd::SheepKind kind);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
+  // Cyan (repulsion) and magenta (attraction) only: a sheep never reads yellow.
+  std::uint8_t CameraColorsRead() const override {
+    return sim::CameraColorBit(sim::CameraColor::kCyan) |
+           sim::CameraColorBit(sim::CameraColor::kMagenta);
+  }
   bool halted() const { return halted_; }
 
  private:

@@ -21,6 +21,12 @@ enum class FloorColor : std::uint8_t { kBlack = 0, kGray = 1, kWhite = 2 };
 // Index into Readings::camera.
 enum class CameraColor : std::uint8_t { kCyan = 0, kMagenta = 1, kYellow = 2 };
 
+// Sets of camera colours (Controller::CameraColorsRead).
+constexpr std::uint8_t CameraColorBit(CameraColor c) {
+  return static_cast<std::uint8_t>(1u << static_cast<int>(c));
+}
+inline constexpr std::uint8_t kAllCameraColors = 0b111;
+
 // What the camera reports for one colour.
 struct ColorSignal {
   bool seen = false;  // cam_c: some LED of this colour is within camera range
@@ -53,6 +59,10 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual void Step(const Readings& in, Actuators& out) = 0;
+  // The camera colours Step reads (bit CameraColorBit(c) for colour c). The simulator leaves
+  // every other colour of this robot's readings empty (not seen, V_c zero) and skips its LEDs'
+  // blobs, so a controller must not read a colour it leaves out. Default: all three.
+  virtual std::uint8_t CameraColorsRead() const { return kAllCameraColors; }
 };
 
 // Makes the controller of the index-th robot of a group (0-based) with its own seed.

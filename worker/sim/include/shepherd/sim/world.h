@@ -98,11 +98,17 @@ class World {
   void RecordBlobs(bool on);
   std::span<const Blob> blobs(int id) const;
 
+  // Which camera colours robot `id`'s readings need (Controller::CameraColorsRead; default
+  // all): the others stay empty and cost nothing.
+  void SetCameraColors(int id, std::uint8_t colors);
+
   // Sets robot `id`'s wheel targets (clamped to +-kMaxWheelSpeed) and LED.
   void SetActuators(int id, const Actuators& actuators);
 
   // Runs the physics for one control period: draws each robot's wheel noise once, then
-  // settings.physics_substeps Box2D steps with velocities set from the wheels at each.
+  // settings.physics_substeps Box2D steps with velocities set from the wheels at each; one step
+  // instead when settings.substep_only_near_contact, Sense() ran since the last Advance (its
+  // near lists describe these poses) and no body can touch another body or a wall in this period.
   void Advance();
 
   Vec2 position(int id) const;
@@ -116,6 +122,9 @@ class World {
   // Largest overlap (m) between two robots or between a robot and the outside of the arena
   // (0 if none); for physics tests.
   double MaxOverlap() const;
+  // How many Advance calls took one Box2D step because no contact could happen (for tests and
+  // measurements).
+  std::int64_t single_step_periods() const;
 
  private:
   // The robots, the physics, the neighbour grid and the sensors (world_state.h).
