@@ -23,29 +23,38 @@ NeighbourGrid::NeighbourGrid(double extent, double reach) {
   }
   width_ = height_ = std::max(1, static_cast<int>(std::ceil(2.0 * extent / cell_)));
   origin_x_ = origin_y_ = -0.5 * width_ * cell_;
-  cell_start_.assign(static_cast<std::size_t>(width_) * height_ + 1, 0);
+  cell_range_.assign(static_cast<std::size_t>(width_) * height_, {0, 0});
 }
 
 void NeighbourGrid::Build(std::span<const Vec2> positions) {
   const int n = static_cast<int>(positions.size());
   cell_of_robot_.resize(positions.size());
   cell_items_.resize(positions.size());
-  // Counting sort of robot ids by cell: ids stay in increasing order inside a cell, so the
-  // neighbour order is deterministic.
-  std::fill(cell_start_.begin(), cell_start_.end(), 0);
+  occupied_.reserve(positions.size());
   for (int i = 0; i < n; ++i) {
     const Vec2 p = positions[i];
     const int cx = std::clamp(static_cast<int>((p.x - origin_x_) / cell_), 0, width_ - 1);
     const int cy = std::clamp(static_cast<int>((p.y - origin_y_) / cell_), 0, height_ - 1);
     cell_of_robot_[i] = cy * width_ + cx;
-    ++cell_start_[cell_of_robot_[i] + 1];
+    cell_items_[i] = i;
   }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  // cell_start_[c] is now where cell c begins; fill using a moving cursor per cell, kept in
-  // cell_start_[c] itself and restored afterwards.
-  for (int i = 0; i < n; ++i) cell_items_[cell_start_[cell_of_robot_[i]]++] = i;
-  for (std::size_t c = cell_start_.size() - 1; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+  // Robot ids sorted by cell, increasing inside a cell (a total order, so the neighbour order is
+  // deterministic). Only occupied cells are touched: the grid may have many more cells than
+  // robots (cells of the rays' reach, sensors.cc), and a pass over every cell per step cost more
+  // than the pairs at 15 robots.
+  std::sort(cell_items_.begin(), cell_items_.end(), [this](int a, int b) {
+    return cell_of_robot_[a] != cell_of_robot_[b] ? cell_of_robot_[a] < cell_of_robot_[b] : a < b;
+  });
+  for (int c : occupied_) cell_range_[c] = {0, 0};
+  occupied_.clear();
+  for (int a = 0; a < n;) {
+    const int c = cell_of_robot_[cell_items_[a]];
+    int b = a + 1;
+    while (b < n && cell_of_robot_[cell_items_[b]] == c) ++b;
+    cell_range_[c] = {a, b};
+    occupied_.push_back(c);
+    a = b;
+  }
 }
 
 }  // namespace shepherd::sim

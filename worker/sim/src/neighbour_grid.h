@@ -19,7 +19,7 @@ class NeighbourGrid {
   NeighbourGrid(double extent, double reach);
 
   // Sorts the robots (ids = indexes of `positions`) into their cells. Allocates only when
-  // there are more robots than at the last call.
+  // there are more robots than at the last call (occupied_ grows to the robot count).
   void Build(std::span<const Vec2> positions);
 
   // Calls visit(i, j) for each pair of robots in cells that may be within reach: a cell with
@@ -31,30 +31,27 @@ class NeighbourGrid {
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_ = 1.0;
   int width_ = 1, height_ = 1;
   std::vector<int> cell_of_robot_;
-  std::vector<int> cell_start_;  // size cells + 1
-  std::vector<int> cell_items_;  // robot ids sorted by cell
+  std::vector<std::array<int, 2>> cell_range_;  // per cell: [begin, end) in cell_items_
+  std::vector<int> cell_items_;                 // robot ids sorted by cell
+  std::vector<int> occupied_;                   // the cells with robots, in increasing order
   std::vector<std::array<int, 2>> forward_cells_;  // (dx, dy) of the cells a cell pairs with
 };
 
 template <typename Visit>
 void NeighbourGrid::ForEachPair(Visit&& visit) const {
-  for (int cy = 0; cy < height_; ++cy) {
-    for (int cx = 0; cx < width_; ++cx) {
-      const int ci = cy * width_ + cx;
-      const int begin = cell_start_[ci], end = cell_start_[ci + 1];
-      if (begin == end) continue;
+  // Occupied cells in increasing order: the order of a pass over every cell, without the empty ones.
+  for (const int ci : occupied_) {
+    const int cy = ci / width_, cx = ci % width_;
+    const auto [begin, end] = cell_range_[ci];
+    for (int a = begin; a < end; ++a) {
+      for (int b = a + 1; b < end; ++b) visit(cell_items_[a], cell_items_[b]);
+    }
+    for (const auto& [dx, dy] : forward_cells_) {
+      const int x = cx + dx, y = cy + dy;
+      if (x < 0 || x >= width_ || y >= height_) continue;
+      const auto [other_begin, other_end] = cell_range_[y * width_ + x];
       for (int a = begin; a < end; ++a) {
-        for (int b = a + 1; b < end; ++b) visit(cell_items_[a], cell_items_[b]);
-      }
-      for (const auto& [dx, dy] : forward_cells_) {
-        const int x = cx + dx, y = cy + dy;
-        if (x < 0 || x >= width_ || y >= height_) continue;
-        const int cj = y * width_ + x;
-        for (int a = begin; a < end; ++a) {
-          for (int b = cell_start_[cj]; b < cell_start_[cj + 1]; ++b) {
-            visit(cell_items_[a], cell_items_[b]);
-          }
-        }
+        for (int b = other_begin; b < other_end; ++b) visit(cell_items_[a], cell_items_[b]);
       }
     }
   }

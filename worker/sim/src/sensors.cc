@@ -125,7 +125,8 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
       noise_(settings.noise),
       walls_(arena.Walls()),
       grid_(arena.CircumRadius() + kRobotRadius,
-            std::max(settings.camera_range + kLedReach, kProximityReach)) {
+            std::max(settings.camera_range + kLedReach, kProximityReach)),
+      near_grid_(arena.CircumRadius() + kRobotRadius, kProximityReach) {
   base_floor_value_ = FloorValue(arena_.base_floor);
   camera_range2_ = settings.camera_range * settings.camera_range;
   const double reach = settings.camera_range + kLedReach;
@@ -154,7 +155,6 @@ void Sensors::Sense(std::vector<RobotState>& robots) {
   const int n = static_cast<int>(robots.size());
   robots_ = robots.data();
   for (int i = 0; i < n; ++i) positions_[i] = robots[i].position;
-  grid_.Build(positions_);
   FindNeighbours();
   for (int i = 0; i < n; ++i) SenseRobot(robots[i], i);
   robots_ = nullptr;
@@ -301,6 +301,7 @@ void Sensors::VisitPair(int i, int j) {
 
 void Sensors::FindNeighbours() {
   const int n = static_cast<int>(positions_.size());
+  unsigned lit = 0, read = 0;  // colours some LED shows, colours some camera reports
   for (int i = 0; i < n; ++i) {
     const RobotState& r = robots_[i];
     colours_[i] = static_cast<std::int8_t>(CameraIndex(r.led));
@@ -314,8 +315,15 @@ void Sensors::FindNeighbours() {
     near_count_[i] = 0;
     cameras_[i] = {};
     if (record_blobs_) blobs_[i].clear();
+    if (colours_[i] >= 0) lit |= 1u << colours_[i];
+    read |= reads_[i];
   }
-  grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  // No camera reports a colour that some LED shows: no pair has anything to see, so the grid of
+  // the rays' reach finds the same near lists with far fewer pairs (the readings are the same:
+  // only camera sums depend on the pair order).
+  NeighbourGrid& grid = (lit & read) != 0 ? grid_ : near_grid_;
+  grid.Build(positions_);
+  grid.ForEachPair([this](int i, int j) { VisitPair(i, j); });
 }
 
 double Sensors::RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,

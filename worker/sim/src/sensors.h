@@ -74,7 +74,8 @@ class Sensors {
   double camera_reach2_ = 0.0;        // centre to centre within which some LED may be seen
   double inner_from2_ = 0.0, inner_to2_ = 0.0;  // centre to centre: every LED seen and summed
   bool record_blobs_ = false;
-  NeighbourGrid grid_;
+  NeighbourGrid grid_;       // cells of the camera's reach
+  NeighbourGrid near_grid_;  // cells of the rays' reach: for steps in which no camera sees anything
 
   // Per robot, for the neighbour pass (compact copies for cache-friendly pair loops).
 
