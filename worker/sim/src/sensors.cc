@@ -5,6 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace shepherd::sim {
 namespace {
 
@@ -38,7 +42,7 @@ constexpr double kGroundSensorReach = 0.032;
 // Reach of a ray's end from its robot's centre, and within which another robot's disc can cut
 // a ray (centre to centre).
 constexpr double kRayReach = kProximityRayStart + kProximityRange;
-constexpr double kProximityReach = kRayReach + kRobotRadius;
+constexpr double kProximityReach = Sensors::kProximityReach;
 // Blobs at d >= 6 cm are summed into V_c (squared, in m^2).
 constexpr double kSummedFrom2 = 0.06 * 0.06;
 // The LEDs' largest distance from their robot's centre.
@@ -48,17 +52,44 @@ const double kLedReach = [] {
   return r;
 }();
 
+// std::clamp(v, 0.0, 1.0), the same value for every v, without branches: the noisy readings
+// fall on either side of 0 at random, and the mispredicted branches of std::clamp cost more
+// than the rest of a ray (perf, docs/performance.md). GCC keeps the branches of the ternaries,
+// so x86-64 spells out SSE2's maxsd/minsd, which are these ternaries exactly (max(a, b) =
+// a > b ? a : b, min(a, b) = a < b ? a : b, b when equal or unordered).
+inline double Clamp01(double v) {
+#ifdef __SSE2__
+  const __m128d low = _mm_max_sd(_mm_setzero_pd(), _mm_set_sd(v));  // v < 0 ? 0 : v
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), low));           // 1 < v ? 1 : v
+#else
+  v = v < 0.0 ? 0.0 : v;
+  return 1.0 < v ? 1.0 : v;
+#endif
+}
+
 // Distance t >= 0 along the unit ray o + t u to the disc (centre c, radius r); +inf if none.
-// A ray starting inside the disc does not see it (SPEC 1).
+// A ray starting inside the disc does not see it (SPEC 1). Without branches (the square root is
+// taken and dropped when there is no hit): which robots a ray meets is not predictable.
 inline double RayDisc(Vec2 o, Vec2 u, Vec2 c, double r) {
   const Vec2 w = o - c;
   const double cc = w.SquaredLength() - r * r;
-  if (cc <= 0.0) return std::numeric_limits<double>::infinity();
-  const double b = Dot(w, u);
-  if (b >= 0.0) return std::numeric_limits<double>::infinity();  // pointing away
+  const double b = Dot(w, u);  // b >= 0: pointing away
   const double disc = b * b - cc;
-  if (disc < 0.0) return std::numeric_limits<double>::infinity();
-  return -b - std::sqrt(disc);
+#ifdef __SSE2__
+  // GCC keeps branches for the selects and for std::sqrt's errno; in SSE2, the same values.
+  const __m128d zero = _mm_setzero_pd(), vb = _mm_set_sd(b), vdisc = _mm_set_sd(disc);
+  const __m128d hit = _mm_and_pd(_mm_and_pd(_mm_cmpgt_sd(_mm_set_sd(cc), zero),
+                                            _mm_cmplt_sd(vb, zero)),
+                                 _mm_cmpge_sd(vdisc, zero));
+  const __m128d root = _mm_sqrt_sd(zero, _mm_max_sd(vdisc, zero));  // disc > 0 ? disc : 0
+  const __m128d t = _mm_sub_sd(_mm_sub_sd(zero, vb), root);          // -b - root
+  const __m128d none = _mm_set_sd(std::numeric_limits<double>::infinity());
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(hit, t), _mm_andnot_pd(hit, none)));
+#else
+  const bool hit = (cc > 0.0) & (b < 0.0) & (disc >= 0.0);
+  const double root = std::sqrt(disc < 0.0 ? 0.0 : disc);
+  return hit ? -b - root : std::numeric_limits<double>::infinity();
+#endif
 }
 
 int CameraIndex(Led led) {
@@ -83,7 +114,7 @@ double CameraLedRange(double camera_height, double led_height, double aperture_d
 }
 
 double ProximityValue(double d) {
-  return std::clamp(298.701 * d * d - 36.8961 * d + 1.08212, 0.0, 1.0);
+  return Clamp01(298.701 * d * d - 36.8961 * d + 1.08212);
 }
 
 // The grid's cells are as wide as the camera's reach (an LED's range plus its offset from the
@@ -94,7 +125,8 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
       noise_(settings.noise),
       walls_(arena.Walls()),
       grid_(arena.CircumRadius() + kRobotRadius,
-            std::max(settings.camera_range + kLedReach, kProximityReach)) {
+            std::max(settings.camera_range + kLedReach, kProximityReach)),
+      near_grid_(arena.CircumRadius() + kRobotRadius, kProximityReach) {
   base_floor_value_ = FloorValue(arena_.base_floor);
   camera_range2_ = settings.camera_range * settings.camera_range;
   const double reach = settings.camera_range + kLedReach;
@@ -111,6 +143,7 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
 void Sensors::AddRobot() {
   positions_.emplace_back();
   colours_.push_back(-1);
+  reads_.push_back(kAllCameraColors);
   leds_.emplace_back();
   cameras_.emplace_back();
   blobs_.emplace_back();
@@ -122,7 +155,6 @@ void Sensors::Sense(std::vector<RobotState>& robots) {
   const int n = static_cast<int>(robots.size());
   robots_ = robots.data();
   for (int i = 0; i < n; ++i) positions_[i] = robots[i].position;
-  grid_.Build(positions_);
   FindNeighbours();
   for (int i = 0; i < n; ++i) SenseRobot(robots[i], i);
   robots_ = nullptr;
@@ -190,15 +222,86 @@ void Sensors::VisitPair(int i, int j) {
     if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
   }
-  const int colour_i = colours_[i], colour_j = colours_[j];
+  // What each camera reports of the other: its LED's colour when lit and read (SetCameraColors).
+  const int led_i = colours_[i], led_j = colours_[j];
+  const int colour_j = led_j >= 0 && ((reads_[i] >> led_j) & 1) ? led_j : -1;  // i sees j
+  const int colour_i = led_i >= 0 && ((reads_[j] >> led_i) & 1) ? led_i : -1;  // j sees i
   if (d2 >= camera_reach2_ || (colour_i < 0 && colour_j < 0)) return;
   const bool inner = d2 >= inner_from2_ && d2 < inner_to2_;
+#ifdef __SSE2__
+  if (colour_i >= 0 && colour_j >= 0) {
+    SeeLedsBoth(i, j, colour_i, colour_j, d, inner);
+    return;
+  }
+#endif
   if (colour_j >= 0) SeeLeds(i, j, colour_j, d, inner);
   if (colour_i >= 0) SeeLeds(j, i, colour_i, -d, inner);
 }
 
+#ifdef __SSE2__
+// SeeLeds for both robots of a pair at once: lane 0 is i seeing j's LEDs (rel = d), lane 1 is
+// j seeing i's (rel = -d). Packed SSE2 operations round exactly as the scalar ones and every
+// lane does SeeLeds' operations in SeeLeds' order (a lane's sum is kept, not added to, where
+// SeeLeds skips an LED), so the readings are bit for bit those of two SeeLeds calls; the gain
+// is one sqrt and one division instruction for two LEDs. Measured in docs/performance.md.
+[[gnu::always_inline]] inline void Sensors::SeeLedsBoth(int i, int j, int colour_i, int colour_j,
+                                                        Vec2 d, bool inner) {
+  const std::array<Vec2, kNumLeds>& leds_i = leds_[i];
+  const std::array<Vec2, kNumLeds>& leds_j = leds_[j];
+  const __m128d rx = _mm_set_pd(-d.x, d.x), ry = _mm_set_pd(-d.y, d.y);  // (lane 1, lane 0)
+  const __m128d hundred = _mm_set1_pd(100.0), one = _mm_set1_pd(1.0);
+  __m128d vx = _mm_setzero_pd(), vy = _mm_setzero_pd();
+  __m128d seen = inner ? _mm_castsi128_pd(_mm_set1_epi32(-1)) : _mm_setzero_pd();
+  if (inner) {
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const __m128d qx = _mm_add_pd(rx, _mm_set_pd(leds_i[k].x, leds_j[k].x));
+      const __m128d qy = _mm_add_pd(ry, _mm_set_pd(leds_i[k].y, leds_j[k].y));
+      const __m128d q2 = _mm_add_pd(_mm_mul_pd(qx, qx), _mm_mul_pd(qy, qy));
+      const __m128d w = _mm_div_pd(one, _mm_add_pd(_mm_mul_pd(hundred, q2), _mm_sqrt_pd(q2)));
+      vx = _mm_add_pd(vx, _mm_mul_pd(w, qx));
+      vy = _mm_add_pd(vy, _mm_mul_pd(w, qy));
+    }
+  } else {
+    const __m128d range2 = _mm_set1_pd(camera_range2_), from2 = _mm_set1_pd(kSummedFrom2);
+#pragma GCC unroll 3
+    for (int k = 0; k < kNumLeds; ++k) {
+      const __m128d qx = _mm_add_pd(rx, _mm_set_pd(leds_i[k].x, leds_j[k].x));
+      const __m128d qy = _mm_add_pd(ry, _mm_set_pd(leds_i[k].y, leds_j[k].y));
+      const __m128d q2 = _mm_add_pd(_mm_mul_pd(qx, qx), _mm_mul_pd(qy, qy));
+      const __m128d in_range = _mm_cmplt_pd(q2, range2);
+      seen = _mm_or_pd(seen, in_range);
+      const __m128d summed = _mm_and_pd(in_range, _mm_cmpge_pd(q2, from2));
+      // Lanes not summed may divide by zero or take a root of anything: their w is dropped.
+      const __m128d w = _mm_div_pd(one, _mm_add_pd(_mm_mul_pd(hundred, q2), _mm_sqrt_pd(q2)));
+      const __m128d sx = _mm_add_pd(vx, _mm_mul_pd(w, qx));
+      const __m128d sy = _mm_add_pd(vy, _mm_mul_pd(w, qy));
+      vx = _mm_or_pd(_mm_and_pd(summed, sx), _mm_andnot_pd(summed, vx));
+      vy = _mm_or_pd(_mm_and_pd(summed, sy), _mm_andnot_pd(summed, vy));
+    }
+  }
+  const int seen_mask = _mm_movemask_pd(seen);
+  alignas(16) double x[2], y[2];
+  _mm_store_pd(x, vx);
+  _mm_store_pd(y, vy);
+  if (seen_mask & 1) {
+    ColorSignal& signal = cameras_[i][colour_j];
+    signal.seen = true;
+    signal.vector += Vec2{x[0], y[0]};
+    if (record_blobs_) [[unlikely]] AppendBlobs(i, j, colour_j, d);
+  }
+  if (seen_mask & 2) {
+    ColorSignal& signal = cameras_[j][colour_i];
+    signal.seen = true;
+    signal.vector += Vec2{x[1], y[1]};
+    if (record_blobs_) [[unlikely]] AppendBlobs(j, i, colour_i, -d);
+  }
+}
+#endif
+
 void Sensors::FindNeighbours() {
   const int n = static_cast<int>(positions_.size());
+  unsigned lit = 0, read = 0;  // colours some LED shows, colours some camera reports
   for (int i = 0; i < n; ++i) {
     const RobotState& r = robots_[i];
     colours_[i] = static_cast<std::int8_t>(CameraIndex(r.led));
@@ -212,8 +315,15 @@ void Sensors::FindNeighbours() {
     near_count_[i] = 0;
     cameras_[i] = {};
     if (record_blobs_) blobs_[i].clear();
+    if (colours_[i] >= 0) lit |= 1u << colours_[i];
+    read |= reads_[i];
   }
-  grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  // No camera reports a colour that some LED shows: no pair has anything to see, so the grid of
+  // the rays' reach finds the same near lists with far fewer pairs (the readings are the same:
+  // only camera sums depend on the pair order).
+  NeighbourGrid& grid = (lit & read) != 0 ? grid_ : near_grid_;
+  grid.Build(positions_);
+  grid.ForEachPair([this](int i, int j) { VisitPair(i, j); });
 }
 
 double Sensors::RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
@@ -272,7 +382,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = RayReading(p, c, s, k, std::span<const int>(wall_ids.data(), num_walls), near);
     }
     if (noise) {
-      value = std::clamp(value + self.noise.Uniform(-kProximityNoise, kProximityNoise), 0.0, 1.0);
+      value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
     }
     out.proximity[k] = value;
     sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
@@ -295,18 +405,14 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = FloorValue(arena_.FloorAt(at));
     }
     if (noise) {
-      value = std::clamp(value + self.noise.Uniform(-kGroundNoise, kGroundNoise), 0.0, 1.0);
+      value = Clamp01(value + self.noise.Uniform(-kGroundNoise, kGroundNoise));
     }
     out.ground_samples[g] = value;
-    self.ground_history[self.ground_cursor] = value;
-    if (++self.ground_cursor == static_cast<int>(self.ground_history.size())) self.ground_cursor = 0;
+    self.PushGroundSample(value);
   }
-  int black = 0, white = 0;
-  for (double v : self.ground_history) {
-    black += v < 0.1;
-    white += v > 0.8;
-  }
-  out.ground = black > 10 ? FloorColor::kBlack : white > 10 ? FloorColor::kWhite : FloorColor::kGray;
+  out.ground = self.ground_black > 10   ? FloorColor::kBlack
+               : self.ground_white > 10 ? FloorColor::kWhite
+                                        : FloorColor::kGray;
 }
 
 }  // namespace shepherd::sim

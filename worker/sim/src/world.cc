@@ -22,11 +22,12 @@ int World::AddRobot(Role role, Vec2 position, double heading, std::uint64_t nois
   robot.role = role;
   robot.led = led;
   robot.noise = Rng(noise_seed);
-  robot.ground_history.fill(FloorValue(FloorColor::kGray));
+  robot.FillGroundHistory(FloorValue(FloorColor::kGray));
   s.robots.push_back(robot);
   s.physics.AddBody(position, heading);
   s.sensors.AddRobot();
   s.physics.ReadPoses(s.robots);
+  s.near_lists_current = false;
   return id;
 }
 
@@ -34,12 +35,19 @@ int World::num_robots() const { return static_cast<int>(state_->robots.size()); 
 const ArenaModel& World::arena() const { return state_->arena; }
 const SimulationSettings& World::settings() const { return state_->settings; }
 
-void World::Sense() { state_->sensors.Sense(state_->robots); }
+void World::Sense() {
+  state_->sensors.Sense(state_->robots);
+  state_->near_lists_current = true;
+}
 
 const Readings& World::readings(int id) const { return state_->robots[id].readings; }
 
 void World::RecordBlobs(bool on) { state_->sensors.RecordBlobs(on); }
 std::span<const Blob> World::blobs(int id) const { return state_->sensors.blobs(id); }
+
+void World::SetCameraColors(int id, std::uint8_t colors) {
+  state_->sensors.SetCameraColors(id, colors);
+}
 
 void World::SetActuators(int id, const Actuators& actuators) {
   RobotState& r = state_->robots[id];
@@ -48,7 +56,12 @@ void World::SetActuators(int id, const Actuators& actuators) {
   r.led = actuators.led;
 }
 
-void World::Advance() { state_->physics.Advance(state_->robots); }
+void World::Advance() {
+  State& s = *state_;
+  const NearLists near = s.sensors.near_lists();
+  s.physics.Advance(s.robots, s.near_lists_current ? &near : nullptr);
+  s.near_lists_current = false;
+}
 
 Vec2 World::position(int id) const { return state_->robots[id].position; }
 
@@ -66,6 +79,8 @@ RobotSnapshot World::Snapshot(int id) const {
 }
 
 bool World::IsAsleep(int id) const { return state_->physics.IsAsleep(id); }
+
+std::int64_t World::single_step_periods() const { return state_->physics.contact_free_periods(); }
 
 double World::MaxOverlap() const {
   const std::vector<RobotState>& robots = state_->robots;
