@@ -31,10 +31,12 @@ struct ExperimentOptions {
   int threads = 2;
   bool json = false;
   int jobs_at_once = 8;
+  bool keep_jobs = false;
 };
 
 void RunExperimentCommand(const ExperimentOptions& opt) {
   if (!opt.master.empty() && opt.local) ExitWithError("give one of --master ADDR or --local");
+  if (opt.keep_jobs && opt.master.empty()) ExitWithError("--keep-jobs needs --master");
   if (opt.threads < 1) ExitWithError("--threads must be at least 1");
   (void)CurveKeysOrExit(opt.curve_master_key, opt.curve_key);  // bad key files: fail now
   auto experiment = experiment::LoadExperimentFile(opt.file);
@@ -48,6 +50,7 @@ void RunExperimentCommand(const ExperimentOptions& opt) {
   options.threads = opt.threads;
   options.master = opt.master;
   options.jobs_at_once = opt.jobs_at_once;
+  options.keep_jobs = opt.keep_jobs;
   options.master_curve_key = opt.curve_master_key;
   options.curve_key = opt.curve_key;
   options.progress = opt.json ? &std::cerr : &std::cout;  // --json: stdout holds the object alone
@@ -94,6 +97,10 @@ void AddExperimentCommand(CLI::App& app) {
                   "with --master: design runs submitted at once (results written in plan order)")
       ->capture_default_str()
       ->check(command_line::IntegerRange(1, 256));
+  cmd->add_flag("--keep-jobs", opt->keep_jobs,
+                "with --master: when stopped or failing, leave the design runs under way on the "
+                "master; running the command again follows them (always: it never submits a run "
+                "the master already has)");
   cmd->add_option("--threads", opt->threads, "simulations at a time with --local")
       ->capture_default_str();
   cmd->add_flag("--json", opt->json,

@@ -11,7 +11,7 @@ shepherd_test(experiment_protocol_test SOURCES protocol_test.cc LIBS ${SHEPHERD_
 shepherd_test(experiment_browser_test SOURCES browser_test.cc
   LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS} ZLIB::ZLIB LABELS slow TIMEOUT 300)
 shepherd_test_needs(experiment_browser_test CHROMIUM)
-shepherd_test(experiment_master_test SOURCES master_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS}
+shepherd_test(experiment_master_test SOURCES master_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS} shepherd_client
   LABELS "slow;e2e" TIMEOUT 300)
 add_dependencies(experiment_master_test shepherd-master shepherd-worker)
 shepherd_test(experiment_cli_test SOURCES cli_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})

@@ -4,14 +4,17 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
 
 #include "gtest/gtest.h"
+#include "shepherd/client/client.h"
 #include "shepherd/common/subprocess.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
@@ -96,6 +99,65 @@ TEST(Master, SameResultsAsLocal) {
   // read (so a client on another machine gets the same).
   EXPECT_TRUE(!std::filesystem::exists(dir / "state" / "results") ||
               std::filesystem::is_empty(dir / "state" / "results"));
+}
+
+// A client stopped without cancelling its jobs (--keep-jobs; as a SIGKILL leaves them) and run
+// again follows the jobs the master already has instead of submitting them again: every run's
+// job exists once, none was cancelled, and the folder is the same as --local's.
+TEST(Master, ARestartedClientFollowsItsJobs) {
+  const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
+  ASSERT_NE(bin, nullptr) << "SHEPHERD_BINARY_DIR is not set (run through ctest)";
+  auto e = ParseExperiment(kSpec, "tiny.txtpb");
+  ASSERT_TRUE(e.ok()) << e.status();
+  const auto dir = testing::TempFolder("follow");
+  const int port = 21000 + static_cast<int>((getpid() + 2) % 11000);
+  const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(port);
+  auto master = Spawn({std::string(bin) + "/master/shepherd-master", "--listen", endpoint,
+                       "--status", "tcp://127.0.0.1:" + std::to_string(port + 1), "--state-dir",
+                       (dir / "state").string()},
+                      dir / "master.log");
+  auto worker = Spawn({std::string(bin) + "/worker/shepherd-worker", "--master", endpoint,
+                       "--threads", "2"},
+                      dir / "worker.log");
+  client::Client watcher(endpoint, 5000);
+  std::atomic<bool> stop{false};
+  RunOptions remote;
+  remote.master = endpoint;
+  remote.keep_jobs = true;
+  remote.stop = &stop;
+  // Stop the first client as soon as both design runs are jobs on the master.
+  std::thread stopper([&] {
+    for (int i = 0; i < 600 && !stop.load(); ++i) {
+      auto jobs = watcher.Jobs();
+      if (jobs.ok() && jobs->jobs_size() >= 2) stop.store(true);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    stop.store(true);
+  });
+  auto first = RunExperiment(*e, (dir / "master").string(), remote);
+  stopper.join();
+  ASSERT_TRUE(first.ok()) << first.status();
+  EXPECT_TRUE(first->stopped);
+  remote.stop = nullptr;
+  auto second = RunExperiment(*e, (dir / "master").string(), remote);
+  auto jobs = watcher.Jobs();
+  Stop(worker);
+  Stop(master);
+  ASSERT_TRUE(second.ok()) << second.status() << "\n" << testing::ReadFile(dir / "master.log");
+  EXPECT_FALSE(second->stopped);
+  ASSERT_TRUE(jobs.ok()) << jobs.status();
+  std::map<std::string, int> per_name;
+  for (const auto& job : jobs->jobs()) {
+    ++per_name[job.name()];
+    EXPECT_EQ(job.state(), proto::JOB_DONE) << job.name();
+  }
+  EXPECT_EQ(per_name.size(), 2u);
+  for (const auto& [name, count] : per_name) EXPECT_EQ(count, 1) << name << " submitted twice";
+  auto here = RunExperiment(*e, (dir / "local").string(), RunOptions{});
+  ASSERT_TRUE(here.ok()) << here.status();
+  for (const char* name : {"designs.csv", "evaluations.csv", "assessment.csv"}) {
+    EXPECT_EQ(testing::ReadFile(dir / "master" / name), testing::ReadFile(dir / "local" / name)) << name;
+  }
 }
 
 TEST(Master, NoMasterIsAClearError) {

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "google/protobuf/util/message_differencer.h"
 
 #include "shepherd/client/client.h"
 
@@ -36,23 +37,54 @@ absl::Status FetchEvaluations(client::Client& client, std::uint64_t job_id,
   return absl::OkStatus();
 }
 
+// The newest job on the master with `spec`'s name and exactly `spec`, not failed or cancelled
+// (its results are the run's: the spec fixes every seed); 0 if there is none.
+absl::StatusOr<std::uint64_t> SubmittedBefore(client::Client& client, const proto::JobSpec& spec) {
+  auto jobs = client.Jobs();
+  if (!jobs.ok()) return jobs.status();
+  for (auto it = jobs->jobs().rbegin(); it != jobs->jobs().rend(); ++it) {
+    if (it->name() != spec.name() || it->state() == proto::JOB_FAILED ||
+        it->state() == proto::JOB_CANCELLED) {
+      continue;
+    }
+    auto status = client.Status(it->job_id());  // the list leaves the specs out
+    if (!status.ok()) return status.status();
+    if (google::protobuf::util::MessageDifferencer::Equals(status->spec(), spec)) {
+      return it->job_id();
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
                             const std::string& curve_master_key, const std::string& curve_key,
                             const Experiment& e, const PlannedRun& run,
                             const std::atomic<bool>* stop, std::ostream* progress,
-                            MasterDesign& out, const std::atomic<bool>* abandon) {
+                            MasterDesign& out, const std::atomic<bool>* abandon,
+                            bool keep_jobs) {
   auto curve = shepherd::LoadCurveClientKeys(curve_master_key, curve_key);
   if (!curve.ok()) return curve.status();
   client::Client client(endpoint, timeout_ms, *curve);
-  auto submitted = client.Submit(JobSpecFor(e, run));
-  if (!submitted.ok()) return submitted.status();
-  const std::uint64_t job_id = submitted->job_id();
+  const proto::JobSpec spec = JobSpecFor(e, run);
+  auto before = SubmittedBefore(client, spec);
+  if (!before.ok()) return before.status();
+  std::uint64_t job_id = *before;
+  if (job_id != 0) {
+    if (progress) {
+      *progress << absl::StrFormat("  %s: following job %d, submitted before", spec.name(), job_id)
+                << std::endl;
+    }
+  } else {
+    auto submitted = client.Submit(spec);
+    if (!submitted.ok()) return submitted.status();
+    job_id = submitted->job_id();
+  }
   auto last_line = std::chrono::steady_clock::now();
   while (true) {
     if ((stop != nullptr && stop->load()) || (abandon != nullptr && abandon->load())) {
-      (void)client.Cancel(job_id);
+      if (!keep_jobs) (void)client.Cancel(job_id);
       return absl::CancelledError("stopped");
     }
     auto status = client.Status(job_id);

@@ -133,7 +133,8 @@ class Runner {
     MasterDesign design;
   };
   std::map<size_t, std::future<RemoteRun>> launched_;  // by position in the plan
-  // Set when Run returns: jobs launched ahead and not needed any more are cancelled.
+  // Set when Run returns: jobs launched ahead and not needed any more are cancelled (unless
+  // keep_jobs).
   std::atomic<bool> abandon_{false};
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
@@ -278,7 +279,7 @@ void Runner::LaunchAhead(const std::vector<PlannedRun>& plan, size_t from,
       r.status = DesignOnMaster(options_.master, options_.master_timeout_ms,
                                 options_.master_curve_key, options_.curve_key, e_, run,
                                 options_.stop, first ? options_.progress : nullptr, r.design,
-                                &abandon_);
+                                &abandon_, options_.keep_jobs);
       return r;
     });
   }

@@ -24,6 +24,9 @@ struct RunOptions {
   // With a master: design runs under way at once (each a job; the results are written in plan
   // order either way). The master's --max-open-jobs-per-client (16) bounds it.
   int jobs_at_once = 8;
+  // With a master: a stop or an error leaves the design runs under way running on the master
+  // (not cancelled); the next run of the experiment follows them (DesignOnMaster).
+  bool keep_jobs = false;
   std::ostream* progress = nullptr;  // live progress lines (none if null)
   double progress_interval_s = 10.0;  // between progress lines within a design run
   // Polled between simulations: true stops the experiment (the current run is dropped).
