@@ -9,14 +9,8 @@ set -euo pipefail
 build=$(cd "${1:?build dir}" && pwd)
 src=$(cd "${2:?source dir}" && pwd)
 
-missing=""
-for tool in slurmctld slurmd munged sbatch; do command -v "$tool" > /dev/null || missing+=" $tool"; done
-[[ $(id -u) -eq 0 ]] || missing+=" root"
-if [[ -n "$missing" ]]; then
-  echo "slurm_test: cannot run here (missing:$missing)"
-  [[ "${CI:-}" == "true" ]] && exit 1
-  exit 77
-fi
+source "$src/tests/deploy/slurm_test_lib.sh"
+slurm_test_require
 
 work=$(mktemp -d /tmp/shepherd-slurm-test.XXXXXX)
 chmod 755 "$work"
@@ -29,8 +23,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-"$src/deploy/slurm/testing/local-cluster.sh" start "$cluster" 2 2
-eval "$("$src/deploy/slurm/testing/local-cluster.sh" env "$cluster")"
+slurm_test_cluster "$work" 2 2
 
 # The virtual nodes' names do not resolve; every node is this machine.
 export SHEPHERD_MASTER_HOST=127.0.0.1
@@ -45,10 +38,6 @@ budget: 1100
 seed: 7
 JOB
 
-mkdir -p "$work/bin"
-ln -s "$build/cli/shepherd" "$work/bin/shepherd"
-ln -s "$build/master/shepherd-master" "$work/bin/shepherd-master"
-ln -s "$build/worker/shepherd-worker" "$work/bin/shepherd-worker"
 
 start=$(date +%s)
 set +e

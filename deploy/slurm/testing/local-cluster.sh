@@ -43,7 +43,8 @@ start() {
     echo "SlurmctldHost=$host(127.0.0.1)"
     echo "SlurmctldPort=$base"
     echo "AuthType=auth/munge"
-    echo "AuthInfo=socket=$dir/munge/munge.socket"
+    # cred_expire: a requeued job waits this long (+1 s) before it may start again (default 120).
+    echo "AuthInfo=socket=$dir/munge/munge.socket,cred_expire=10"
     echo "CredType=cred/munge"
     echo "SlurmUser=root"
     echo "SlurmdUser=root"
@@ -56,7 +57,8 @@ start() {
     echo "ProctrackType=proctrack/linuxproc"
     echo "TaskPlugin=task/none"
     echo "SchedulerType=sched/backfill"
-    echo "SchedulerParameters=bf_interval=1"
+    # sched_interval: the main scheduler's pass (default 60 s) starts requeued jobs.
+    echo "SchedulerParameters=bf_interval=1,sched_interval=2"
     echo "SelectType=select/cons_tres"
     echo "SelectTypeParameters=CR_CPU"
     echo "SlurmdParameters=config_overrides"
