@@ -19,7 +19,7 @@ work=$(mktemp -d /tmp/shepherd-slurm-exp-test.XXXXXX)
 chmod 755 "$work"
 exp="$work/exp"
 cleanup() {
-  [[ -n "${local_pid:-}" ]] && kill "$local_pid" 2>/dev/null
+  [[ -n "${local_pid:-}" ]] && kill "$local_pid" 2>/dev/null || true
   scancel --full -s KILL $(squeue -h -o %i 2>/dev/null) 2>/dev/null || true
   sleep 1
   "$src/deploy/slurm/testing/local-cluster.sh" stop "$work/cluster" || true

@@ -24,7 +24,7 @@ dir="$PWD/shepherd-experiment" workers=1 threads=32 jobs_at_once="" port=5555
 time_limit=1-00:00:00 partition="" bin_dir="" extra=()
 if [[ -x "$here/../../../build/cli/shepherd" ]]; then bin_dir=$(cd "$here/../../../build" && pwd)/bin-links; fi
 
-usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --dir) dir=$2; shift 2 ;;
