@@ -28,11 +28,8 @@ namespace shepherd::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-using Key = std::tuple<std::string, std::string, int>;  // method, scenario, run
-
-Key KeyOf(const PlannedRun& p) {
-  return {std::string(MethodName(p.method)), shepherd::ScenarioName(p.scenario), p.run};
-}
+// method, scenario, budget (0 in the classic layout and for manual and rwalk), run
+using Key = std::tuple<std::string, std::string, std::int64_t, int>;
 
 absl::Status ReadWholeFile(const fs::path& path, std::string& out) {
   std::ifstream in(path, std::ios::binary);
@@ -103,6 +100,16 @@ class Runner {
   absl::StatusOr<RunSummary> Run();
 
  private:
+  bool Sweep() const { return layout_ == TableLayout::kSweep; }
+  Key KeyOf(const PlannedRun& p) const {
+    return {std::string(MethodName(p.method)), shepherd::ScenarioName(p.scenario),
+            Sweep() ? p.budget : 0, p.run};
+  }
+  Key KeyOf(const DesignRow& d) const {
+    return {d.method, d.scenario, Sweep() ? d.budget : 0, d.run};
+  }
+  Key KeyOf(const EvaluationRow& r) const { return {r.method, r.scenario, r.budget, r.run}; }
+  Key KeyOf(const AssessmentRow& r) const { return {r.method, r.scenario, r.budget, r.run}; }
   absl::Status PrepareFolder(const ResultsTables& tables);
   bool StopRequested() const {
     return options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed);
@@ -120,11 +127,15 @@ class Runner {
   void LaunchAhead(const std::vector<PlannedRun>& plan, size_t from, const std::set<Key>& designed);
   absl::Status DesignLocally(const PlannedRun& run, DesignRow& design,
                              std::vector<EvaluationRow>& rows);
-  absl::StatusOr<AssessmentRow> Assess(const PlannedRun& run, const std::string& controller);
+  // The assessments of `run` whose index is not in `done` (1-based), in index order.
+  absl::StatusOr<std::vector<AssessmentRow>> Assess(const PlannedRun& run,
+                                                    const std::string& controller,
+                                                    const std::set<int>& done);
   absl::Status WriteDesignFile(const PlannedRun& run, const std::string& controller,
                                DesignRow& design);
 
   const Experiment& e_;
+  const TableLayout layout_ = e_.sweep_layout ? TableLayout::kSweep : TableLayout::kClassic;
   fs::path dir_;
   const RunOptions& options_;
   RunSummary summary_;
@@ -157,23 +168,23 @@ absl::Status Runner::PrepareFolder(const ResultsTables& tables) {
     absl::Status s = WriteWholeFile(spec_path, canonical);
     if (!s.ok()) return s;
   }
-  for (auto [name, header] : {std::pair{"evaluations.csv", kEvaluationsHeader},
+  for (auto [name, header] : {std::pair{"evaluations.csv", EvaluationsHeader(layout_)},
                               std::pair{"designs.csv", kDesignsHeader},
-                              std::pair{"assessment.csv", kAssessmentHeader}}) {
+                              std::pair{"assessment.csv", AssessmentHeader(layout_)}}) {
     absl::Status s = PrepareTable(dir_ / name, header);
     if (!s.ok()) return s;
   }
   // Evaluations of runs that never finished are dropped: the run starts over.
   std::set<Key> finished;
-  for (const DesignRow& d : tables.designs) finished.insert({d.method, d.scenario, d.run});
+  for (const DesignRow& d : tables.designs) finished.insert(KeyOf(d));
   bool stale = false;
   for (const EvaluationRow& r : tables.evaluations) {
-    if (!finished.count({r.method, r.scenario, r.run})) stale = true;
+    if (!finished.count(KeyOf(r))) stale = true;
   }
   if (stale) {
-    std::string text = std::string(kEvaluationsHeader) + "\n";
+    std::string text = std::string(EvaluationsHeader(layout_)) + "\n";
     for (const EvaluationRow& r : tables.evaluations) {
-      if (finished.count({r.method, r.scenario, r.run})) absl::StrAppend(&text, FormatRow(r), "\n");
+      if (finished.count(KeyOf(r))) absl::StrAppend(&text, FormatRow(r, layout_), "\n");
     }
     absl::Status s = WriteWholeFile(dir_ / "evaluations.csv", text);
     if (!s.ok()) return s;
@@ -184,39 +195,46 @@ absl::Status Runner::PrepareFolder(const ResultsTables& tables) {
 absl::Status Runner::WriteDesignFile(const PlannedRun& run, const std::string& controller,
                                      DesignRow& design) {
   const bool genome = controller.rfind("evocmy", 0) == 0;
-  design.design_file = absl::StrCat("designs/", RunKey(run.method, run.scenario, run.run),
-                                    genome ? ".genome" : ".fsm");
+  design.design_file = absl::StrCat("designs/", RunKey(e_, run), genome ? ".genome" : ".fsm");
   std::string text = absl::StrCat("# ", MethodLabel(run.method), " design for ",
                                   shepherd::ScenarioName(run.scenario), ", run ", run.run);
   if (IsAutomatic(run.method)) {
-    absl::StrAppend(&text, ", design-run seed ", run.run_seed, ", budget ", e_.budget);
+    absl::StrAppend(&text, ", design-run seed ", run.run_seed, ", budget ", run.budget);
   }
   absl::StrAppend(&text, "\n", controller, "\n");
   design.design = genome ? design.design_file : controller;
   return WriteWholeFile(dir_ / design.design_file, text);
 }
 
-absl::StatusOr<AssessmentRow> Runner::Assess(const PlannedRun& run, const std::string& controller) {
-  auto scenario_name = shepherd::ScenarioName(run.scenario);
-  eval::EvaluationRequest request;
-  request.controller = controller;
-  request.scenario = run.scenario;
-  request.seed = run.assessment_seed;
-  request.settings = e_.settings;
-  auto outcome = eval::Evaluate(request);
-  if (!outcome.ok()) {
-    return absl::InternalError(absl::StrCat("assessing ", RunKey(run.method, run.scenario, run.run),
-                                            ": ", outcome.status().message()));
+absl::StatusOr<std::vector<AssessmentRow>> Runner::Assess(const PlannedRun& run,
+                                                          const std::string& controller,
+                                                          const std::set<int>& done) {
+  std::vector<AssessmentRow> rows;
+  for (int a = 1; a <= static_cast<int>(run.assessment_seeds.size()); ++a) {
+    if (done.count(a)) continue;
+    eval::EvaluationRequest request;
+    request.controller = controller;
+    request.scenario = run.scenario;
+    request.seed = run.assessment_seeds[a - 1];
+    request.settings = e_.settings;
+    auto outcome = eval::Evaluate(request);
+    if (!outcome.ok()) {
+      return absl::InternalError(
+          absl::StrCat("assessing ", RunKey(e_, run), ": ", outcome.status().message()));
+    }
+    ++summary_.simulations;
+    AssessmentRow row;
+    row.method = std::string(MethodName(run.method));
+    row.scenario = shepherd::ScenarioName(run.scenario);
+    row.budget = Sweep() ? run.budget : 0;
+    row.run = run.run;
+    row.assessment = a;
+    row.seed = request.seed;
+    row.score = outcome->score;
+    row.cost = outcome->cost;
+    rows.push_back(std::move(row));
   }
-  ++summary_.simulations;
-  AssessmentRow row;
-  row.method = std::string(MethodName(run.method));
-  row.scenario = scenario_name;
-  row.run = run.run;
-  row.seed = run.assessment_seed;
-  row.score = outcome->score;
-  row.cost = outcome->cost;
-  return row;
+  return rows;
 }
 
 absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
@@ -234,14 +252,16 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
     if (StopRequested()) return absl::CancelledError("stopped");
     auto result = simulate(task);
     if (!result.ok()) return result.status();
-    EvaluationRow row{method,      scenario,      run.run,       task.id,      task.candidate,
-                      task.instance_index, task.seed, result->cost, result->score};
+    EvaluationRow row{method,         scenario,       Sweep() ? run.budget : 0,
+                      run.run,        task.id,        task.candidate,
+                      task.instance_index, task.seed, result->cost,
+                      result->score};
     std::lock_guard lock(mu);
     recorded[task.id] = std::move(row);
     return result;
   };
   auto last_line = std::chrono::steady_clock::now();
-  const std::string key = RunKey(run.method, run.scenario, run.run);
+  const std::string key = RunKey(e_, run);
   local::ProgressCallback progress = [&](const engine::Progress& p) {
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - last_line).count() < options_.progress_interval_s) return;
@@ -259,7 +279,7 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   summary_.simulations += static_cast<std::int64_t>(rows.size());
   design.seed = run.run_seed;
   design.engine_seed = config.seed();
-  design.budget = e_.budget;
+  design.budget = run.budget;
   design.evaluations = static_cast<std::int64_t>(rows.size());
   design.estimated_cost = best->estimated_cost;
   return WriteDesignFile(run, best->controller, design);
@@ -293,10 +313,11 @@ absl::Status Runner::Design(const PlannedRun& run, size_t position, DesignRow& d
   launched_.erase(launched);
   if (!remote.status.ok()) return remote.status;
   rows = std::move(remote.design.evaluations);
+  for (EvaluationRow& r : rows) r.budget = Sweep() ? run.budget : 0;
   summary_.simulations += static_cast<std::int64_t>(rows.size());
   design.seed = run.run_seed;
   design.engine_seed = EngineSeed(run.run_seed);
-  design.budget = e_.budget;
+  design.budget = run.budget;
   design.evaluations = static_cast<std::int64_t>(rows.size());
   design.estimated_cost = remote.design.estimated_cost;
   return WriteDesignFile(run, remote.design.controller, design);
@@ -309,9 +330,13 @@ absl::StatusOr<RunSummary> Runner::Run() {
   if (!prepared.ok()) return prepared;
 
   std::map<Key, DesignRow> designs;
-  for (const DesignRow& d : tables->designs) designs[{d.method, d.scenario, d.run}] = d;
-  std::set<Key> assessed;
-  for (const AssessmentRow& a : tables->assessments) assessed.insert({a.method, a.scenario, a.run});
+  for (const DesignRow& d : tables->designs) designs[KeyOf(d)] = d;
+  std::map<Key, std::set<int>> assessments_done;  // the assessment indices found per run
+  for (const AssessmentRow& a : tables->assessments) assessments_done[KeyOf(a)].insert(a.assessment);
+  std::set<Key> assessed;  // runs with all their assessments
+  for (const auto& [key, indices] : assessments_done) {
+    if (static_cast<int>(indices.size()) >= e_.assessments) assessed.insert(key);
+  }
 
   const std::vector<PlannedRun> plan = Plan(e_);
   summary_.planned = static_cast<int>(plan.size());
@@ -337,7 +362,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
     }
     LaunchAhead(plan, static_cast<size_t>(position - 1), designed);
     const auto run_start = std::chrono::steady_clock::now();
-    const std::string name = RunKey(run.method, run.scenario, run.run);
+    const std::string name = RunKey(e_, run);
     auto found = designs.find(key);
     DesignRow design;
     if (found != designs.end()) {
@@ -349,7 +374,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
       std::vector<EvaluationRow> rows;
       if (IsAutomatic(run.method)) {
         Say(absl::StrFormat("[%d/%d] %s: designing (budget %d, seed %d)", position,
-                            summary_.planned, name, e_.budget, run.run_seed));
+                            summary_.planned, name, run.budget, run.run_seed));
         absl::Status s = Design(run, static_cast<size_t>(position - 1), design, rows);
         if (absl::IsCancelled(s)) {
           summary_.stopped = true;
@@ -365,7 +390,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
         if (!s.ok()) return s;
       }
       std::string lines;
-      for (const EvaluationRow& r : rows) absl::StrAppend(&lines, FormatRow(r), "\n");
+      for (const EvaluationRow& r : rows) absl::StrAppend(&lines, FormatRow(r, layout_), "\n");
       absl::Status s = AppendLines(dir_ / "evaluations.csv", lines);
       if (!s.ok()) return s;
       s = AppendLines(dir_ / "designs.csv", FormatRow(design) + "\n");
@@ -379,9 +404,15 @@ absl::StatusOr<RunSummary> Runner::Run() {
       absl::Status s = ReadWholeFile(dir_ / design.design_file, controller);
       if (!s.ok()) return s;
     }
-    auto assessment = Assess(run, controller);
+    auto assessment = Assess(run, controller, assessments_done[key]);
     if (!assessment.ok()) return assessment.status();
-    absl::Status s = AppendLines(dir_ / "assessment.csv", FormatRow(*assessment) + "\n");
+    std::string lines;
+    double score_sum = 0;
+    for (const AssessmentRow& a : *assessment) {
+      absl::StrAppend(&lines, FormatRow(a, layout_), "\n");
+      score_sum += a.score;
+    }
+    absl::Status s = AppendLines(dir_ / "assessment.csv", lines);
     if (!s.ok()) return s;
     assessed.insert(key);
     ++summary_.done_now;
@@ -393,17 +424,21 @@ absl::StatusOr<RunSummary> Runner::Run() {
     for (size_t later = position; later < plan.size(); ++later) {
       const Key k = KeyOf(plan[later]);
       if (assessed.count(k) && designs.count(k)) continue;
-      simulations_left += 1 + (IsAutomatic(plan[later].method) && !designs.count(k) ? e_.budget : 0);
+      simulations_left += e_.assessments +
+                          (IsAutomatic(plan[later].method) && !designs.count(k) ? plan[later].budget : 0);
     }
     const std::string eta =
         summary_.simulations > 0 && elapsed > 0
             ? ", about " + FormatSeconds(simulations_left * elapsed / summary_.simulations) + " left"
             : "";
     Say(absl::StrFormat(
-        "[%d/%d] %s: done in %s, assessment score %.4g (seed %d); %d runs left, %s elapsed%s",
+        "[%d/%d] %s: done in %s, assessment score %.4g (%s); %d runs left, %s elapsed%s",
         position, summary_.planned, name,
         FormatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count()),
-        assessment->score, run.assessment_seed, remaining, FormatSeconds(elapsed), eta));
+        assessment->empty() ? std::nan("") : score_sum / static_cast<double>(assessment->size()),
+        e_.assessments == 1 ? absl::StrCat("seed ", run.assessment_seeds[0])
+                            : absl::StrCat("mean of ", assessment->size(), " new"),
+        remaining, FormatSeconds(elapsed), eta));
   }
   if (!summary_.stopped) Say(absl::StrFormat("experiment %s: complete", e_.spec.name()));
   return summary_;

@@ -1,5 +1,7 @@
 #include "shepherd/experiment/spec.h"
 
+#include <algorithm>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "google/protobuf/text_format.h"
@@ -8,10 +10,15 @@
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
 #include "shepherd/engine/job_config.h"
+#include "shepherd/job/job_spec.h"
 #include "shepherd/job/settings_proto.h"
 #include "shepherd/job/text_format.h"
 
 namespace shepherd::experiment {
+namespace {
+constexpr int kMaxSweepBudgets = 16;
+constexpr int kMaxAssessments = 100;
+}  // namespace
 
 absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name) {
   const std::string source(source_name);
@@ -51,13 +58,38 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
   }
   if (spec.runs() == 0) spec.set_runs(10);
   if (spec.runs() < 1 || spec.runs() > 1000) return bad("runs must be in 1..1000");
-  if (spec.budget() == 0) spec.set_budget(100000);
-  if (spec.budget() < 1) return bad("budget must be >= 1");
+  if (!spec.budgets().empty()) {
+    if (spec.budget() != 0) return bad("set budget or budgets, not both");
+    if (spec.budgets_size() > kMaxSweepBudgets) {
+      return bad(absl::StrCat("budgets: at most ", kMaxSweepBudgets, " budgets, got ", spec.budgets_size()));
+    }
+    for (int i = 0; i < spec.budgets_size(); ++i) {
+      const std::int64_t b = spec.budgets(i);
+      if (b < 1 || b > kMaxJobBudget) {
+        return bad(absl::StrCat("budgets: ", b, " is not in 1..", kMaxJobBudget));
+      }
+      if (i > 0 && b <= spec.budgets(i - 1)) {
+        return bad(absl::StrCat("budgets must be strictly increasing: ", b, " follows ", spec.budgets(i - 1)));
+      }
+      e.budgets.push_back(b);
+    }
+  } else {
+    if (spec.budget() == 0) spec.set_budget(100000);
+    if (spec.budget() < 1) return bad("budget must be >= 1");
+    e.budgets.push_back(spec.budget());
+  }
+  if (spec.assessments_per_design() < 0 || spec.assessments_per_design() > kMaxAssessments) {
+    return bad(absl::StrCat("assessments_per_design must be in 1..", kMaxAssessments));
+  }
+  // Not written back into the spec: the canonical text of an experiment without the field
+  // stays what it was (a folder's experiment.txtpb decides whether a run may resume).
+  e.assessments = std::max(1, spec.assessments_per_design());
+  e.sweep_layout = !spec.budgets().empty() || e.assessments > 1;
   if (spec.confidence() == 0.0) spec.set_confidence(0.95);
   if (!(spec.confidence() > 0.0 && spec.confidence() < 1.0)) return bad("confidence must be in (0, 1)");
   if (spec.seed() != ClampSeedForExport(spec.seed())) return bad("seed must be below 2^53");
   e.runs = spec.runs();
-  e.budget = spec.budget();
+  e.budget = e.budgets.back();
   e.confidence = spec.confidence();
   e.settings = SimulationSettingsFromProto(spec.simulation());
   absl::Status settings = ValidateSimulationSettings(e.settings);
@@ -84,19 +116,30 @@ std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scena
 
 std::uint64_t EngineSeed(std::uint64_t run_seed) { return engine::EngineSeedForJob(run_seed); }
 
-std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int run) {
+std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int index) {
   return ClampSeedForExport(
-      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", shepherd::ScenarioName(s)), run));
+      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", shepherd::ScenarioName(s)), index));
+}
+
+int AssessmentIndex(const Experiment& e, int run, int assessment) {
+  return (run - 1) * e.assessments + assessment;
 }
 
 std::vector<PlannedRun> Plan(const Experiment& e) {
   std::vector<PlannedRun> plan;
   for (int run = 1; run <= e.runs; ++run) {
-    for (const shepherd::Scenario& s : e.scenarios) {
-      for (Method m : e.methods) {
-        PlannedRun p{m, s, run, IsAutomatic(m) ? DesignRunSeed(e, m, s, run) : 0,
-                     AssessmentSeed(e, s, run)};
-        plan.push_back(p);
+    for (size_t b = 0; b < e.budgets.size(); ++b) {
+      for (const shepherd::Scenario& s : e.scenarios) {
+        for (Method m : e.methods) {
+          const bool automatic = IsAutomatic(m);
+          if (!automatic && b > 0) continue;
+          PlannedRun p{m, s, run, automatic ? e.budgets[b] : 0,
+                       automatic ? DesignRunSeed(e, m, s, run) : 0, {}};
+          for (int a = 1; a <= e.assessments; ++a) {
+            p.assessment_seeds.push_back(AssessmentSeed(e, s, AssessmentIndex(e, run, a)));
+          }
+          plan.push_back(std::move(p));
+        }
       }
     }
   }
@@ -105,11 +148,11 @@ std::vector<PlannedRun> Plan(const Experiment& e) {
 
 proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   proto::JobSpec job;
-  job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(run.method, run.scenario, run.run)));
+  job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(e, run)));
   job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
                                                    : proto::METHOD_EVOCMY);
   job.set_scenario(shepherd::ScenarioName(run.scenario));
-  job.set_budget(e.budget);
+  job.set_budget(run.budget);
   job.set_seed(run.run_seed);
   *job.mutable_engine()->mutable_frace() = e.spec.frace();
   *job.mutable_engine()->mutable_evolution() = e.spec.evolution();
@@ -134,6 +177,12 @@ absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s) {
 
 std::string RunKey(Method m, const shepherd::Scenario& s, int run) {
   return absl::StrCat(MethodName(m), "-", shepherd::ScenarioName(s), "-", run);
+}
+
+std::string RunKey(const Experiment& e, const PlannedRun& run) {
+  if (!e.sweep_layout || !IsAutomatic(run.method)) return RunKey(run.method, run.scenario, run.run);
+  return absl::StrCat(MethodName(run.method), "-", shepherd::ScenarioName(run.scenario), "-b",
+                      run.budget, "-", run.run);
 }
 
 }  // namespace shepherd::experiment

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
@@ -37,9 +38,11 @@ bool ParseDouble(const std::string& s, double& out) {
   return end && *end == '\0';
 }
 
-// Reads `path` as CSV with the given header; calls row(fields, where) for each data line.
+// Reads `path` as CSV with the classic or the sweep header (the one found goes to `*layout`,
+// nullopt if the file is missing); calls row(fields, where, layout) for each data line.
 template <typename Fn>
-absl::Status ReadTable(const std::string& path, std::string_view header, bool required, Fn row) {
+absl::Status ReadTable(const std::string& path, std::string_view classic, std::string_view sweep,
+                       bool required, std::optional<TableLayout>* layout, Fn row) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     if (required) return absl::NotFoundError(absl::StrCat("cannot read ", path));
@@ -50,7 +53,8 @@ absl::Status ReadTable(const std::string& path, std::string_view header, bool re
   const std::string text = buffer.str();
   size_t pos = 0;
   int line_number = 0;
-  const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
+  std::string_view header = classic;
+  TableLayout found = TableLayout::kClassic;
   while (pos < text.size()) {
     const size_t end = text.find('\n', pos);
     if (end == std::string::npos) break;  // an interrupted last line
@@ -60,12 +64,18 @@ absl::Status ReadTable(const std::string& path, std::string_view header, bool re
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string where = absl::StrCat(path, ":", line_number);
     if (line_number == 1) {
-      if (line != header) {
+      if (line == sweep && sweep != classic) {
+        header = sweep;
+        found = TableLayout::kSweep;
+      } else if (line != classic) {
         return absl::InvalidArgumentError(
-            absl::StrCat(where, ": header is '", line, "', expected '", std::string(header), "'"));
+            absl::StrCat(where, ": header is '", line, "', expected '", std::string(classic), "'",
+                         sweep != classic ? absl::StrCat(" or '", std::string(sweep), "'") : ""));
       }
+      *layout = found;
       continue;
     }
+    const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
     if (line.empty()) continue;
     auto fields = SplitCsvLine(line);
     if (!fields.ok()) return absl::InvalidArgumentError(absl::StrCat(where, ": ", fields.status().message()));
@@ -73,7 +83,7 @@ absl::Status ReadTable(const std::string& path, std::string_view header, bool re
       return absl::InvalidArgumentError(
           absl::StrCat(where, ": ", fields->size(), " fields, expected ", columns));
     }
-    absl::Status s = row(*fields, where);
+    absl::Status s = row(*fields, where, found);
     if (!s.ok()) return s;
   }
   return absl::OkStatus();
@@ -127,8 +137,17 @@ absl::StatusOr<std::vector<std::string>> SplitCsvLine(std::string_view line) {
   return fields;
 }
 
-std::string FormatRow(const EvaluationRow& r) {
-  return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.task, ",", r.candidate, ",",
+std::string_view EvaluationsHeader(TableLayout layout) {
+  return layout == TableLayout::kSweep ? kEvaluationsSweepHeader : kEvaluationsHeader;
+}
+
+std::string_view AssessmentHeader(TableLayout layout) {
+  return layout == TableLayout::kSweep ? kAssessmentSweepHeader : kAssessmentHeader;
+}
+
+std::string FormatRow(const EvaluationRow& r, TableLayout layout) {
+  const std::string budget = layout == TableLayout::kSweep ? absl::StrCat(r.budget, ",") : "";
+  return absl::StrCat(r.method, ",", r.scenario, ",", budget, r.run, ",", r.task, ",", r.candidate, ",",
                       r.instance, ",", r.seed, ",", Exact17g(r.cost), ",", Exact17g(r.score));
 }
 
@@ -138,17 +157,29 @@ std::string FormatRow(const DesignRow& r) {
                       CsvField(r.design_file), ",", CsvField(r.design));
 }
 
-std::string FormatRow(const AssessmentRow& r) {
+std::string FormatRow(const AssessmentRow& r, TableLayout layout) {
+  if (layout == TableLayout::kSweep) {
+    return absl::StrCat(r.method, ",", r.scenario, ",", r.budget, ",", r.run, ",", r.assessment,
+                        ",", r.seed, ",", Exact17g(r.score), ",", Exact17g(r.cost));
+  }
   return absl::StrCat(r.method, ",", r.scenario, ",", r.run, ",", r.seed, ",",
                       Exact17g(r.score), ",", Exact17g(r.cost));
 }
 
 absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_all) {
   ResultsTables t;
+  std::optional<TableLayout> evaluations_layout, assessments_layout, designs_layout;
   absl::Status s = ReadTable(
-      dir + "/evaluations.csv", kEvaluationsHeader, require_all,
-      [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+      dir + "/evaluations.csv", kEvaluationsHeader, kEvaluationsSweepHeader, require_all,
+      &evaluations_layout,
+      [&](const std::vector<std::string>& all, const std::string& where,
+          TableLayout layout) -> absl::Status {
         EvaluationRow r;
+        std::vector<std::string> f = all;
+        if (layout == TableLayout::kSweep) {
+          if (!ParseI64(f[2], r.budget) || r.budget < 1) return BadField(where, "budget", f[2]);
+          f.erase(f.begin() + 2);
+        }
         r.method = f[0];
         r.scenario = f[1];
         std::int64_t run = 0, instance = 0;
@@ -165,8 +196,9 @@ absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_a
         return absl::OkStatus();
       });
   if (!s.ok()) return s;
-  s = ReadTable(dir + "/designs.csv", kDesignsHeader, require_all,
-                [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+  s = ReadTable(dir + "/designs.csv", kDesignsHeader, kDesignsHeader, require_all, &designs_layout,
+                [&](const std::vector<std::string>& f, const std::string& where,
+                    TableLayout) -> absl::Status {
                   DesignRow r;
                   r.method = f[0];
                   r.scenario = f[1];
@@ -184,9 +216,22 @@ absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_a
                   return absl::OkStatus();
                 });
   if (!s.ok()) return s;
-  s = ReadTable(dir + "/assessment.csv", kAssessmentHeader, require_all,
-                [&](const std::vector<std::string>& f, const std::string& where) -> absl::Status {
+  s = ReadTable(dir + "/assessment.csv", kAssessmentHeader, kAssessmentSweepHeader, require_all,
+                &assessments_layout,
+                [&](const std::vector<std::string>& all, const std::string& where,
+                    TableLayout layout) -> absl::Status {
                   AssessmentRow r;
+                  std::vector<std::string> f = all;
+                  if (layout == TableLayout::kSweep) {
+                    std::int64_t index = 0;
+                    if (!ParseI64(f[2], r.budget) || r.budget < 0) return BadField(where, "budget", f[2]);
+                    if (!ParseI64(f[4], index) || index < 1 || index > 1000) {
+                      return BadField(where, "assessment", f[4]);
+                    }
+                    r.assessment = static_cast<int>(index);
+                    f.erase(f.begin() + 4);
+                    f.erase(f.begin() + 2);
+                  }
                   r.method = f[0];
                   r.scenario = f[1];
                   std::int64_t run = 0;
@@ -199,6 +244,14 @@ absl::StatusOr<ResultsTables> ReadResults(const std::string& dir, bool require_a
                   return absl::OkStatus();
                 });
   if (!s.ok()) return s;
+  if (evaluations_layout && assessments_layout && *evaluations_layout != *assessments_layout) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        dir, ": evaluations.csv and assessment.csv have different layouts (one has the sweep's "
+             "budget column, the other not)"));
+  }
+  if (evaluations_layout == TableLayout::kSweep || assessments_layout == TableLayout::kSweep) {
+    t.layout = TableLayout::kSweep;
+  }
   return t;
 }
 

@@ -24,13 +24,20 @@ struct Experiment {
   std::vector<shepherd::Scenario> scenarios;
   std::vector<Method> methods;        // display order
   int runs = 10;
-  std::int64_t budget = 100000;
+  std::int64_t budget = 100000;       // the largest of `budgets`
+  std::vector<std::int64_t> budgets;  // the design budgets, increasing; {budget} without a sweep
+  int assessments = 1;                // assessments_per_design
+  // The results folder's tables carry the budget and assessment columns (results.h,
+  // TableLayout::kSweep): set by `budgets` or assessments_per_design > 1. Without it the
+  // folder is exactly what it was before sweeps existed.
+  bool sweep_layout = false;
   double confidence = 0.95;
   sim::SimulationSettings settings;
 };
 
 // Errors: InvalidArgument naming `source_name` with the line and column of a syntax error, or
-// the invalid field ("scenarios: 'x' ...", "runs must be >= 1").
+// the invalid field ("scenarios: 'x' ...", "runs must be >= 1", "budgets must be strictly
+// increasing ...").
 absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name);
 absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path);
 // The spec in canonical text form (what the results folder keeps as experiment.txtpb).
@@ -40,23 +47,28 @@ std::string CanonicalText(const Experiment& experiment);
 //   design run r of method m on scenario s: DeriveSeed(seed, "run/<m>/<s>", r); it plays the
 //     role of a job's seed: the engine's generator is DeriveSeed(run seed, "engine", 0), as
 //     for `shepherd submit` (engine::EngineConfigForJob), so --local and --master agree.
-//   assessment r on scenario s: DeriveSeed(seed, "assess/<s>", r), shared by every method
-//     (paired observations; fresh: no engine ever draws it).
+//     The same at every budget of a sweep (common random numbers: budgets differ by budget).
+//   assessment a (1..A = assessments_per_design) of run r on scenario s: index i = (r-1) A + a,
+//     seed DeriveSeed(seed, "assess/<s>", i), shared by every method and budget (paired
+//     observations; fresh: no engine ever draws it). A = 1 gives i = r, as before sweeps.
 std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run);
 std::uint64_t EngineSeed(std::uint64_t run_seed);
-std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int run);
+std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int index);
+int AssessmentIndex(const Experiment& e, int run, int assessment);
 
-// One row of the plan: design run `run` (1-based) of `method` on `scenario`; for manual and
-// rwalk there is no design process, and `run` numbers the assessments.
+// One row of the plan: design run `run` (1-based) of `method` on `scenario` at `budget`; for
+// manual and rwalk there is no design process, and `run` numbers the assessment rounds.
 struct PlannedRun {
   Method method;
   shepherd::Scenario scenario;
   int run = 1;
+  std::int64_t budget = 0;            // simulations of the design run; 0 for manual and rwalk
   std::uint64_t run_seed = 0;         // 0 for manual and rwalk
-  std::uint64_t assessment_seed = 0;
+  std::vector<std::uint64_t> assessment_seeds;  // one per assessment (assessments_per_design)
 };
-// Runs in the order they are carried out: run 1 of every scenario and method, then run 2, ...
-// (so a partial experiment has every scenario).
+// Runs in the order they are carried out: run 1 of every budget (increasing), scenario and
+// method, then run 2, ... (so a partial experiment has every scenario). Manual and rwalk appear
+// once a run, with the first budget.
 std::vector<PlannedRun> Plan(const Experiment& e);
 
 // The job of an automatic design run: the run's seed as the job's seed, the experiment's
@@ -69,7 +81,9 @@ proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run);
 // The controller of a manual or rwalk design (the manual FSM of the scenario, R-Walk's FSM).
 absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s);
 
-// Key of a run in file names and tables: "<method>-<scenario>-<run>", e.g. "evocmy-herding-c2-3".
+// Key of a run in file names and tables: "<method>-<scenario>-<run>", e.g. "evocmy-herding-c2-3";
+// an automatic run of a sweep-layout experiment: "<method>-<scenario>-b<budget>-<run>".
 std::string RunKey(Method m, const shepherd::Scenario& s, int run);
+std::string RunKey(const Experiment& e, const PlannedRun& run);
 
 }  // namespace shepherd::experiment
