@@ -202,6 +202,60 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vecto
   return result;
 }
 
+double RankSumCdf(double w, int nx, int ny) {
+  // counts[j][s]: subsets of j of the ranks 1..i seen so far whose rank sum is s.
+  const int total = nx + ny;
+  const int max_sum = nx * total;
+  std::vector<std::vector<double>> counts(nx + 1, std::vector<double>(max_sum + 1, 0.0));
+  counts[0][0] = 1.0;
+  for (int rank = 1; rank <= total; ++rank) {
+    for (int j = std::min(rank, nx); j >= 1; --j) {
+      for (int s = max_sum; s >= rank; --s) counts[j][s] += counts[j - 1][s - rank];
+    }
+  }
+  const double limit = std::floor(w + 1e-7) + nx * (nx + 1) / 2.0;
+  double below = 0.0, all = 0.0;
+  for (int s = 0; s <= max_sum; ++s) {
+    all += counts[nx][s];
+    if (s <= limit) below += counts[nx][s];
+  }
+  return below / all;
+}
+
+RankSumResult RankSumLess(const std::vector<double>& x, const std::vector<double>& y) {
+  RankSumResult result;
+  std::vector<double> both = x;
+  both.insert(both.end(), y.begin(), y.end());
+  const std::vector<double> r = AverageRanks(both);
+  const double nx = static_cast<double>(x.size()), ny = static_cast<double>(y.size());
+  double rank_sum = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) rank_sum += r[i];
+  result.statistic = rank_sum - nx * (nx + 1.0) / 2.0;
+  std::vector<double> sorted = both;
+  std::sort(sorted.begin(), sorted.end());
+  double tie_term = 0.0;  // sum of t^3 - t over groups of t tied values
+  for (size_t i = 0; i < sorted.size();) {
+    size_t j = i;
+    while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+    const double t = static_cast<double>(j - i);
+    tie_term += t * t * t - t;
+    i = j;
+  }
+  if (x.size() < 50 && y.size() < 50 && tie_term == 0.0) {
+    result.exact = true;
+    result.p_value = RankSumCdf(result.statistic, static_cast<int>(x.size()), static_cast<int>(y.size()));
+    return result;
+  }
+  const double n = nx + ny;
+  const double sigma = std::sqrt(nx * ny / 12.0 * ((n + 1.0) - tie_term / (n * (n - 1.0))));
+  if (!(sigma > 0.0)) {  // every value tied: no evidence either way
+    result.p_value = 1.0;
+    return result;
+  }
+  result.p_value = NormalCdf((result.statistic - nx * ny / 2.0 + 0.5) / sigma);
+  return result;
+}
+
 double Quantile(std::vector<double> x, double p) {
   std::sort(x.begin(), x.end());
   const double h = (static_cast<double>(x.size()) - 1) * p;

@@ -47,4 +47,11 @@ const std::vector<shepherd::SheepKind>& SheepKinds() {
   return s;
 }
 
+std::string MethodColor(const std::string& method) {
+  if (method == "pistacchio") return "#1f5fbf";
+  if (method == "evocmy") return "#d0451b";
+  if (method == "manual") return "#2a9d3a";
+  return "#7a3fb0";
+}
+
 }  // namespace shepherd::experiment

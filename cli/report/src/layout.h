@@ -11,6 +11,8 @@ namespace shepherd::experiment {
 
 // A method's label ("R-Walk", ...) when it is one of the paper's four, else the name itself.
 std::string DisplayLabel(const std::string& method);
+// A method's line colour in the curves (convergence, budget sweep).
+std::string MethodColor(const std::string& method);
 
 std::string MissionTitle(shepherd::Mission m);   // "Aggregation", ...
 std::string SheepTitle(shepherd::SheepKind s);   // "C1 Attraction", ...

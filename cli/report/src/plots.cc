@@ -24,13 +24,6 @@ std::string BoxFill(const std::string& method) {
   return "#c8d8f0";
 }
 
-std::string LineColor(const std::string& method) {
-  if (method == "pistacchio") return "#1f5fbf";
-  if (method == "evocmy") return "#d0451b";
-  if (method == "manual") return "#2a9d3a";
-  return "#7a3fb0";
-}
-
 constexpr double kCellW = 290, kCellH = 200, kLeft = 70, kTop = 40;
 
 void RowTitle(Svg& svg, size_t row, bool cost) {
@@ -274,7 +267,7 @@ std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves) {
         std::vector<Svg::Point> points;
         for (const auto& [x, y] : curve->points) points.push_back({f.x + f.w * x / xmax, f.Y(y)});
         svg.Polyline(points, absl::StrCat("class=\"curve\" data-method=\"", curve->method, "\" data-run=\"",
-                                          curve->run, "\" fill=\"none\" stroke=\"", LineColor(curve->method),
+                                          curve->run, "\" fill=\"none\" stroke=\"", MethodColor(curve->method),
                                           "\" stroke-opacity=\"0.75\" stroke-width=\"1.3\""));
       }
       svg.EndGroup();
@@ -283,7 +276,7 @@ std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves) {
   double lx = kLeft;
   const double ly = svg.height() - 14;
   for (const auto& m : methods) {
-    svg.Line(lx, ly - 4, lx + 24, ly - 4, absl::StrCat("stroke=\"", LineColor(m), "\" stroke-width=\"2\""));
+    svg.Line(lx, ly - 4, lx + 24, ly - 4, absl::StrCat("stroke=\"", MethodColor(m), "\" stroke-width=\"2\""));
     svg.Text(lx + 30, ly, DisplayLabel(m), "font-size=\"11\"");
     lx += 110;
   }

@@ -6,6 +6,7 @@
 
 #include "shepherd/report/analysis.h"
 #include "shepherd/report/results.h"
+#include "shepherd/report/sweep.h"
 
 namespace shepherd::experiment {
 
@@ -16,5 +17,7 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
 std::string FriedmanSvg(const FriedmanSummary& f);
 // Every design run's curve in its scenario's cell of the 3 x 3 grid.
 std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves);
+// One scenario's budget sweep (sweep_plot.cc).
+std::string SweepSvg(const SweepScenario& s);
 
 }  // namespace shepherd::experiment

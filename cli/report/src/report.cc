@@ -11,7 +11,9 @@
 #include "plots.h"
 #include "shepherd/common/scenario.h"
 #include "shepherd/report/method.h"
+#include "shepherd/common/exact_double.h"
 #include "shepherd/report/svg.h"
+#include "shepherd/report/sweep.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -72,16 +74,88 @@ std::string SummaryText(const ResultsTables& t, const std::vector<std::string>& 
   return out;
 }
 
+std::string PValue(const RankSumResult& r) {
+  return absl::StrFormat("%.4g (%s)", r.p_value, r.exact ? "exact" : "normal approx.");
+}
+
+// The sweep's section of the summary: per scenario, the references and each method's points.
+std::string SweepText(const std::vector<SweepScenario>& sweep) {
+  std::string out =
+      "\nBudget sweep (assessed cost, lower is better; a design's point is the mean of its "
+      "assessments; p: one-sided Wilcoxon rank-sum test of the method's points against "
+      "Manual's assessments)\n\n";
+  absl::StrAppend(&out, absl::StrFormat("%-16s %-11s %9s %4s %10s %10s %10s  %s\n", "scenario",
+                                        "method", "budget", "n", "median", "q1", "q3", "p vs Manual"));
+  for (const SweepScenario& s : sweep) {
+    for (const auto& [band, method] : {std::pair{&s.rwalk, "rwalk"}, std::pair{&s.manual, "manual"}}) {
+      if (!*band) continue;
+      absl::StrAppend(&out, absl::StrFormat("%-16s %-11s %9s %4d %10.4g %10.4g %10.4g\n", s.scenario,
+                                            DisplayLabel(method), "-", (*band)->n, (*band)->median,
+                                            (*band)->q1, (*band)->q3));
+    }
+    for (const SweepMethod& m : s.automatic) {
+      for (const SweepPoint& p : m.points) {
+        absl::StrAppend(&out, absl::StrFormat("%-16s %-11s %9d %4d %10.4g %10.4g %10.4g  %s\n", s.scenario,
+                                              DisplayLabel(m.method), p.budget, p.cost.n, p.cost.median,
+                                              p.cost.q1, p.cost.q3, s.manual ? PValue(p.versus_manual) : "-"));
+      }
+    }
+  }
+  absl::StrAppend(&out, "\n  Smallest budget at which the median beats Manual's:\n");
+  for (const SweepScenario& s : sweep) {
+    for (const SweepMethod& m : s.automatic) {
+      std::string what = "never within the sweep";
+      if (!s.manual) what = "no Manual assessments";
+      if (m.passes_manual_at) {
+        what = absl::StrFormat("%d, p = %s, confidence %.4g", *m.passes_manual_at, PValue(m.passes_test),
+                               1.0 - m.passes_test.p_value);
+      }
+      absl::StrAppend(&out, absl::StrFormat("    %-16s %-11s %s\n", s.scenario, DisplayLabel(m.method), what));
+    }
+  }
+  return out;
+}
+
+std::string SweepCsv(const std::vector<SweepScenario>& sweep) {
+  std::string out = "scenario,method,budget,n,median,q1,q3,p_vs_manual,exact,passes_manual_at\n";
+  for (const SweepScenario& s : sweep) {
+    for (const auto& [band, method] : {std::pair{&s.rwalk, "rwalk"}, std::pair{&s.manual, "manual"}}) {
+      if (!*band) continue;
+      absl::StrAppend(&out, s.scenario, ",", method, ",0,", (*band)->n, ",", Exact17g((*band)->median), ",",
+                      Exact17g((*band)->q1), ",", Exact17g((*band)->q3), ",,,\n");
+    }
+    for (const SweepMethod& m : s.automatic) {
+      for (const SweepPoint& p : m.points) {
+        absl::StrAppend(&out, s.scenario, ",", m.method, ",", p.budget, ",", p.cost.n, ",",
+                        Exact17g(p.cost.median), ",", Exact17g(p.cost.q1), ",", Exact17g(p.cost.q3), ",",
+                        s.manual ? Exact17g(p.versus_manual.p_value) : "", ",",
+                        s.manual ? (p.versus_manual.exact ? "1" : "0") : "", ",",
+                        m.passes_manual_at ? absl::StrCat(*m.passes_manual_at) : "", "\n");
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-Report BuildReport(const ResultsTables& tables, double confidence, const std::string& title) {
+Report BuildReport(const ResultsTables& all_tables, double confidence, const std::string& title) {
   Report report;
+  const ResultsTables tables = ClassicView(all_tables);
+  const bool sweep = all_tables.layout == TableLayout::kSweep;
+  std::vector<SweepScenario> sweep_scenarios;
+  if (sweep) sweep_scenarios = BudgetSweep(all_tables);
   const std::vector<std::string> methods = MethodsOf(tables);
   report.boxplots_svg = BoxplotsSvg(tables, methods);
   const auto friedman = FriedmanAcrossScenarios(tables, confidence);
   if (friedman.ok()) report.friedman_svg = FriedmanSvg(*friedman);
   report.convergence_svg = ConvergenceSvg(ConvergenceCurves(tables));
   report.summary_text = SummaryText(tables, methods, friedman);
+  if (sweep) {
+    for (const SweepScenario& s : sweep_scenarios) report.sweep_svgs.push_back({s.scenario, SweepSvg(s)});
+    report.sweep_csv = SweepCsv(sweep_scenarios);
+    absl::StrAppend(&report.summary_text, SweepText(sweep_scenarios));
+  }
 
   std::string& h = report.html;
   h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>";
@@ -90,11 +164,40 @@ Report BuildReport(const ResultsTables& tables, double confidence, const std::st
                   "h1{font-size:20px}h2{font-size:16px;margin-top:28px}pre{background:#f4f4f4;padding:10px;"
                   "font-size:12px;overflow-x:auto}table{border-collapse:collapse;font-size:12px}"
                   "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>\n</head>\n<body>\n");
-  absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", tables.assessments.size(),
-                  " assessments, ", tables.designs.size(), " designs, ", tables.evaluations.size(),
+  absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", all_tables.assessments.size(),
+                  " assessments, ", all_tables.designs.size(), " designs, ", all_tables.evaluations.size(),
                   " design simulations. Everything below is computed from the folder's CSV files.</p>\n");
+  if (sweep) {
+    absl::StrAppend(&h, "<p id=\"sweep-note\">A budget sweep. The box-plots, the Friedman test, the "
+                        "convergence curves and the summary table show the largest budget (",
+                    LargestBudget(all_tables), " simulations), one point a design: the mean of its "
+                    "assessments (and of a Manual or R-Walk run's).</p>\n");
+  }
   if (std::find(methods.begin(), methods.end(), MethodName(Method::kManual)) != methods.end()) {
     absl::StrAppend(&h, "<p id=\"manual-note\">", XmlEscape(std::string(kManualBaselineNote)), "</p>\n");
+  }
+  if (sweep) {
+    absl::StrAppend(&h, "<h2 id=\"budget-sweep\">Assessed cost against budget</h2>\n");
+    for (const auto& [scenario, svg] : report.sweep_svgs) absl::StrAppend(&h, svg, "\n");
+    absl::StrAppend(&h, "<table id=\"sweep-table\">\n<tr><th>scenario</th><th>method</th><th>budget</th>"
+                        "<th>n</th><th>median cost</th><th>q1</th><th>q3</th><th>p vs Manual</th></tr>\n");
+    for (const SweepScenario& s : sweep_scenarios) {
+      for (const SweepMethod& m : s.automatic) {
+        for (const SweepPoint& p : m.points) {
+          const bool first = m.passes_manual_at && *m.passes_manual_at == p.budget;
+          absl::StrAppend(&h, "<tr><td>", s.scenario, "</td><td>", XmlEscape(DisplayLabel(m.method)), "</td><td>",
+                          p.budget, "</td><td>", p.cost.n, "</td><td>", first ? "<b>" : "", Num(p.cost.median, 4),
+                          first ? "</b>" : "", "</td><td>", Num(p.cost.q1, 4), "</td><td>", Num(p.cost.q3, 4),
+                          "</td><td>", s.manual ? absl::StrFormat("%.3g", p.versus_manual.p_value) : "-",
+                          "</td></tr>\n");
+        }
+      }
+    }
+    absl::StrAppend(&h, "</table>\n<p>Bold: the smallest budget whose median cost is below Manual's "
+                        "median. p: one-sided Wilcoxon rank-sum (Mann-Whitney) test of the method's "
+                        "design points against Manual's assessments (exact without ties when both "
+                        "samples are below 50, else the normal approximation with the ties "
+                        "correction); its confidence is 1 - p.</p>\n");
   }
   absl::StrAppend(&h, "<h2 id=\"scores\">Scores per scenario</h2>\n", report.boxplots_svg);
   absl::StrAppend(&h, "<h2 id=\"ranks\">Friedman test across scenarios</h2>\n");
@@ -137,12 +240,12 @@ absl::StatusOr<std::string> WriteReport(const std::string& results_dir, const st
   const std::string title =
       absl::StrCat("Shepherd experiment report: ", std::filesystem::path(results_dir).filename().string());
   const Report report = BuildReport(*tables, confidence, title);
-  for (const auto& [name, text] :
-       std::vector<std::pair<std::string, const std::string*>>{{"boxplots.svg", &report.boxplots_svg},
-                                                               {"friedman.svg", &report.friedman_svg},
-                                                               {"convergence.svg", &report.convergence_svg},
-                                                               {"summary.txt", &report.summary_text},
-                                                               {"report.html", &report.html}}) {
+  std::vector<std::pair<std::string, const std::string*>> files{
+      {"boxplots.svg", &report.boxplots_svg}, {"friedman.svg", &report.friedman_svg},
+      {"convergence.svg", &report.convergence_svg}, {"summary.txt", &report.summary_text},
+      {"report.html", &report.html}, {"sweep.csv", &report.sweep_csv}};
+  for (const auto& [scenario, svg] : report.sweep_svgs) files.push_back({"sweep-" + scenario + ".svg", &svg});
+  for (const auto& [name, text] : files) {
     if (text->empty()) continue;
     std::ofstream out(std::filesystem::path(out_dir) / name, std::ios::binary | std::ios::trunc);
     out << *text;

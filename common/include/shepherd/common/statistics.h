@@ -1,6 +1,6 @@
 // Statistics as R's stats package computes them (the ones irace 3.5 and the report use):
-// distribution functions, the Friedman test with the Conover post-hoc and the paired Wilcoxon
-// signed-rank test. The race's elimination step built on them is shepherd/engine/elimination.h.
+// distribution functions, the Friedman test with the Conover post-hoc, the paired Wilcoxon
+// signed-rank test and the (unpaired) Wilcoxon rank-sum test. The race's elimination step built on them is shepherd/engine/elimination.h.
 //
 // Pure functions, thread-safe. Matrices are row-major vectors of rows (one row per instance,
 // one column per configuration); callers pass only complete rows.
@@ -57,5 +57,18 @@ struct WilcoxonResult {
 // Paired two-sided Wilcoxon signed-rank test of x - y (R: wilcox.test(x, y, paired = TRUE,
 // conf.int = TRUE)). Requires at least one non-zero difference.
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y);
+
+struct RankSumResult {
+  double statistic = 0.0;  // W: the rank sum of x minus nx (nx + 1) / 2 (R's W)
+  double p_value = 1.0;    // one-sided, alternative "x is stochastically less than y"
+  // Exact distribution (nx < 50, ny < 50 and no ties, as R decides) or the normal
+  // approximation with the ties correction of the variance and a continuity correction.
+  bool exact = false;
+};
+// Wilcoxon rank-sum (Mann-Whitney) test, one-sided: are x's values lower than y's?
+// (R: wilcox.test(x, y, alternative = "less")). Requires x and y non-empty.
+RankSumResult RankSumLess(const std::vector<double>& x, const std::vector<double>& y);
+// P(W <= w) for the exact rank-sum statistic of samples of nx and ny untied values (R: pwilcox).
+double RankSumCdf(double w, int nx, int ny);
 
 }  // namespace shepherd
