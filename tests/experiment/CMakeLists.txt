@@ -16,3 +16,4 @@ shepherd_test(experiment_master_test SOURCES master_test.cc LIBS ${SHEPHERD_EXPE
 add_dependencies(experiment_master_test shepherd-master shepherd-worker)
 shepherd_test(experiment_cli_test SOURCES cli_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 add_dependencies(experiment_cli_test shepherd)
+shepherd_test(experiment_sweep_test SOURCES sweep_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
