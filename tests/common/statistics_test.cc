@@ -150,5 +150,48 @@ TEST(QuantileTest, MatchesRsDefaultType7) {
   EXPECT_EQ(Quantile({5}, 0.3), 5);
 }
 
+TEST(RankSumTest, ExactMatchesR) {
+  // R: wilcox.test(c(0.11, 0.52, 0.33, 0.24, 0.05), c(0.61, 0.45, 0.72, 0.38, 0.93, 0.84),
+  //                alternative = "less"): W = 2, p = 0.008658008658008658 (exact)
+  const RankSumResult r = RankSumLess({0.11, 0.52, 0.33, 0.24, 0.05}, {0.61, 0.45, 0.72, 0.38, 0.93, 0.84});
+  EXPECT_TRUE(r.exact);
+  EXPECT_EQ(r.statistic, 2);
+  EXPECT_NEAR(r.p_value, 0.008658008658008658, 1e-15);
+  EXPECT_NEAR(RankSumCdf(7, 4, 9), 0.053146853146853149, 1e-15);   // R: pwilcox(7, 4, 9)
+  EXPECT_NEAR(RankSumCdf(12, 5, 7), 0.21590909090909094, 1e-15);   // R: pwilcox(12, 5, 7)
+  // The other direction: x above y gives no evidence for "less" (R: p = 1).
+  EXPECT_NEAR(RankSumLess({3, 1, 2}, {0.5, 0.7}).p_value, 1.0, 1e-15);
+}
+
+TEST(RankSumTest, NormalApproximationWithTiesMatchesR) {
+  // R: wilcox.test(c(1, 2, 2, 3, 5, 5), c(2, 4, 5, 6, 6, 7, 8), alternative = "less",
+  //                exact = FALSE): W = 7, p = 0.025417791140478162
+  const RankSumResult r = RankSumLess({1, 2, 2, 3, 5, 5}, {2, 4, 5, 6, 6, 7, 8});
+  EXPECT_FALSE(r.exact);
+  EXPECT_EQ(r.statistic, 7);
+  EXPECT_NEAR(r.p_value, 0.025417791140478162, 1e-12);
+  // Every value tied: no evidence.
+  EXPECT_EQ(RankSumLess({1, 1}, {1, 1, 1}).p_value, 1.0);
+}
+
+TEST(RankSumTest, LargeSamplesUseTheNormalApproximation) {
+  // set.seed(3); x <- round(runif(60), 2); y <- round(runif(55) + 0.1, 2)
+  // R: wilcox.test(x, y, alternative = "less"): W = 1236.5, p = 0.010371374901944532
+  const std::vector<double> x = {0.17, 0.81, 0.38, 0.33, 0.6,  0.6,  0.12, 0.29, 0.58, 0.63, 0.51, 0.51,
+                                 0.53, 0.56, 0.87, 0.83, 0.11, 0.7,  0.9,  0.28, 0.23, 0.02, 0.13, 0.09,
+                                 0.24, 0.79, 0.6,  0.91, 0.56, 0.76, 0.38, 0.37, 0.17, 0.45, 0.26, 0.34,
+                                 0.89, 0.2,  0.58, 0.21, 0.28, 0.79, 0.17, 0.57, 0.42, 0.27, 0.05, 0.1,
+                                 0.31, 0.8,  0.23, 0.21, 0.88, 0.99, 0.84, 0.91, 0.47, 0.22, 0.13, 0.28};
+  const std::vector<double> y = {0.92, 0.16, 0.9,  0.2,  0.87, 0.4,  0.87, 0.64, 0.46, 0.19, 0.86,
+                                 0.86, 1,    1.07, 0.62, 0.65, 0.26, 0.26, 0.89, 0.85, 0.88, 0.75,
+                                 0.48, 0.11, 1.06, 0.94, 0.31, 0.59, 0.74, 1.02, 0.11, 0.37, 0.54,
+                                 0.93, 0.97, 0.35, 0.42, 0.41, 0.28, 0.78, 0.87, 0.78, 0.31, 0.81,
+                                 0.71, 0.44, 0.14, 0.5,  0.18, 0.41, 0.43, 0.18, 0.25, 0.25, 1.01};
+  const RankSumResult r = RankSumLess(x, y);
+  EXPECT_FALSE(r.exact);
+  EXPECT_EQ(r.statistic, 1236.5);
+  EXPECT_NEAR(r.p_value, 0.010371374901944532, 1e-12);
+}
+
 }  // namespace
 }  // namespace shepherd
