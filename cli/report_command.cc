@@ -22,8 +22,9 @@ void RunReport(const ReportOptions& opt) {
   auto summary = experiment::WriteReport(opt.results, out, opt.confidence);
   if (!summary.ok()) ExitWithError(summary.status());
   std::fputs(summary->c_str(), stdout);
-  std::printf("\nreport: %s/report.html (boxplots.svg, friedman.svg, convergence.svg, summary.txt)\n",
-              out.c_str());
+  const bool sweep = summary->find("\nBudget sweep") != std::string::npos;
+  std::printf("\nreport: %s/report.html (boxplots.svg, friedman.svg, convergence.svg, summary.txt%s)\n",
+              out.c_str(), sweep ? "; budget sweep: sweep-SCENARIO.svg, sweep.csv" : "");
 }
 
 }  // namespace

@@ -85,5 +85,51 @@ TEST_F(Cli, ExperimentNamesABadFile) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
+TEST_F(Cli, ATinySweepThroughTheBinaryAndItsReport) {
+  // One scenario, both automatic methods at budgets 60 and 120, 2 runs, 2 assessments a design.
+  const auto dir = testing::TempFolder("cli-sweep");
+  std::ofstream(dir / "sweep.txtpb") << R"(name: "tiny-sweep"
+seed: 3
+scenarios: ["dispersion-c1"]
+runs: 2
+budgets: [60, 120]
+assessments_per_design: 2
+frace { iterations: 1 }
+evolution { population: 6 elites: 2 seeds_per_generation: 2 }
+simulation { control_steps: 200 }
+)";
+  const std::string run = "experiment " + (dir / "sweep.txtpb").string() + " --local --threads 2 --out " +
+                          (dir / "out").string();
+  const CliRun first = Shepherd(run);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const std::string assessment = testing::ReadFile(dir / "out" / "assessment.csv");
+  EXPECT_EQ(assessment.rfind("method,scenario,budget,run,assessment,seed,score,cost\n", 0), 0u);
+  // 2 runs x (2 automatic methods x 2 budgets + manual + rwalk) x 2 assessments, and a header.
+  EXPECT_EQ(std::count(assessment.begin(), assessment.end(), '\n'), 1 + 2 * 6 * 2);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "designs" / "pistacchio-dispersion-c1-b120-2.fsm"));
+  // Running it again finds everything done and changes nothing.
+  const CliRun again = Shepherd(run);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("12 runs planned, 12 already done"), std::string::npos) << again.out;
+  EXPECT_EQ(testing::ReadFile(dir / "out" / "assessment.csv"), assessment);
+
+  const CliRun report = Shepherd("report " + (dir / "out").string());
+  ASSERT_EQ(report.code, 0) << report.err;
+  EXPECT_NE(report.out.find("Budget sweep"), std::string::npos) << report.out;
+  EXPECT_NE(report.out.find("Smallest budget at which the median beats Manual's"), std::string::npos);
+  EXPECT_NE(report.out.find("budget sweep: sweep-SCENARIO.svg, sweep.csv"), std::string::npos) << report.out;
+  const std::string html = testing::ReadFile(dir / "out" / "report" / "report.html");
+  EXPECT_NE(html.find("id=\"sweep-dispersion-c1\""), std::string::npos);
+  const std::string csv = testing::ReadFile(dir / "out" / "report" / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 + 4);  // header, 2 bands, 2 x 2 points
+
+  std::ofstream(dir / "bad.txtpb") << "budgets: [4000, 1000]\n";
+  const CliRun bad = Shepherd("experiment " + (dir / "bad.txtpb").string() + " --out " + (dir / "bad").string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("bad.txtpb: budgets must be strictly increasing: 1000 follows 4000"), std::string::npos)
+      << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
+}
+
 }  // namespace
 }  // namespace shepherd::experiment
