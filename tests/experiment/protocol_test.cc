@@ -1,6 +1,6 @@
 // The quick preset end to end (label "slow"): every expected row in every CSV, seeds distinct
 // and recorded as the plan derives them, and every design re-simulated from designs.csv gives
-// the recorded assessment bit for bit.
+// the recorded assessment bit for bit, and the tables equal the recorded ones (data/quick).
 #include <map>
 #include <set>
 #include <tuple>
@@ -92,6 +92,14 @@ TEST(Protocol, QuickPresetEndToEnd) {
     ASSERT_TRUE(outcome.ok()) << outcome.status();
     EXPECT_EQ(outcome->score, a.score) << a.method << " " << a.scenario << " " << a.run;
     EXPECT_EQ(outcome->cost, a.cost);
+  }
+  // The tables are byte for byte those recorded by the program before budget sweeps existed
+  // (data/quick/README.md): an experiment without budgets and with one assessment a design is
+  // what it was.
+  for (const char* name : {"evaluations.csv", "designs.csv", "assessment.csv"}) {
+    EXPECT_EQ(testing::ReadFile(dir / name),
+              testing::ReadFile(testing::SourceDir() + "/tests/experiment/data/quick/" + name))
+        << name << " differs from tests/experiment/data/quick";
   }
   // And a report can be made of it.
   auto report = WriteReport(dir.string(), (dir / "report").string());
