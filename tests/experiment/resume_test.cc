@@ -126,7 +126,7 @@ TEST(Spec, BadFieldsAreNamed) {
 }
 
 TEST(Spec, PresetsParse) {
-  for (const char* name : {"paper", "medium", "quick"}) {
+  for (const char* name : {"paper", "medium", "quick", "sweep"}) {
     auto e = LoadExperimentFile(testing::SourceDir() + "/configs/experiments/" + name + ".txtpb");
     EXPECT_TRUE(e.ok()) << name << ": " << e.status();
   }

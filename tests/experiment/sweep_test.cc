@@ -10,6 +10,7 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/common/seeds.h"
+#include "shepherd/engine/engine.h"
 #include "shepherd/experiment/runner.h"
 #include "shepherd/experiment/spec.h"
 #include "shepherd/report/report.h"
@@ -113,6 +114,21 @@ TEST(SweepSpec, PlanAndSeeds) {
     ASSERT_EQ(p.assessment_seeds.size(), 1u);
     EXPECT_EQ(p.assessment_seeds[0], AssessmentSeed(one, scenario, p.run));
   }
+}
+
+TEST(SweepSpec, ThePresetsEnginesAcceptEveryBudget) {
+  auto e = LoadExperimentFile(testing::SourceDir() + "/configs/experiments/sweep.txtpb");
+  ASSERT_TRUE(e.ok()) << e.status();
+  EXPECT_EQ(e->budgets, (std::vector<std::int64_t>{1000, 4000, 16000}));
+  EXPECT_EQ(e->assessments, 3);
+  int automatic = 0;
+  for (const PlannedRun& p : Plan(*e)) {
+    if (!IsAutomatic(p.method) || p.run != 1) continue;
+    auto engine = engine::CreateEngine(EngineConfigFor(*e, p));
+    EXPECT_TRUE(engine.ok()) << RunKey(*e, p) << ": " << engine.status();
+    ++automatic;
+  }
+  EXPECT_EQ(automatic, 3 * 2 * 3);  // scenarios x methods x budgets
 }
 
 TEST(SweepRun, OneBudgetSweepGivesTheClassicDesignsAndNumbers) {
