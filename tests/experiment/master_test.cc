@@ -32,6 +32,14 @@ evolution { population: 4 elites: 1 seeds_per_generation: 2 }
 simulation { control_steps: 300 }
 )";
 
+// The same as a budget sweep with two assessments a design (the sweep layout, budgets per job).
+std::string SweepSpec() {
+  std::string spec = kSpec;
+  spec.replace(spec.find("budget: 130"), 11, "budgets: [130, 150] assessments_per_design: 2");
+  spec.replace(spec.find("\"tiny\""), 6, "\"tiny-sweep\"");
+  return spec;
+}
+
 // Starts `argv` as a child process (common/subprocess.h) with its output in `log`.
 std::optional<shepherd::Subprocess> Spawn(const std::vector<std::string>& argv,
                                           const std::filesystem::path& log) {
@@ -81,16 +89,27 @@ TEST(Master, SameResultsAsLocal) {
   remote.master = endpoint;
   remote.master_timeout_ms = 5000;
   auto on_master = RunExperiment(*e, (dir / "master").string(), remote);
+  auto sweep = ParseExperiment(SweepSpec(), "tiny-sweep.txtpb");
+  ASSERT_TRUE(sweep.ok()) << sweep.status();
+  auto sweep_on_master = RunExperiment(*sweep, (dir / "sweep-master").string(), remote);
   Stop(worker);
   Stop(master);
   ASSERT_TRUE(on_master.ok()) << on_master.status() << "\n" << testing::ReadFile(dir / "master.log");
   EXPECT_EQ(on_master->done_now, 3);
+  ASSERT_TRUE(sweep_on_master.ok()) << sweep_on_master.status();
+  EXPECT_EQ(sweep_on_master->done_now, 5);  // 2 automatic methods x 2 budgets, manual
   RunOptions local;
   auto here = RunExperiment(*e, (dir / "local").string(), local);
   ASSERT_TRUE(here.ok()) << here.status();
+  auto sweep_here = RunExperiment(*sweep, (dir / "sweep-local").string(), local);
+  ASSERT_TRUE(sweep_here.ok()) << sweep_here.status();
   for (const char* name : {"designs.csv", "evaluations.csv", "assessment.csv"}) {
     EXPECT_EQ(testing::ReadFile(dir / "master" / name), testing::ReadFile(dir / "local" / name)) << name;
+    EXPECT_EQ(testing::ReadFile(dir / "sweep-master" / name), testing::ReadFile(dir / "sweep-local" / name))
+        << "sweep " << name;
   }
+  EXPECT_NE(testing::ReadFile(dir / "sweep-master" / "evaluations.csv").find("pistacchio,herding-c1,150,1,"),
+            std::string::npos);
   EXPECT_GT(testing::ReadFile(dir / "master" / "evaluations.csv").size(), 1000u);
   // Everything came over the connection: the master wrote no file of its own for a client to
   // read (so a client on another machine gets the same).
