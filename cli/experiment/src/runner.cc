@@ -252,10 +252,9 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
     if (StopRequested()) return absl::CancelledError("stopped");
     auto result = simulate(task);
     if (!result.ok()) return result.status();
-    EvaluationRow row{method,         scenario,       Sweep() ? run.budget : 0,
-                      run.run,        task.id,        task.candidate,
-                      task.instance_index, task.seed, result->cost,
-                      result->score};
+    EvaluationRow row{method,      scenario,      run.run,       task.id,      task.candidate,
+                      task.instance_index, task.seed, result->cost, result->score,
+                      Sweep() ? run.budget : 0};
     std::lock_guard lock(mu);
     recorded[task.id] = std::move(row);
     return result;

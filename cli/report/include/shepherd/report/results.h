@@ -29,12 +29,12 @@ enum class TableLayout { kClassic, kSweep };
 
 struct EvaluationRow {
   std::string method, scenario;
-  std::int64_t budget = 0;  // the design run's budget (sweep layout; 0 in a classic table)
   int run = 0;
   std::uint64_t task = 0, candidate = 0;
   int instance = 0;
   std::uint64_t seed = 0;
   double cost = 0.0, score = 0.0;
+  std::int64_t budget = 0;  // the design run's budget (sweep layout; 0 in a classic table)
 };
 
 struct DesignRow {
@@ -51,11 +51,11 @@ struct DesignRow {
 
 struct AssessmentRow {
   std::string method, scenario;
-  std::int64_t budget = 0;  // of the design assessed (sweep layout; 0 for manual, rwalk, classic)
   int run = 0;
-  int assessment = 1;       // 1..assessments_per_design (sweep layout; 1 in a classic table)
   std::uint64_t seed = 0;
   double score = 0.0, cost = 0.0;
+  std::int64_t budget = 0;  // of the design assessed (sweep layout; 0 for manual, rwalk, classic)
+  int assessment = 1;       // 1..assessments_per_design (sweep layout; 1 in a classic table)
 };
 
 inline constexpr std::string_view kEvaluationsHeader =
