@@ -131,6 +131,18 @@ TEST(SweepSpec, ThePresetsEnginesAcceptEveryBudget) {
   EXPECT_EQ(automatic, 3 * 2 * 3);  // scenarios x methods x budgets
 }
 
+TEST(SweepRun, ABudgetAnEngineRefusesStopsTheExperimentBeforeAnyWork) {
+  auto e = ParseExperiment(std::string(kBase) + "methods: [\"pistacchio\"] budgets: [30, 200] frace { iterations: 1 }",
+                           "s.txtpb");
+  ASSERT_TRUE(e.ok()) << e.status();
+  const auto dir = testing::TempFolder("sweep-refused") / "out";
+  auto run = RunExperiment(*e, dir.string(), RunOptions{});
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(std::string(run.status().message()).rfind("pistacchio at budget 30: budget: 30 is too small", 0), 0u)
+      << run.status();
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(SweepRun, OneBudgetSweepGivesTheClassicDesignsAndNumbers) {
   const Experiment classic = Parse("budget: 16");
   const Experiment sweep = Parse("budgets: [16]");

@@ -323,6 +323,19 @@ absl::Status Runner::Design(const PlannedRun& run, size_t position, DesignRow& d
 }
 
 absl::StatusOr<RunSummary> Runner::Run() {
+  // Every engine must accept its budget (F-race has a minimum): refused now, before any work,
+  // rather than midway through a sweep. One check per method and budget (the scenario does
+  // not change what an engine accepts).
+  const std::vector<PlannedRun> plan = Plan(e_);
+  std::set<std::pair<Method, std::int64_t>> checked;
+  for (const PlannedRun& run : plan) {
+    if (!IsAutomatic(run.method) || !checked.insert({run.method, run.budget}).second) continue;
+    auto engine = engine::CreateEngine(EngineConfigFor(e_, run));
+    if (!engine.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(MethodName(run.method), " at budget ", run.budget,
+                                                     ": ", engine.status().message()));
+    }
+  }
   auto tables = ReadResults(dir_.string());
   if (!tables.ok()) return tables.status();
   absl::Status prepared = PrepareFolder(*tables);
@@ -337,7 +350,6 @@ absl::StatusOr<RunSummary> Runner::Run() {
     if (static_cast<int>(indices.size()) >= e_.assessments) assessed.insert(key);
   }
 
-  const std::vector<PlannedRun> plan = Plan(e_);
   summary_.planned = static_cast<int>(plan.size());
   for (const PlannedRun& run : plan) {
     if (assessed.count(KeyOf(run)) && designs.count(KeyOf(run))) ++summary_.already_done;
