@@ -3,6 +3,6 @@
 # it reads files and draws, it never simulates or designs.
 shepherd_library(shepherd_report
   SOURCES src/method.cc src/results.cc src/svg.cc src/layout.cc src/analysis.cc src/plots.cc
-          src/report.cc src/sweep.cc src/sweep_plot.cc
+          src/report.cc src/sweep.cc src/sweep_plot.cc src/sweep_report.cc
   PUBLIC_LIBS shepherd_common absl::status absl::statusor
   PRIVATE_LIBS absl::strings absl::str_format)
