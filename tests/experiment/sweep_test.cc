@@ -219,6 +219,38 @@ TEST(SweepRun, StoppedAndKilledSweepResumesToTheUninterruptedTables) {
   EXPECT_EQ(t->designs.size(), 6u);
 }
 
+std::vector<std::string> SortedLines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    lines.push_back(text.substr(start, end - start));
+  }
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+TEST(SweepRun, ASweepGrowsByBudgetsAndNothingElse) {
+  const auto dir = testing::TempFolder("sweep-grow");
+  RunOptions options;
+  ASSERT_TRUE(RunExperiment(Parse("budgets: [8]"), dir.string(), options).ok());
+  auto grown = RunExperiment(Parse("budgets: [8, 16]"), dir.string(), options);
+  ASSERT_TRUE(grown.ok()) << grown.status();
+  EXPECT_EQ(grown->already_done, 4);  // manual and evocmy at 8, 2 runs
+  EXPECT_EQ(grown->done_now, 2);      // evocmy at 16
+  // The same rows as the two-budget sweep made at once (in another order).
+  const auto fresh = testing::TempFolder("sweep-grow-fresh");
+  ASSERT_TRUE(RunExperiment(Parse("budgets: [8, 16]"), fresh.string(), options).ok());
+  for (const char* name : {"designs.csv", "evaluations.csv", "assessment.csv", "experiment.txtpb"}) {
+    EXPECT_EQ(SortedLines(testing::ReadFile(dir / name)), SortedLines(testing::ReadFile(fresh / name))) << name;
+  }
+  // Dropping a budget, or changing anything else, is another experiment.
+  for (const char* other : {"budgets: [16]", "budgets: [8, 16] assessments_per_design: 2", "budget: 8"}) {
+    auto refused = RunExperiment(Parse(other), dir.string(), options);
+    ASSERT_FALSE(refused.ok()) << other;
+    EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition) << other;
+  }
+}
+
 // A hand-made sweep folder's tables: Manual's assessment costs 0.5..0.8, EvoCMY above them
 // at budget 100 and below at budget 200 (each design the mean of two assessments).
 ResultsTables Tables() {

@@ -160,9 +160,15 @@ absl::Status Runner::PrepareFolder(const ResultsTables& tables) {
     absl::Status s = ReadWholeFile(spec_path, existing);
     if (!s.ok()) return s;
     if (existing != canonical) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          spec_path.string(), " holds a different experiment: use another results folder, or "
-                              "the same experiment file to resume"));
+      // A sweep may grow by budgets (run the new budgets' design runs, keep the rest).
+      auto before = ParseExperiment(existing, spec_path.string());
+      if (!before.ok() || !ExtendsSweep(e_, *before)) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            spec_path.string(), " holds a different experiment: use another results folder, or "
+                                "the same experiment file (or the same sweep with budgets added) to resume"));
+      }
+      absl::Status s = WriteWholeFile(spec_path, canonical);
+      if (!s.ok()) return s;
     }
   } else {
     absl::Status s = WriteWholeFile(spec_path, canonical);

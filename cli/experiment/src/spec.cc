@@ -109,6 +109,19 @@ std::string CanonicalText(const Experiment& experiment) {
   return text;
 }
 
+bool ExtendsSweep(const Experiment& now, const Experiment& before) {
+  if (before.spec.budgets().empty() || now.spec.budgets().empty()) return false;
+  for (std::int64_t b : before.budgets) {
+    if (std::find(now.budgets.begin(), now.budgets.end(), b) == now.budgets.end()) return false;
+  }
+  proto::ExperimentSpec widened = before.spec;
+  *widened.mutable_budgets() = now.spec.budgets();
+  std::string a, b;
+  google::protobuf::TextFormat::PrintToString(widened, &a);
+  google::protobuf::TextFormat::PrintToString(now.spec, &b);
+  return a == b;
+}
+
 std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run) {
   return ClampSeedForExport(DeriveSeed(
       e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", shepherd::ScenarioName(s)), run));

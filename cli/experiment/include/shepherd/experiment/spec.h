@@ -42,6 +42,9 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
 absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path);
 // The spec in canonical text form (what the results folder keeps as experiment.txtpb).
 std::string CanonicalText(const Experiment& experiment);
+// True when `now` is the sweep `before` with budgets added (every budget of `before` kept, all
+// else equal): its folder can grow into `now`'s, since no seed depends on the budget list.
+bool ExtendsSweep(const Experiment& now, const Experiment& before);
 
 // Seeds (all kept below 2^53, seeds.h):
 //   design run r of method m on scenario s: DeriveSeed(seed, "run/<m>/<s>", r); it plays the
