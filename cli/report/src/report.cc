@@ -9,9 +9,11 @@
 #include "absl/strings/str_format.h"
 #include "layout.h"
 #include "plots.h"
+#include "sweep_report.h"
 #include "shepherd/common/scenario.h"
 #include "shepherd/report/method.h"
 #include "shepherd/report/svg.h"
+#include "shepherd/report/sweep.h"
 
 namespace shepherd::experiment {
 namespace {
@@ -74,14 +76,23 @@ std::string SummaryText(const ResultsTables& t, const std::vector<std::string>& 
 
 }  // namespace
 
-Report BuildReport(const ResultsTables& tables, double confidence, const std::string& title) {
+Report BuildReport(const ResultsTables& all_tables, double confidence, const std::string& title) {
   Report report;
+  const ResultsTables tables = ClassicView(all_tables);
+  const bool sweep = all_tables.layout == TableLayout::kSweep;
+  std::vector<SweepScenario> sweep_scenarios;
+  if (sweep) sweep_scenarios = BudgetSweep(all_tables);
   const std::vector<std::string> methods = MethodsOf(tables);
   report.boxplots_svg = BoxplotsSvg(tables, methods);
   const auto friedman = FriedmanAcrossScenarios(tables, confidence);
   if (friedman.ok()) report.friedman_svg = FriedmanSvg(*friedman);
   report.convergence_svg = ConvergenceSvg(ConvergenceCurves(tables));
   report.summary_text = SummaryText(tables, methods, friedman);
+  if (sweep) {
+    for (const SweepScenario& s : sweep_scenarios) report.sweep_svgs.push_back({s.scenario, SweepSvg(s)});
+    report.sweep_csv = SweepCsv(sweep_scenarios);
+    absl::StrAppend(&report.summary_text, SweepText(sweep_scenarios));
+  }
 
   std::string& h = report.html;
   h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>";
@@ -90,11 +101,22 @@ Report BuildReport(const ResultsTables& tables, double confidence, const std::st
                   "h1{font-size:20px}h2{font-size:16px;margin-top:28px}pre{background:#f4f4f4;padding:10px;"
                   "font-size:12px;overflow-x:auto}table{border-collapse:collapse;font-size:12px}"
                   "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>\n</head>\n<body>\n");
-  absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", tables.assessments.size(),
-                  " assessments, ", tables.designs.size(), " designs, ", tables.evaluations.size(),
+  absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", all_tables.assessments.size(),
+                  " assessments, ", all_tables.designs.size(), " designs, ", all_tables.evaluations.size(),
                   " design simulations. Everything below is computed from the folder's CSV files.</p>\n");
+  if (sweep) {
+    absl::StrAppend(&h, "<p id=\"sweep-note\">A budget sweep. The box-plots, the Friedman test, the "
+                        "convergence curves and the summary table show the largest budget (",
+                    LargestBudget(all_tables), " simulations), one point a design: the mean of its "
+                    "assessments (and of a Manual or R-Walk run's).</p>\n");
+  }
   if (std::find(methods.begin(), methods.end(), MethodName(Method::kManual)) != methods.end()) {
     absl::StrAppend(&h, "<p id=\"manual-note\">", XmlEscape(std::string(kManualBaselineNote)), "</p>\n");
+  }
+  if (sweep) {
+    absl::StrAppend(&h, "<h2 id=\"budget-sweep\">Assessed cost against budget</h2>\n");
+    for (const auto& [scenario, svg] : report.sweep_svgs) absl::StrAppend(&h, svg, "\n");
+    absl::StrAppend(&h, SweepHtmlTable(sweep_scenarios));
   }
   absl::StrAppend(&h, "<h2 id=\"scores\">Scores per scenario</h2>\n", report.boxplots_svg);
   absl::StrAppend(&h, "<h2 id=\"ranks\">Friedman test across scenarios</h2>\n");
@@ -137,12 +159,12 @@ absl::StatusOr<std::string> WriteReport(const std::string& results_dir, const st
   const std::string title =
       absl::StrCat("Shepherd experiment report: ", std::filesystem::path(results_dir).filename().string());
   const Report report = BuildReport(*tables, confidence, title);
-  for (const auto& [name, text] :
-       std::vector<std::pair<std::string, const std::string*>>{{"boxplots.svg", &report.boxplots_svg},
-                                                               {"friedman.svg", &report.friedman_svg},
-                                                               {"convergence.svg", &report.convergence_svg},
-                                                               {"summary.txt", &report.summary_text},
-                                                               {"report.html", &report.html}}) {
+  std::vector<std::pair<std::string, const std::string*>> files{
+      {"boxplots.svg", &report.boxplots_svg}, {"friedman.svg", &report.friedman_svg},
+      {"convergence.svg", &report.convergence_svg}, {"summary.txt", &report.summary_text},
+      {"report.html", &report.html}, {"sweep.csv", &report.sweep_csv}};
+  for (const auto& [scenario, svg] : report.sweep_svgs) files.push_back({"sweep-" + scenario + ".svg", &svg});
+  for (const auto& [name, text] : files) {
     if (text->empty()) continue;
     std::ofstream out(std::filesystem::path(out_dir) / name, std::ios::binary | std::ios::trunc);
     out << *text;
