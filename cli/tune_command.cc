@@ -20,6 +20,7 @@
 #include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/local/irace_configurations.h"
+#include "shepherd/local/irace_forbidden.h"
 #include "shepherd/local/irace_scenario.h"
 #include "shepherd/json/json.h"
 #include "shepherd/local/local_runner.h"
@@ -30,7 +31,7 @@ namespace {
 
 struct TuneOptions {
   std::string scenario, parameters, target_runner, instances, exec_dir, test_instances, log,
-      configurations;
+      configurations, forbidden;
   std::int64_t budget = 0;
   std::optional<std::uint64_t> seed;
   int parallel = 0;  // 0: the scenario's, else 1
@@ -97,6 +98,7 @@ void RunTune(TuneOptions o) {
     if (o.parallel == 0 && scenario->parallel) o.parallel = *scenario->parallel;
     if (o.log.empty()) o.log = scenario->log_file;
     if (o.configurations.empty()) o.configurations = scenario->configurations_file;
+    if (o.forbidden.empty()) o.forbidden = scenario->forbidden_file;
     if (o.test_elites == 0 && scenario->test_nb_elites) o.test_elites = *scenario->test_nb_elites;
     proto::IteratedFRaceOptions& f = *config.mutable_frace();
     if (scenario->digits) f.set_digits(*scenario->digits);
@@ -131,12 +133,25 @@ void RunTune(TuneOptions o) {
   }
   if (o.parallel == 0) o.parallel = 1;
   config.set_parameter_space(ReadFileOrExit(o.parameters, "--parameters"));
-  if (!o.configurations.empty()) {
-    const int digits = config.frace().digits() > 0 ? config.frace().digits() : 4;
-    for (std::string& c : ValueOrExit(local::ReadIraceConfigurations(o.configurations,
-                                                                      config.parameter_space(), digits))) {
-      config.add_initial_configurations(std::move(c));
+  const int digits = config.frace().digits() > 0 ? config.frace().digits() : 4;
+  if (!o.forbidden.empty()) {
+    for (std::string& e : ValueOrExit(local::ReadIraceForbidden(o.forbidden, config.parameter_space(), digits))) {
+      config.add_forbidden(std::move(e));
     }
+  }
+  if (!o.configurations.empty()) {
+    std::vector<std::string> initial =
+        ValueOrExit(local::ReadIraceConfigurations(o.configurations, config.parameter_space(), digits));
+    const std::size_t given = initial.size();
+    const std::vector<std::string> forbidden(config.forbidden().begin(), config.forbidden().end());
+    const int dropped = ValueOrExit(
+        local::DropForbiddenConfigurations(initial, forbidden, config.parameter_space(), digits));
+    if (dropped > 0) {
+      // irace 3.5 discards them with this warning, and so does tune.
+      std::fprintf(stderr, "tune: warning: %d of the %zu initial configurations were forbidden and, "
+                   "thus, discarded\n", dropped, given);
+    }
+    for (std::string& c : initial) config.add_initial_configurations(std::move(c));
   }
   if (!o.instances.empty()) {
     for (const std::string& line : InstanceLines(ReadFileOrExit(o.instances, "--instances"))) {
@@ -284,7 +299,7 @@ void AddTuneCommand(CLI::App& app) {
                   "setting at its default, and parameterFile, train/testInstancesFile/Dir, "
                   "targetRunner, execDir, maxExperiments, seed, parallel, digits, firstTest, "
                   "eachTest, mu, confidence, minNbSurvival, nbIterations, elitistNewInstances, "
-                  "testNbElites, logFile, configurationsFile; the flags below override it");
+                  "testNbElites, logFile, configurationsFile, forbiddenFile; the flags below override it");
   cmd->add_option("--parameters", options->parameters, "irace parameters file");
   cmd->add_option("--target-runner", options->target_runner,
                   "command called as: CMD CONFIG_ID INSTANCE_ID SEED INSTANCE switches...; "
@@ -300,6 +315,9 @@ void AddTuneCommand(CLI::App& app) {
   cmd->add_option("--configurations", options->configurations,
                   "initial configurations of the first race (irace's configurationsFile: a table, "
                   "a header of parameter names, one configuration a line, NA if inactive)");
+  cmd->add_option("--forbidden", options->forbidden,
+                  "forbidden configurations (irace's forbiddenFile): R logical expressions over "
+                  "parameter names, one a line; never sampled, and initial ones discarded");
   cmd->add_option("--log", options->log,
                   "write the race log here, one JSON object a line (irace's logFile; a .Rdata name "
                   "becomes .jsonl)");

@@ -12,7 +12,7 @@ configure_file(src/pistacchio_space.cc.in ${CMAKE_CURRENT_BINARY_DIR}/pistacchio
 shepherd_library(shepherd_common
   SOURCES src/rng.cc src/scenario.cc src/seeds.cc src/log.cc src/statistics.cc
           src/parameter_space.cc src/irace_format.cc src/irace_text.cc src/condition.cc
-          src/condition_parser.cc src/evaluations_csv.cc
+          src/condition_parser.cc src/expression.cc src/evaluations_csv.cc
           src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
           src/bounded_file.cc src/utf8.cc src/endpoint.cc src/start_disc.cc
           ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc

@@ -5,5 +5,5 @@ shepherd_library(shepherd_dashboard
   SOURCES src/board.cc src/snapshot_json.cc src/feed.cc src/downloads.cc src/page.cc
           src/server.cc
   PUBLIC_LIBS shepherd_proto shepherd_curve absl::status absl::statusor
-  PRIVATE_LIBS shepherd_client shepherd_control shepherd_graphviz PkgConfig::HTTPLIB
+  PRIVATE_LIBS shepherd_client shepherd_control shepherd_graphviz shepherd_json PkgConfig::HTTPLIB
                absl::strings absl::str_format)

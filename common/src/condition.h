@@ -4,7 +4,8 @@
 // strings (categorical values are strings in irace), NA propagates, `&` and `|` are
 // three-valued, `x %in% c(...)` is never NA.
 //
-// Private to shepherd_common (parameter_space.cc, irace_format.cc).
+// Private to shepherd_common (parameter_space.cc, irace_format.cc, expression.cc); other
+// modules use it through shepherd/common/expression.h.
 #pragma once
 
 #include <algorithm>

@@ -343,3 +343,57 @@ TEST(FRaceTest, InitialConfigurationsOpenTheFirstRace) {
 
 }  // namespace
 }  // namespace shepherd::engine
+
+namespace shepherd::engine {
+namespace {
+
+// irace's forbidden configurations: the optimum's neighbourhood (c = b with x < 5) is forbidden,
+// so the race never evaluates such a configuration (every task of the run is checked) and ends
+// on an allowed one; a restored engine replays the same run; a forbidden initial configuration,
+// an unknown name and a space left empty are refused by name.
+TEST(FRaceTest, ForbiddenConfigurationsAreNeverEvaluated) {
+  proto::EngineConfig c = ConfigA(1000, 5);
+  c.add_forbidden("c == \"b\" & x < 5");
+  c.add_forbidden("y > 9.5");
+  const ParameterSpace space = Parse(kSpaceA);
+  auto forbidden = [&](const std::string& controller) {
+    const Configuration conf = *space.FromCommandLine(controller);
+    return (conf[space.IndexOf("c")] == 1 && conf[space.IndexOf("x")] < 5) || conf[space.IndexOf("y")] > 9.5;
+  };
+  const auto record = Drive(std::move(*CreateEngine(c)), CostA, 5, 0, c.budget());
+  ASSERT_TRUE(record.design.has_value());
+  EXPECT_GE(record.max_tasks_created, 900);
+  auto controller_of = [](const std::string& description) {  // Describe(): candidate|controller|...
+    const std::size_t a = description.find('|') + 1;
+    return description.substr(a, description.find('|', a) - a);
+  };
+  for (const auto& [id, description] : record.tasks) {
+    EXPECT_FALSE(forbidden(controller_of(description))) << "task " << id << ": " << description;
+  }
+  EXPECT_FALSE(forbidden(record.design->controller));
+  // The same rules without the engine's filter would have run such configurations.
+  const auto plain = Drive(std::move(*CreateEngine(ConfigA(1000, 5))), CostA, 5, 0, 1000);
+  int plain_forbidden = 0;
+  for (const auto& [id, description] : plain.tasks) plain_forbidden += forbidden(controller_of(description)) ? 1 : 0;
+  EXPECT_GT(plain_forbidden, 100);
+  const auto resumed = Drive(std::move(*CreateEngine(c)), CostA, 77, 33, c.budget());
+  EXPECT_EQ(resumed.tasks, record.tasks);
+
+  proto::EngineConfig initial = c;
+  initial.add_initial_configurations("--x 9 --y 1 --c a");
+  initial.add_initial_configurations("--x 3 --y 7 --c b");
+  auto refused = CreateEngine(initial);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().message(), "initial_configurations[1]: forbidden by 'c == \"b\" & x < 5'");
+  proto::EngineConfig unknown = ConfigA(1000, 5);
+  unknown.add_forbidden("z > 1");
+  EXPECT_EQ(CreateEngine(unknown).status().message(),
+            "forbidden: forbidden expression 1 ('z > 1'): unknown parameter 'z'");
+  proto::EngineConfig everything = ConfigA(1000, 5);
+  everything.add_forbidden("x >= 0");
+  EXPECT_NE(std::string(CreateEngine(everything).status().message()).find("100 configurations sampled in a row were all forbidden"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace shepherd::engine

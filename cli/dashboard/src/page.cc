@@ -16,6 +16,7 @@ tr.job{cursor:pointer} tr.job:hover{background:#f5f8ff} tr.sel{background:#e8f0f
 .bar{display:inline-block;width:140px;height:10px;background:#e4e4e4;vertical-align:middle;margin-right:6px}
 .bar i{display:block;height:100%;background:#3a7bd5}
 .JOB_DONE .bar i{background:#2a9d4a} .JOB_FAILED .bar i,.JOB_CANCELLED .bar i{background:#b55}
+tr.JOB_QUEUED td{color:#888}
 #detail{display:flex;gap:24px;flex-wrap:wrap;margin-top:8px}
 #detail>div{background:#fff;box-shadow:0 0 0 1px #ddd;padding:10px}
 #design img{max-width:640px;max-height:420px} pre{white-space:pre-wrap;max-width:640px;margin:0}

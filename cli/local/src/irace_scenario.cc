@@ -122,6 +122,7 @@ void Store(const std::string& name, const Value& v, const std::string& resolved,
   if (name == "execDir") s->exec_dir = resolved;
   if (name == "logFile") s->log_file = resolved;
   if (name == "configurationsFile") s->configurations_file = resolved;
+  if (name == "forbiddenFile") s->forbidden_file = resolved;
   if (name == "maxExperiments") s->max_experiments = v.integer;
   if (name == "seed") s->seed = static_cast<std::uint64_t>(v.integer);
   if (name == "parallel") s->parallel = i;

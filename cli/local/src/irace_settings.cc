@@ -19,6 +19,7 @@ constexpr std::array kSettings = {
     IraceSetting{"execDir", U::kPath, "\"./\""},
     IraceSetting{"logFile", U::kPath, "\"./irace.Rdata\""},
     IraceSetting{"configurationsFile", U::kPath, "\"\""},
+    IraceSetting{"forbiddenFile", U::kPath, "\"\""},
     IraceSetting{"maxExperiments", U::kInteger, "0", 1},
     IraceSetting{"seed", U::kInteger, "NA", 0},
     IraceSetting{"parallel", U::kInteger, "0", 0},
@@ -40,7 +41,6 @@ constexpr std::array kSettings = {
     IraceSetting{"minMeasurableTime", U::kAny, "0.01"},  // only with maxTime
     IraceSetting{"budgetEstimation", U::kAny, "0.02"},   // only with maxTime
     // Would change the algorithm, or what is run, away from irace 3.5's defaults.
-    IraceSetting{"forbiddenFile", U::kDefault, "\"\""},
     IraceSetting{"forbiddenExps", U::kDefault, "\"\""},
     IraceSetting{"initConfigurations", U::kDefault, "\"\""},
     IraceSetting{"recoveryFile", U::kDefault, "\"\""},

@@ -20,6 +20,7 @@
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
 #include "race.h"
+#include "shepherd/common/forbidden.h"
 #include "shepherd/common/parameter_space.h"
 #include "shepherd/common/pistacchio_space.h"
 #include "shepherd/common/rng.h"
@@ -82,6 +83,16 @@ class FRaceEngine : public Engine {
       }
       initial_.push_back(std::move(*c));
     }
+    std::vector<std::string> forbidden(config_.forbidden().begin(), config_.forbidden().end());
+    auto rules = ForbiddenConfigurations::Parse(forbidden, space_);
+    if (!rules.ok()) return absl::InvalidArgumentError(absl::StrCat("forbidden: ", rules.status().message()));
+    forbidden_ = *std::move(rules);
+    for (std::size_t i = 0; i < initial_.size(); ++i) {
+      if (const Expression* e = forbidden_.Forbidding(space_, initial_[i])) {
+        return absl::InvalidArgumentError(absl::StrCat("initial_configurations[", i,
+                                                       "]: forbidden by '", e->text(), "'"));
+      }
+    }
     nb_iterations_ = f.iterations() > 0 ? f.iterations() : static_cast<int>(derived);
     remaining_budget_ = config_.budget();
     const std::int64_t minimum = MinimumBudget();
@@ -94,9 +105,16 @@ class FRaceEngine : public Engine {
     return absl::OkStatus();
   }
 
-  void Start() {
+  // Error: the first race could not be sampled (every draw forbidden, kForbiddenDraws).
+  absl::Status Start() {
     AddInstances(std::min(CeilDiv(config_.budget(), options_.min_survivors), kRowsAtOnce));
     Advance();
+    if (all_forbidden_ && candidates_.empty()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "forbidden: ", kForbiddenDraws, " configurations sampled in a row were all forbidden "
+          "(irace stops the same way); the expressions leave too little of the space"));
+    }
+    return absl::OkStatus();
   }
 
   std::vector<EvaluationTask> TakeReadyTasks() override {
@@ -358,10 +376,17 @@ class FRaceEngine : public Engine {
     std::vector<std::uint64_t> members;
     if (first_race_) {
       // The given configurations first (all of them), then uniform samples up to n_conf.
-      for (const Configuration& c : initial_) members.push_back(AddCandidate(c, 0));
+      std::vector<Configuration> drawn;
       for (std::int64_t i = static_cast<std::int64_t>(initial_.size()); i < n_conf; ++i) {
-        members.push_back(AddCandidate(SampleUniform(space_, rng_), 0));
+        std::optional<Configuration> c = SampleUniformAllowed(space_, forbidden_, rng_);
+        if (!c) {
+          all_forbidden_ = true;
+          return false;
+        }
+        drawn.push_back(*std::move(c));
       }
+      for (const Configuration& c : initial_) members.push_back(AddCandidate(c, 0));
+      for (Configuration& c : drawn) members.push_back(AddCandidate(std::move(c), 0));
     } else {
       const int n_new = static_cast<int>(n_conf - n_elites);
       std::map<std::uint64_t, Model> updated;
@@ -372,7 +397,9 @@ class FRaceEngine : public Engine {
         updated[e] = UpdateModel(space_, Get(e).config, base, has_own, iteration_, nb_iterations_, n_new);
       }
       models_ = std::move(updated);
-      std::vector<std::pair<std::uint64_t, Configuration>> fresh = SampleNew(n_new);
+      auto sampled = SampleNew(n_new);
+      if (!sampled) return false;
+      std::vector<std::pair<std::uint64_t, Configuration>> fresh = *std::move(sampled);
       // Soft restart: when sampled configurations duplicate (nearly) each other or an elite,
       // widen the models of the elites involved and sample once more.
       std::vector<Configuration> all;
@@ -393,7 +420,9 @@ class FRaceEngine : public Engine {
         restart.erase(std::unique(restart.begin(), restart.end()), restart.end());
         for (std::uint64_t e : restart) models_[e] = RestartModel(space_, models_[e], n_new);
         ++soft_restarts_;
-        fresh = SampleNew(n_new);
+        sampled = SampleNew(n_new);
+        if (!sampled) return false;
+        fresh = *std::move(sampled);
       }
       members = elites_;
       for (auto& [parent, config] : fresh) members.push_back(AddCandidate(std::move(config), parent));
@@ -402,25 +431,18 @@ class FRaceEngine : public Engine {
     return true;
   }
 
-  std::vector<std::pair<std::uint64_t, Configuration>> SampleNew(int n) {
-    // Parents are drawn with weights decreasing linearly with their rank.
-    const int k = static_cast<int>(elites_.size());
-    std::vector<double> weights(k);
-    for (int i = 0; i < k; ++i) weights[i] = static_cast<double>(k - i) / (k * (k + 1) / 2.0);
+  // n configurations sampled about the elites; nullopt when one could not be (every draw forbidden).
+  std::optional<std::vector<std::pair<std::uint64_t, Configuration>>> SampleNew(int n) {
+    std::vector<EliteModel> elites;
+    for (std::uint64_t e : elites_) elites.push_back({&Get(e).config, &models_.at(e)});
     std::vector<std::pair<std::uint64_t, Configuration>> out;
     for (int s = 0; s < n; ++s) {
-      const double u = rng_.Uniform();
-      double cumulative = 0;
-      int pick = k - 1;
-      for (int i = 0; i < k; ++i) {
-        cumulative += weights[i];
-        if (u < cumulative) {
-          pick = i;
-          break;
-        }
+      auto sample = SampleAroundElites(space_, elites, forbidden_, rng_);
+      if (!sample) {
+        all_forbidden_ = true;
+        return std::nullopt;
       }
-      const std::uint64_t parent = elites_[pick];
-      out.emplace_back(parent, SampleAround(space_, Get(parent).config, models_.at(parent), rng_));
+      out.emplace_back(elites_[sample->first], std::move(sample->second));
     }
     return out;
   }
@@ -503,6 +525,8 @@ class FRaceEngine : public Engine {
   int soft_restarts_ = 0;
   std::vector<InstanceRow> instances_;
   std::vector<Configuration> initial_;  // config_.initial_configurations, parsed
+  ForbiddenConfigurations forbidden_;    // config_.forbidden, parsed
+  bool all_forbidden_ = false;  // a sampling gave up (kForbiddenDraws): Iterated F-race stopped
   std::vector<Candidate> candidates_;  // id - 1
   std::map<std::uint64_t, Model> models_;  // by elite id
   std::vector<std::uint64_t> elites_;      // best first
@@ -541,7 +565,7 @@ absl::StatusOr<std::unique_ptr<FRaceEngine>> Build(const proto::EngineConfig& co
   if (!space.ok()) return space.status();
   auto engine = std::make_unique<FRaceEngine>(config, std::move(*space));
   if (absl::Status s = engine->Init(); !s.ok()) return s;
-  engine->Start();
+  if (absl::Status s = engine->Start(); !s.ok()) return s;
   return engine;
 }
 

@@ -203,6 +203,38 @@ Configuration SampleAround(const ParameterSpace& space, const Configuration& par
   return c;
 }
 
+std::optional<Configuration> SampleUniformAllowed(const ParameterSpace& space,
+                                                  const ForbiddenConfigurations& forbidden, Rng& rng) {
+  for (int t = 0; t < kForbiddenDraws; ++t) {
+    Configuration c = SampleUniform(space, rng);
+    if (!forbidden.Forbids(space, c)) return c;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::pair<int, Configuration>> SampleAroundElites(
+    const ParameterSpace& space, const std::vector<EliteModel>& elites,
+    const ForbiddenConfigurations& forbidden, Rng& rng) {
+  const int k = static_cast<int>(elites.size());
+  std::vector<double> weights(k);
+  for (int i = 0; i < k; ++i) weights[i] = static_cast<double>(k - i) / (k * (k + 1) / 2.0);
+  for (int t = 0; t < kForbiddenDraws; ++t) {
+    const double u = rng.Uniform();
+    double cumulative = 0;
+    int pick = k - 1;
+    for (int i = 0; i < k; ++i) {
+      cumulative += weights[i];
+      if (u < cumulative) {
+        pick = i;
+        break;
+      }
+    }
+    Configuration c = SampleAround(space, *elites[pick].config, *elites[pick].model, rng);
+    if (!forbidden.Forbids(space, c)) return std::make_pair(pick, std::move(c));
+  }
+  return std::nullopt;
+}
+
 Model InitialModel(const ParameterSpace& space, const Configuration& elite) {
   Model model(space.size());
   for (int i = 0; i < space.size(); ++i) {

@@ -1,6 +1,8 @@
 // A board's snapshot as the one JSON object the page reads (each server-sent event and
-// GET /api/state): numbers as JSON numbers, ids as numbers (below 2^53), enum values by their
-// proto names (JOB_RUNNING, METHOD_PISTACCHIO), a missing best cost as null.
+// GET /api/state), in the one JSON convention of every `--json` (shepherd/json/json.h,
+// docs/service.md "JSON output"): numbers as JSON numbers (64-bit ones exactly; ids are below
+// 2^53), doubles shortest round-trip, enum values by their proto names (JOB_QUEUED,
+// JOB_RUNNING, METHOD_PISTACCHIO), a missing best cost as null.
 #pragma once
 
 #include <string>
@@ -10,8 +12,5 @@
 namespace shepherd::dashboard {
 
 std::string SnapshotJson(const Snapshot& snapshot);
-
-// `text` as a JSON string literal (quotes included).
-std::string JsonString(const std::string& text);
 
 }  // namespace shepherd::dashboard

@@ -28,6 +28,7 @@ struct IraceScenario {
   std::string exec_dir;  // empty: the current folder
   std::string log_file;  // empty: no race log (irace's default ./irace.Rdata is not written)
   std::string configurations_file;  // empty: none (irace_configurations.h)
+  std::string forbidden_file;       // empty: none (irace_forbidden.h)
   std::optional<std::int64_t> max_experiments;
   std::optional<std::uint64_t> seed;
   std::optional<int> parallel;

@@ -10,8 +10,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
+#include "shepherd/common/forbidden.h"
 #include "shepherd/common/parameter_space.h"
 #include "shepherd/common/rng.h"
 
@@ -31,6 +34,28 @@ Configuration SampleUniform(const ParameterSpace& space, Rng& rng);
 // A configuration drawn about `parent` with the parent's `model` (irace's sampleModel).
 Configuration SampleAround(const ParameterSpace& space, const Configuration& parent,
                            const Model& model, Rng& rng);
+
+// How many configurations in a row may be forbidden before sampling gives up (irace 3.5).
+inline constexpr int kForbiddenDraws = 100;
+
+// SampleUniform again while `forbidden` forbids the draw, at most kForbiddenDraws draws
+// (irace's sampleUniform); nullopt when every draw was forbidden. Nothing forbidden: one draw.
+std::optional<Configuration> SampleUniformAllowed(const ParameterSpace& space,
+                                                  const ForbiddenConfigurations& forbidden, Rng& rng);
+
+// An elite of the last race and its model (both owned by the caller).
+struct EliteModel {
+  const Configuration* config = nullptr;
+  const Model* model = nullptr;
+};
+
+// One new configuration about the elites (best first; irace's sampleModel): a parent drawn with
+// weights decreasing linearly with its rank, then SampleAround with its model; both drawn again
+// while `forbidden` forbids the configuration, at most kForbiddenDraws times. Returns the
+// parent's position in `elites` and the configuration; nullopt when every draw was forbidden.
+std::optional<std::pair<int, Configuration>> SampleAroundElites(
+    const ParameterSpace& space, const std::vector<EliteModel>& elites,
+    const ForbiddenConfigurations& forbidden, Rng& rng);
 
 // The model irace gives an elite of the first race: uniform probabilities, deviations of half
 // the range (0.5 for log / dependent domains), ordinal (n - 1) / 2.
