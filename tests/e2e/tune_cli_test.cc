@@ -137,6 +137,50 @@ TEST_F(TuneCliTest, ATestPhaseAndARaceLogAccountForEveryTargetRunnerCall) {
   EXPECT_NE(json.output.find("{\"elites\":[{\"configuration\":"), std::string::npos) << json.output;
 }
 
+// irace's forbiddenFile: no target-runner call of the run (every one recorded by a wrapper) has
+// a forbidden configuration, where the same run without it has many; a bad expression is one
+// line naming the file, line and what is wrong.
+TEST_F(TuneCliTest, AForbiddenConfigurationIsNeverRun) {
+  const auto wrapper = dir_ / "counting-runner";
+  std::ofstream(wrapper) << "#!/bin/sh\necho \"$@\" >> " << (dir_ / "calls.txt").string()
+                         << "\nexec " << target_ << " \"$@\"\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  std::ofstream(dir_ / "forbidden.txt") << "# the quadrant where x and y are both positive\n"
+                                        << "x > 0 & y > 0\nz < -2.5  # and a slab\n";
+  // Calls whose switches fall in the forbidden set.
+  auto forbidden_calls = [&] {
+    std::ifstream in(dir_ / "calls.txt");
+    int n = 0, calls = 0;
+    for (std::string line; std::getline(in, line); ++calls) {
+      auto value = [&](const std::string& name) {
+        return std::stod(line.substr(line.find("--" + name + " ") + name.size() + 3));
+      };
+      n += (value("x") > 0 && value("y") > 0) || value("z") < -2.5;
+    }
+    std::filesystem::remove(dir_ / "calls.txt");
+    return std::make_pair(n, calls);
+  };
+  CommandResult run = RunCli("tune --scenario " + WriteScenario("forbiddenFile = \"forbidden.txt\"\n") +
+                             " --target-runner " + wrapper.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto [forbidden, calls] = forbidden_calls();
+  EXPECT_GT(calls, 200);
+  EXPECT_EQ(forbidden, 0);
+  CommandResult plain = RunCli("tune --scenario " + WriteScenario("") + " --target-runner " + wrapper.string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_GT(forbidden_calls().first, 20) << "the rules do forbid what the run would try";  // 50
+
+  std::ofstream(dir_ / "bad.txt") << "x > 0\nw > 1\n";
+  CommandResult bad = RunCli("tune --scenario " + WriteScenario("") + " --forbidden " + (dir_ / "bad.txt").string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.output, "shepherd: " + (dir_ / "bad.txt").string() + ":2: unknown parameter 'w' in 'w > 1'\n");
+  std::ofstream(dir_ / "bad.txt") << "x > \n";
+  bad = RunCli("tune --scenario " + WriteScenario("") + " --forbidden " + (dir_ / "bad.txt").string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(std::count(bad.output.begin(), bad.output.end(), '\n'), 1) << bad.output;
+  EXPECT_NE(bad.output.find("bad.txt:1: "), std::string::npos) << bad.output;
+}
+
 // The project's own scenario file (digits = 4, irace's defaults) is read: what stops this run
 // is the budget given on the command line, not a setting.
 TEST_F(TuneCliTest, TheProjectsScenarioFileIsAccepted) {
