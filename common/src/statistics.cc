@@ -204,10 +204,14 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vecto
 
 double Quantile(std::vector<double> x, double p) {
   std::sort(x.begin(), x.end());
-  const double h = (static_cast<double>(x.size()) - 1) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, x.size() - 1);
-  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+  // R's arithmetic (quantile.default, type 7), so that the median is R's median() to the bit:
+  // (1 - h) x[lo] + h x[hi], and x[lo] itself when the two order statistics are equal.
+  const double index = (static_cast<double>(x.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(index));
+  const auto hi = std::min(static_cast<std::size_t>(std::ceil(index)), x.size() - 1);
+  if (x[hi] == x[lo]) return x[lo];
+  const double h = index - static_cast<double>(lo);
+  return (1 - h) * x[lo] + h * x[hi];
 }
 
 }  // namespace shepherd

@@ -1,1 +1,1 @@
-shepherd_test(dashboard_test SOURCES board_test.cc LIBS shepherd_dashboard shepherd_graphviz)
+shepherd_test(dashboard_test SOURCES board_test.cc LIBS shepherd_dashboard shepherd_graphviz shepherd_json)

@@ -3,6 +3,7 @@
 #include "shepherd/dashboard/board.h"
 #include "shepherd/dashboard/snapshot_json.h"
 #include "shepherd/graphviz/render.h"
+#include "shepherd/json/json.h"
 
 namespace shepherd::dashboard {
 namespace {
@@ -67,17 +68,26 @@ TEST(BoardTest, WaitForChangeSeesAnUpdate) {
   EXPECT_NE(board.WaitForChange(v, std::chrono::milliseconds(1)), v);
 }
 
-TEST(SnapshotJsonTest, NumbersAreNumbersAndTextIsEscaped) {
+// The one JSON convention of every --json (shepherd/json/json.h): 64-bit numbers exactly,
+// doubles shortest round-trip, strings escaped as json::String does; a queued job says so.
+TEST(SnapshotJsonTest, TheOneJsonConventionAndTheQueuedState) {
   Board board("tcp://m:1");
   proto::JobStatus s = Job(2, 40, -1);
   s.set_name("a \"b\"\n<c>");
+  s.set_evaluations_per_second(0.1 + 0.2);
+  s.set_budget(std::int64_t{1} << 40);
   board.UpdateJob(s);
+  proto::JobStatus queued = Job(3, 0, -1);
+  queued.set_state(proto::JOB_QUEUED);
+  board.UpdateJob(queued);
   const std::string json = SnapshotJson(board.Get());
-  EXPECT_NE(json.find("\"id\":2,"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"budget\":1000,"), std::string::npos) << json;
+  EXPECT_EQ(json.find("{\"version\":2,\"master\":\"tcp://m:1\",\"error\":\"\",\"jobs\":[{\"id\":2,"), 0u) << json;
+  EXPECT_NE(json.find("\"budget\":1099511627776,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"evaluations_per_second\":0.30000000000000004,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"best_cost\":null"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"name\":\"a \\\"b\\\"\\n\\u003cc>\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\":" + json::String(s.name()) + ","), std::string::npos) << json;
   EXPECT_NE(json.find("\"state\":\"JOB_RUNNING\""), std::string::npos) << json;
+  EXPECT_NE(json.find("{\"id\":3,\"name\":\"\",\"state\":\"JOB_QUEUED\","), std::string::npos) << json;
 }
 
 TEST(GraphvizTest, DrawsAGraphAndRefusesText) {

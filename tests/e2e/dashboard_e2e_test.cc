@@ -70,8 +70,6 @@ TEST(DashboardE2eTest, ThePageFollowsAJobLiveOverCurve) {
                              allowed});
   ASSERT_FALSE(ep.listen.empty());
   const std::string master_pub = keys + "/master.pub";
-  auto worker = StartWorker(ep.listen, 1, dir + "/worker.log",
-                            {"--curve-master-key", master_pub, "--curve-key", keys + "/worker.key"});
   std::ofstream(dir + "/job.txtpb") << kJob;
   CommandResult submit = RunCli("submit " + dir + "/job.txtpb --master " + ep.listen +
                                 " --curve-master-key " + master_pub + " --curve-key " + keys +
@@ -90,6 +88,22 @@ TEST(DashboardE2eTest, ThePageFollowsAJobLiveOverCurve) {
   testing::HeadlessBrowser browser;
   ASSERT_TRUE(browser.Start(chromium, dir + "/profile", 1280, 900, dir + "/chromium.log").ok());
   ASSERT_TRUE(browser.Open(url + "/").ok());
+  // No worker yet: the job is queued (JOB_QUEUED), and the page says so.
+  const std::string state_cell =
+      "(() => { const r = document.querySelector('#job-1'); return r ? r.cells[2].textContent : ''; })()";
+  std::string shown;
+  for (const auto until = std::chrono::steady_clock::now() + 30s; std::chrono::steady_clock::now() < until;) {
+    auto cell = browser.Evaluate(state_cell);
+    ASSERT_TRUE(cell.ok()) << cell.status();
+    if (!cell->empty()) {
+      shown = *cell;
+      break;
+    }
+    std::this_thread::sleep_for(200ms);
+  }
+  EXPECT_EQ(shown, "queued") << ReadAll(log);
+  auto worker = StartWorker(ep.listen, 1, dir + "/worker.log",
+                            {"--curve-master-key", master_pub, "--curve-key", keys + "/worker.key"});
   // "first-results events results" of job 1's row, as the page now shows it.
   const std::string probe =
       "(() => { const r = document.querySelector('#job-1'); return r ? "
@@ -114,9 +128,17 @@ TEST(DashboardE2eTest, ThePageFollowsAJobLiveOverCurve) {
   ASSERT_GE(first, 0) << "job 1 never appeared on the page; " << ReadAll(log);
   EXPECT_GE(results, first + 20) << "the progress did not advance";
   EXPECT_GE(events, first_events + 3) << "fewer than 3 server-sent events";
+  const std::string running = browser.Evaluate(state_cell).value_or("");
+  EXPECT_TRUE(running == "running" || running == "done") << running;
 
-  auto state = browser.Evaluate("document.getElementById('state').textContent");
-  ASSERT_TRUE(state.ok());
+  // The worker came after the page: it shows at the feed's next poll of the workers.
+  absl::StatusOr<std::string> state;
+  for (const auto until = std::chrono::steady_clock::now() + 30s; std::chrono::steady_clock::now() < until;) {
+    state = browser.Evaluate("document.getElementById('state').textContent");
+    ASSERT_TRUE(state.ok());
+    if (state->find("1 workers") != std::string::npos) break;
+    std::this_thread::sleep_for(200ms);
+  }
   EXPECT_NE(state->find("1 workers"), std::string::npos) << *state;
   auto workers = browser.Evaluate("document.querySelectorAll('#workers tr').length");
   EXPECT_EQ(*workers, "1");

@@ -11,15 +11,6 @@
 #include "shepherd/report/method.h"
 
 namespace shepherd::experiment {
-namespace {
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 std::vector<std::string> MethodsOf(const ResultsTables& t) {
   std::vector<std::string> seen;
@@ -97,7 +88,7 @@ absl::StatusOr<FriedmanSummary> FriedmanAcrossScenarios(const ResultsTables& tab
     for (const auto& m : f.methods) {
       auto v = it->second.find(m);
       if (v == it->second.end() || v->second.empty()) break;
-      row.push_back(Median(v->second));
+      row.push_back(Quantile(v->second, 0.5));
     }
     if (row.size() != f.methods.size()) continue;
     f.scenarios.push_back(scenario);

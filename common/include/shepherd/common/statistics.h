@@ -28,7 +28,8 @@ double NormalCdf(double z);
 double SignRankCdf(double v, int n);
 
 // The p-quantile of x (R: quantile(x, p), its default type 7: linear between order statistics
-// at 1 + (n - 1) p); 0 <= p <= 1, x not empty.
+// at 1 + (n - 1) p, with R's arithmetic); 0 <= p <= 1, x not empty. p = 0.5 is R's median():
+// the middle value, or half the sum of the two middle ones, to the bit.
 double Quantile(std::vector<double> x, double p);
 
 // Ranks within one row, ties getting the average rank (R: rank(x)), 1-based.
