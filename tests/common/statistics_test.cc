@@ -150,5 +150,14 @@ TEST(QuantileTest, MatchesRsDefaultType7) {
   EXPECT_EQ(Quantile({5}, 0.3), 5);
 }
 
+// To the bit, as R computes it (so `shepherd report`'s median is R's median()): R 4.2,
+// print(median(c(303.18594544552593, -10.101787042252369)), digits = 17) = 146.5420792016368
+// (x[lo] + h (x[hi] - x[lo]) would give 146.54207920163677).
+TEST(QuantileTest, TheMedianIsRsToTheBit) {
+  const std::vector<double> x = {303.18594544552593, -10.101787042252369};
+  EXPECT_EQ(Quantile(x, 0.5), 146.5420792016368);
+  EXPECT_EQ(Quantile(x, 0.5), 0.5 * (x[0] + x[1]));
+}
+
 }  // namespace
 }  // namespace shepherd
