@@ -14,9 +14,12 @@ foreach(part scheduler worker_registry message_table)
 endforeach()
 shepherd_test(service_limits_test SOURCES limits_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
-shepherd_test(service_curve_test SOURCES curve_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
-              TIMEOUT 120)
-target_include_directories(service_curve_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
+# CURVE (curve_test_util.h shared): key files; the master with keys; the bytes on the wire.
+foreach(part keys master wire)
+  shepherd_test(service_curve_${part}_test SOURCES curve_${part}_test.cc
+                LIBS ${SHEPHERD_SERVICE_TEST_LIBS} TIMEOUT 120)
+  target_include_directories(service_curve_${part}_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
+endforeach()
 shepherd_test(service_huge_budget_test SOURCES huge_budget_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
 shepherd_test(service_job_stop_test SOURCES job_stop_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
