@@ -25,6 +25,10 @@ function(shepherd_test_needs test tool)
   endif()
 endfunction()
 
+# shepherd_test_support: header-only helpers shared by the test directories (testing/temp_dir.h).
+add_library(shepherd_test_support INTERFACE)
+target_include_directories(shepherd_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 foreach(dir common proto sim sense control eval engine local service client dashboard e2e experiment deploy)
   add_subdirectory(${dir})
 endforeach()

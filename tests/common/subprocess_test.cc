@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gtest/gtest.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd {
 namespace {
@@ -29,12 +30,7 @@ std::string ReadFile(const fs::path& path) {
   return s.str();
 }
 
-fs::path TempFolder() {
-  fs::path dir = fs::temp_directory_path() / ("shepherd-subprocess-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempFolder() { return test_support::UniqueTempDir("subprocess"); }
 
 TEST(SubprocessTest, CapturesStdoutAndTheExitCode) {
   auto run = RunCapturingStdout(Shell("echo hello; echo oops >&2; exit 3"));

@@ -45,3 +45,10 @@ shepherd_test(e2e_dashboard_test SOURCES dashboard_e2e_test.cc LIBS shepherd_com
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_dashboard_test shepherd shepherd-master shepherd-worker)
 shepherd_test_needs(e2e_dashboard_test CHROMIUM)
+# process.h includes testing/temp_dir.h (tests/CMakeLists.txt).
+get_property(e2e_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(target ${e2e_targets})
+  if(target MATCHES "^e2e_")
+    target_link_libraries(${target} PRIVATE shepherd_test_support)
+  endif()
+endforeach()

@@ -10,13 +10,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-cli-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir(const std::string& name) { return UniqueTempDir("cli-" + name); }
 
 std::string WriteFile(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

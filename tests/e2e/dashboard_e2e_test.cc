@@ -19,13 +19,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string TempDir() {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-dashboard-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir() { return UniqueTempDir("dashboard"); }
 
 // Short missions, so that one worker thread finishes a few evaluations a second.
 const char* kJob = R"(name: "dashboard-e2e"

@@ -15,7 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string TempDir(const std::string& name) { return UniqueTempDir("int", name); }
+std::string TempDir(const std::string& name) { return UniqueTempDir("int-" + name); }
 
 // The processes whose command line mentions `text` (the children of `shepherd run`).
 int ProcessesMentioning(const std::string& text) {

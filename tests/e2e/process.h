@@ -20,18 +20,11 @@
 
 #include "gtest/gtest.h"
 #include "shepherd/common/subprocess.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd::e2e {
 
-// A fresh directory under the system's temp dir, unique to this process and moment:
-// <tmp>/shepherd-<prefix>-<name>-<pid>-<clock>.
-inline std::string UniqueTempDir(const std::string& prefix, const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-" + prefix + "-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+using ::shepherd::test_support::UniqueTempDir;  // testing/temp_dir.h
 
 inline std::string BinaryDir() {
   const char* dir = std::getenv("SHEPHERD_BINARY_DIR");

@@ -104,13 +104,7 @@ proto::JobStatus WaitDone(client::Client& client, std::uint64_t job,
   return s;
 }
 
-std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-e2e-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir(const std::string& name) { return UniqueTempDir("e2e-" + name); }
 
 class ServiceE2eTest : public ::testing::Test {
  protected:

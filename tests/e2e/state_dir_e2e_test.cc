@@ -14,13 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string TempDir(const std::string& name) {
-  auto dir = fs::temp_directory_path() /
-             ("shepherd-state-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string TempDir(const std::string& name) { return UniqueTempDir("state-" + name); }
 
 std::string JobFile(const std::string& dir, int budget = 2000) {
   const std::string path = dir + "/job.txtpb";

@@ -21,9 +21,7 @@ class TuneCliTest : public ::testing::Test {
     target_ = BinaryDir() + "/bench/synthetic_target";
     // Built with the tests (bench/CMakeLists.txt, a dependency of this test): missing is a failure.
     ASSERT_TRUE(std::filesystem::exists(target_)) << target_ << " not built";
-    dir_ = std::filesystem::temp_directory_path() /
-           ("shepherd-tune-" + std::to_string(getpid()) + "-" +
-            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    dir_ = UniqueTempDir("tune");
     std::filesystem::create_directories(dir_ / "work");
     const std::string synthetic = SourceDir() + "/bench/synthetic/";
     std::filesystem::copy_file(synthetic + "sphere3.txt", dir_ / "parameters.txt");

@@ -14,7 +14,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string TempDir(const std::string& name) { return UniqueTempDir("stop", name); }
+std::string TempDir(const std::string& name) { return UniqueTempDir("stop-" + name); }
 
 std::string WriteFile(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

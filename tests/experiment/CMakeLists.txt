@@ -1,7 +1,7 @@
 # The experiment protocol, its results folder, the report and the replay viewer.
 find_package(ZLIB REQUIRED)
 set(SHEPHERD_EXPERIMENT_TEST_LIBS shepherd_experiment shepherd_report shepherd_replay shepherd_eval
-    shepherd_control shepherd_sim)
+    shepherd_control shepherd_sim shepherd_test_support)
 shepherd_test(experiment_statistics_test SOURCES statistics_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_report_test SOURCES report_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_replay_test SOURCES replay_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})

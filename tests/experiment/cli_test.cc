@@ -22,8 +22,7 @@ struct CliRun {
 
 CliRun Shepherd(const std::string& args) {
   const char* bin = std::getenv("SHEPHERD_BINARY_DIR");
-  const auto dir = std::filesystem::temp_directory_path() / ("shepherd-cli-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
+  static const std::filesystem::path dir = test_support::UniqueTempDir("cli");
   const std::string command = std::string(bin) + "/cli/shepherd " + args + " > " + (dir / "out").string() +
                               " 2> " + (dir / "err").string();
   const int status = std::system(command.c_str());

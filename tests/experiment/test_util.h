@@ -9,18 +9,15 @@
 #include <unistd.h>
 
 #include "gtest/gtest.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd::experiment::testing {
 
-// A new empty folder under the system's temporary folder, named after the running test.
+// A new empty folder under the system's temporary folder, named after the running test
+// (testing/temp_dir.h).
 inline std::filesystem::path TempFolder(const std::string& tag) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("shepherd-" + tag + "-" + info->name() + "-" +
-                               std::to_string(static_cast<long>(::getpid())));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test_support::UniqueTempDir(tag + "-" + info->name());
 }
 
 inline std::string ReadFile(const std::filesystem::path& path) {

@@ -12,20 +12,16 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "shepherd/local/local_runner.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd::local {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::shepherd::test_support::UniqueTempDir;
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() /
-                 ("shepherd-scenario-" + name + "-" + std::to_string(getpid()) + "-" +
-                  std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return UniqueTempDir("scenario-" + name); }
 
 std::string SourceDir() {
   const char* dir = std::getenv("SHEPHERD_SOURCE_DIR");  // set by ctest (cmake/ShepherdTargets.cmake)

@@ -10,6 +10,7 @@
 
 #include "shepherd/common/rng.h"
 #include "shepherd/engine/engine.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd::local {
 namespace {
@@ -67,8 +68,7 @@ TEST(LocalRunnerTest, EvaluatorErrorsStopTheRun) {
 class TargetRunnerTest : public ::testing::Test {
  protected:
   std::string Script(const std::string& name, const std::string& body) {
-    const auto dir = std::filesystem::temp_directory_path() / ("shepherd_local_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    static const std::filesystem::path dir = test_support::UniqueTempDir("local-test");
     const auto path = dir / name;
     std::ofstream(path) << "#!/bin/sh\n" << body;
     std::filesystem::permissions(path, std::filesystem::perms::owner_all);

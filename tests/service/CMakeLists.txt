@@ -1,5 +1,5 @@
 set(SHEPHERD_SERVICE_TEST_LIBS shepherd_service shepherd_service_testing shepherd_client
-    shepherd_worker_lib cppzmq)
+    shepherd_worker_lib cppzmq shepherd_test_support)
 shepherd_test(service_job_store_test SOURCES job_store_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_synthetic_engine_test SOURCES synthetic_engine_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})

@@ -22,6 +22,7 @@
 #include "shepherd/service/testing/synthetic_engine.h"
 #include "shepherd/worker/synthetic.h"
 #include "shepherd/worker/worker.h"
+#include "testing/temp_dir.h"
 
 namespace shepherd::service {
 
@@ -32,13 +33,8 @@ using Client = ::shepherd::client::Client;
 
 namespace shepherd::service::test {
 
-inline std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("shepherd-" + name + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+// A fresh state directory <tmp>/shepherd-<name>-<pid>-<clock> (testing/temp_dir.h).
+inline std::string TempDir(const std::string& name) { return test_support::UniqueTempDir(name); }
 
 // A master on its own thread; stopped (state saved) by the destructor.
 class MasterThread {
