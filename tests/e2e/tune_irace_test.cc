@@ -34,8 +34,7 @@ int ExperimentsUsed(const std::string& output) {
 TEST(TuneIraceTest, BudgetUseIsCountedAsIraceCountsIt) {
   const char* irace = std::getenv("SHEPHERD_IRACE");
   ASSERT_NE(irace, nullptr) << "irace not found at configure time (scripts/install-deps.sh --with-extras)";
-  const fs::path dir = fs::temp_directory_path() / ("shepherd-tune-irace-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = UniqueTempDir("tune-irace");
   fs::create_directories(dir / "work");
   const std::string synthetic = SourceDir() + "/bench/synthetic/";
   fs::copy_file(synthetic + "sphere3.txt", dir / "parameters.txt");
