@@ -49,10 +49,7 @@ absl::StatusOr<ForbiddenConfigurations> ForbiddenConfigurations::Parse(
   return out;
 }
 
-namespace {
-
-// `line` up to its comment: the first '#' outside a quoted string (R's lexer).
-std::string_view WithoutComment(std::string_view line) {
+std::string_view WithoutRComment(std::string_view line) {
   char quote = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
@@ -71,8 +68,6 @@ std::string_view WithoutComment(std::string_view line) {
   return line;
 }
 
-}  // namespace
-
 absl::StatusOr<std::vector<std::string>> ForbiddenConfigurations::ReadFile(
     std::string_view text, const ParameterSpace& space) {
   std::vector<std::string> out;
@@ -82,7 +77,7 @@ absl::StatusOr<std::vector<std::string>> ForbiddenConfigurations::ReadFile(
     std::string_view line = text.substr(0, end);
     text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
     ++number;
-    line = irace::Trim(WithoutComment(line));
+    line = irace::Trim(WithoutRComment(line));
     if (line.empty()) continue;
     auto e = Expression::Parse(line, space);
     if (!e.ok()) {

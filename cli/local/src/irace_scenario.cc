@@ -11,6 +11,7 @@
 #include "absl/strings/str_join.h"
 #include "irace_settings.h"
 #include "shepherd/common/bounded_file.h"
+#include "shepherd/common/expression.h"
 
 namespace shepherd::local {
 namespace {
@@ -22,26 +23,6 @@ std::string Trim(std::string_view s) {
   if (first == std::string_view::npos) return "";
   const auto last = s.find_last_not_of(" \t\r");
   return std::string(s.substr(first, last - first + 1));
-}
-
-// The line without its comment: '#' outside quotes starts one.
-std::string_view WithoutComment(std::string_view line) {
-  char quote = 0;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quote != 0) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == quote) {
-        quote = 0;
-      }
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#') {
-      return line.substr(0, i);
-    }
-  }
-  return line;
 }
 
 struct Value {
@@ -152,7 +133,7 @@ absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
   };
   while (std::getline(in, line)) {
     ++number;
-    const std::string text = Trim(WithoutComment(line));
+    const std::string text = Trim(WithoutRComment(line));
     if (text.empty()) continue;
     std::size_t op = text.find("<-");
     std::size_t op_len = 2;

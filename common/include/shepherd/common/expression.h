@@ -33,4 +33,8 @@ class Expression {
   std::shared_ptr<const Condition> tree_;
 };
 
+// `line` up to its comment: the first '#' outside a quoted string, as R's lexer reads it
+// (used by every irace file this project reads: scenario, forbidden expressions).
+std::string_view WithoutRComment(std::string_view line);
+
 }  // namespace shepherd
