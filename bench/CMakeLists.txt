@@ -16,6 +16,8 @@ endif()
 add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE benchmark::benchmark shepherd_sim shepherd_sim_testing
                       shepherd_control shepherd_eval shepherd_common)
+target_compile_definitions(sim_bench PRIVATE
+                           SHEPHERD_DESIGNS_DIR="${PROJECT_SOURCE_DIR}/docs/results/large/designs")
 shepherd_defaults(sim_bench)
 
 # master_bench: the service's overhead, scaling and throughput with real processes

@@ -6,9 +6,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "shepherd/control/shepherd_factory.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/simple_shepherds.h"
 #include "shepherd/sim/episode.h"
@@ -26,8 +30,8 @@ double PeakRssMegabytes() {
 }
 
 void RunEpisodes(benchmark::State& state, const Scenario& scenario, const EpisodeLayout& layout,
-                 const SimulationSettings& settings) {
-  const ControllerFactory shepherds = *control::BuiltinShepherdFactory("rwalk");
+                 const SimulationSettings& settings,
+                 const ControllerFactory& shepherds = *control::BuiltinShepherdFactory("rwalk")) {
   const ControllerFactory sheep = control::SheepFactory(scenario.sheep);
   std::uint64_t seed = 1;
   double score = 0.0;
@@ -84,6 +88,29 @@ void BM_ScaledAggregationEpisode(benchmark::State& state) {
               ScaledLayout(Mission::kAggregation, robots), ScaledSettings(robots));
 }
 BENCHMARK(BM_ScaledAggregationEpisode)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
+
+// Designed shepherds (what users' jobs run, not R-Walk): designs of the large experiment
+// (docs/results/large/designs), k = 2, 5 shepherds and 10 sheep of the scenario.
+void BM_DesignedEpisode(benchmark::State& state, const char* design, Scenario scenario) {
+  std::ifstream in(std::string(SHEPHERD_DESIGNS_DIR) + "/" + design);
+  std::stringstream text;
+  text << in.rdbuf();
+  auto shepherds = control::MakeShepherdFactory(text.str(), scenario);
+  if (!in || !shepherds.ok()) {
+    state.SkipWithError((std::string("cannot load ") + design).c_str());
+    return;
+  }
+  RunEpisodes(state, scenario, MissionLayout(scenario.mission), SimulationSettings{}, *shepherds);
+}
+const Scenario kAggregationC2{Mission::kAggregation, SheepKind::kRepulsion};
+BENCHMARK_CAPTURE(BM_DesignedEpisode, pistacchio_herding_c2, "pistacchio-herding-c2-1.fsm",
+                  kHerdingC2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DesignedEpisode, evocmy_herding_c2, "evocmy-herding-c2-1.genome",
+                  kHerdingC2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DesignedEpisode, pistacchio_aggregation_c2,
+                  "pistacchio-aggregation-c2-1.fsm", kAggregationC2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DesignedEpisode, evocmy_aggregation_c2, "evocmy-aggregation-c2-1.genome",
+                  kAggregationC2)->Unit(benchmark::kMillisecond);
 
 // Sensing on a fixed scene: 15 robots in the herding start disc (radius 0.25 m, all within
 // camera range of each other), 1000 Sense() calls an iteration, noise off; Arg 1: a third of
