@@ -97,8 +97,23 @@ bool ConditionStimulus(const FsmTransition& t, const sim::Readings& in) {
   return false;
 }
 
+std::uint8_t FsmCameraColors(const Fsm& fsm) {
+  std::uint8_t colors = 0;
+  for (const FsmState& s : fsm.states) {
+    if (s.behaviour == BehaviourId::kColorFollowing || s.behaviour == BehaviourId::kColorElusion) {
+      colors |= sim::CameraColorBit(CameraColorOfCode(s.color));
+    }
+    for (const FsmTransition& t : s.transitions) {
+      if (t.condition == ConditionId::kColorDetection) {
+        colors |= sim::CameraColorBit(CameraColorOfCode(t.color));
+      }
+    }
+  }
+  return colors;
+}
+
 FsmController::FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed)
-    : fsm_(std::move(fsm)), rng_(seed) {
+    : fsm_(std::move(fsm)), rng_(seed), camera_colors_(FsmCameraColors(*fsm_)) {
   for (const FsmState& s : fsm_->states) explorations_.emplace_back(s.rwm > 0 ? s.rwm : 1);
   order_.reserve(kMaxTransitions);
 }

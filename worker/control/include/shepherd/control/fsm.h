@@ -93,6 +93,8 @@ class FsmController final : public sim::Controller {
   // `fsm` must be valid (ValidateFsm); it is shared, read-only, between robots.
   FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
+  // FsmCameraColors of the machine: the simulator computes no other colour for this robot.
+  std::uint8_t CameraColorsRead() const override { return camera_colors_; }
 
   int current_state() const { return current_; }
 
@@ -103,7 +105,13 @@ class FsmController final : public sim::Controller {
   std::vector<int> order_;                 // scratch: the transitions' testing order
   int current_ = 0;
   bool entering_ = true;
+  std::uint8_t camera_colors_ = 0;
 };
+
+// The camera colours a machine reads (sim::CameraColorBit each): those of its colour-following
+// and colour-elusion states and of its colour-detection conditions; no other part of Step
+// reads the camera. `fsm` must be valid.
+std::uint8_t FsmCameraColors(const Fsm& fsm);
 
 // A factory making an FsmController per robot with the robot's seed. `fsm` must be valid.
 sim::ControllerFactory FsmControllerFactory(Fsm fsm);
