@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "shepherd/common/rng.h"
 #include "shepherd/sim/testing/scenes.h"
 #include "shepherd/sim/world.h"
 
@@ -88,6 +89,42 @@ TEST(ProximityTest, RobotOnRayTwoAtKnownDistances) {
                     {Role::kSheep, (kProximityRayStart + 0.051 + kR) * Vec2::FromAngle(a), 1.0}});
   far->Sense();
   for (double p : far->readings(0).proximity) EXPECT_EQ(p, 0.0);
+}
+
+// Every ray against robots in every direction and at every distance within reach, some
+// overlapping the viewer: the readings match a plain ray-disc test of every ray against every
+// robot (the sensors test only the rays that can meet each robot, sensors.cc).
+TEST(ProximityTest, EveryRayMeetsTheRobotsAroundIt) {
+  Rng rng(2024);
+  int hits = 0;
+  for (int scene = 0; scene < 400; ++scene) {
+    std::vector<ScenePlacement> robots = {{Role::kShepherd, {0.0, 0.0}, 6.283 * rng.Uniform()}};
+    const int others = 1 + static_cast<int>(rng.UniformInt(0, 3));
+    for (int i = 0; i < others; ++i) {
+      const double d = 0.055 + (kProximityRayStart + kProximityRange + kR - 0.055) * rng.Uniform();
+      robots.push_back({Role::kSheep, d * Vec2::FromAngle(6.283 * rng.Uniform()), 0.0});
+    }
+    auto world = Scene(robots);
+    world->Sense();
+    const double heading = world->heading(0);
+    for (int k = 0; k < kNumProximity; ++k) {
+      const Vec2 u = Vec2::FromAngle(heading + ProximityRayAngles()[k]);
+      const Vec2 o = world->position(0) + kProximityRayStart * u;
+      double t = 1e9;
+      bool borderline = false;
+      for (int j = 1; j < world->num_robots(); ++j) {
+        const Vec2 w = o - world->position(j);
+        const double b = Dot(w, u), cc = w.SquaredLength() - kR * kR, disc = b * b - cc;
+        borderline = borderline || std::abs(disc) < 1e-9 || std::abs(cc) < 1e-9;
+        if (cc > 0.0 && b < 0.0 && disc >= 0.0) t = std::min(t, -b - std::sqrt(disc));
+      }
+      if (borderline || std::abs(t - kProximityRange) < 1e-6) continue;  // float poses decide
+      const double expected = t <= kProximityRange ? ProximityValue(t) : 0.0;
+      hits += expected > 0.0;
+      EXPECT_NEAR(world->readings(0).proximity[k], expected, 1e-5) << "scene " << scene << " ray " << k;
+    }
+  }
+  EXPECT_GT(hits, 400);
 }
 
 TEST(ProximityTest, RotatedRobotUsesItsOwnFrame) {

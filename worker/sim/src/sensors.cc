@@ -43,6 +43,9 @@ constexpr double kGroundSensorReach = 0.032;
 // a ray (centre to centre).
 constexpr double kRayReach = kProximityRayStart + kProximityRange;
 constexpr double kProximityReach = Sensors::kProximityReach;
+// Centre to centre (m) from which only the two rays around a robot's direction can meet it
+// (RayDistances).
+constexpr double kBracketFrom = 0.06;
 // Blobs at d >= 6 cm are summed into V_c (squared, in m^2).
 constexpr double kSummedFrom2 = 0.06 * 0.06;
 // The LEDs' largest distance from their robot's centre.
@@ -326,23 +329,52 @@ void Sensors::FindNeighbours() {
   grid.ForEachPair([this](int i, int j) { VisitPair(i, j); });
 }
 
-double Sensors::RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
-                           std::span<const int> near) const {
+// Every ray against every wall in wall_ids, then every robot in `near` against the rays that
+// can meet it: a ray meets a disc only if its line passes within kRobotRadius of the disc's
+// centre, which a ray 45 degrees or more off the centre's direction does not once the centres
+// are kBracketFrom apart (it passes at D sin 45 >= 0.042 m), so there only the two rays around
+// the centre's direction are tested. The others would return +inf, and a minimum of the same
+// values is the same in any order: the distances are exactly those of testing every pair.
+void Sensors::RayDistances(Vec2 p, double c, double s, std::span<const int> wall_ids,
+                           std::span<const int> near,
+                           std::array<double, kNumProximity>& t) const {
   const RayTable& rays = Rays();
-  const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
-  const Vec2 o = p + kProximityRayStart * u;
-  double t = std::numeric_limits<double>::infinity();
-  for (int w : wall_ids) {
-    const Wall& wall = walls_[w];
-    const double towards = Dot(wall.normal, u);
-    const double gap = wall.offset - Dot(wall.normal, o);
-    // A ray starting inside the wall's half-plane does not see that wall (SPEC 1). The arena
-    // is convex: the nearest wall line the ray crosses is the wall it hits.
-    if (towards <= 0.0 || gap <= 0.0) continue;
-    t = std::min(t, gap / towards);
+  // Each ray's direction u and start o; plain arrays: Vec2's zero-initialisation of an array
+  // cost a `rep stos` per robot (perf).
+  double ux[kNumProximity], uy[kNumProximity], ox[kNumProximity], oy[kNumProximity];
+  for (int k = 0; k < kNumProximity; ++k) {
+    const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
+    const Vec2 o = p + kProximityRayStart * u;
+    ux[k] = u.x, uy[k] = u.y, ox[k] = o.x, oy[k] = o.y;
+    t[k] = std::numeric_limits<double>::infinity();
+    for (int w : wall_ids) {
+      const Wall& wall = walls_[w];
+      const double towards = Dot(wall.normal, u);
+      const double gap = wall.offset - Dot(wall.normal, o);
+      // A ray starting inside the wall's half-plane does not see that wall (SPEC 1). The arena
+      // is convex: the nearest wall line the ray crosses is the wall it hits.
+      if (towards <= 0.0 || gap <= 0.0) continue;
+      t[k] = std::min(t[k], gap / towards);
+    }
   }
-  for (int j : near) t = std::min(t, RayDisc(o, u, positions_[j], kRobotRadius));
-  return t <= kProximityRange ? ProximityValue(t) : 0.0;
+  auto ray_disc = [&](int k, Vec2 centre) {
+    t[k] = std::min(t[k], RayDisc({ox[k], oy[k]}, {ux[k], uy[k]}, centre, kRobotRadius));
+  };
+  // Ray k points at 45 k degrees in the frame turned by ray 0's direction u[0]. The octant of a
+  // centre in that frame from its signs and whether |y| > |x|: (y < 0, x < 0, steep) -> octant.
+  static constexpr std::array<int, 8> kOctant = {0, 1, 3, 2, 7, 6, 4, 5};
+  for (int j : near) {
+    const Vec2 centre = positions_[j];
+    const Vec2 rel = centre - p;
+    if (rel.SquaredLength() < kBracketFrom * kBracketFrom) {  // overlapping: every ray
+      for (int k = 0; k < kNumProximity; ++k) ray_disc(k, centre);
+      continue;
+    }
+    const double x = ux[0] * rel.x + uy[0] * rel.y, y = ux[0] * rel.y - uy[0] * rel.x;
+    const int octant = kOctant[(y < 0.0) << 2 | (x < 0.0) << 1 | (std::abs(y) > std::abs(x))];
+    ray_disc(octant, centre);
+    ray_disc((octant + 1) % kNumProximity, centre);
+  }
 }
 
 void Sensors::SenseRobot(RobotState& self, int id) {
@@ -375,12 +407,14 @@ void Sensors::SenseRobot(RobotState& self, int id) {
 
   const RayTable& rays = Rays();
   Vec2 sum{};
+  std::array<double, kNumProximity> t;
   const bool anything_in_reach = num_walls > 0 || num_near > 0;
+  if (anything_in_reach) {
+    RayDistances(p, c, s, std::span<const int>(wall_ids.data(), num_walls), near, t);
+  }
   for (int k = 0; k < kNumProximity; ++k) {
     double value = 0.0;
-    if (anything_in_reach) {
-      value = RayReading(p, c, s, k, std::span<const int>(wall_ids.data(), num_walls), near);
-    }
+    if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
     if (noise) {
       value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
     }

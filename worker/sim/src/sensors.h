@@ -60,10 +60,10 @@ class Sensors {
   void AppendBlobs(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
   void SenseRobot(RobotState& self, int id);
-  // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
-  // and robots.
-  double RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
-                    std::span<const int> near) const;
+  // Noise-free distances t[k] along ray k (from its start; +inf: nothing) of a robot at p with
+  // heading (c, s) to the given walls and robots.
+  void RayDistances(Vec2 p, double c, double s, std::span<const int> wall_ids,
+                    std::span<const int> near, std::array<double, kNumProximity>& t) const;
 
   const ArenaModel& arena_;
   bool noise_;
