@@ -324,9 +324,39 @@ void Sensors::FindNeighbours() {
   // No camera reports a colour that some LED shows: no pair has anything to see, so the grid of
   // the rays' reach finds the same near lists with far fewer pairs (the readings are the same:
   // only camera sums depend on the pair order).
-  NeighbourGrid& grid = (lit & read) != 0 ? grid_ : near_grid_;
-  grid.Build(positions_);
-  grid.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  if ((lit & read) != 0) {
+    grid_.Build(positions_);
+    grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  } else if (n <= kMaxNear + 1) {
+    FindNearByEveryPair();
+  } else {
+    near_grid_.Build(positions_);
+    near_grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  }
+}
+
+// The near lists alone, from every pair in id order: their order is not the grid's, which
+// changes no reading (the rays take a minimum over them, the physics asks whether any pair
+// may touch), and no list can be cut short (a robot has at most kMaxNear others). At 15 robots
+// the 105 distance tests cost less than the grid's sort and cell loops (docs/performance.md).
+// Without branches: which pairs are near is not predictable.
+void Sensors::FindNearByEveryPair() {
+  const int n = static_cast<int>(positions_.size());
+  constexpr double kReach2 = kProximityReach * kProximityReach;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = positions_[i];
+    int* near_i = near_.data() + i * kMaxNear;
+    for (int j = i + 1; j < n; ++j) {
+      const Vec2 d = positions_[j] - p;
+      const int hit = d.SquaredLength() < kReach2;
+      // Written whether or not it is near: a slot is kept only when counted. A robot has at
+      // most n - 1 <= kMaxNear others, so every slot written is inside its list.
+      near_i[near_count_[i]] = j;
+      near_[j * kMaxNear + near_count_[j]] = i;
+      near_count_[i] += hit;
+      near_count_[j] += hit;
+    }
+  }
 }
 
 // Every ray against every wall in wall_ids, then every robot in `near` against the rays that

@@ -59,6 +59,7 @@ class Sensors {
   // Appends the blobs `viewer` sees of `owner`'s LEDs to blobs_ (only with record_blobs_).
   void AppendBlobs(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
+  void FindNearByEveryPair();
   void SenseRobot(RobotState& self, int id);
   // Noise-free distances t[k] along ray k (from its start; +inf: nothing) of a robot at p with
   // heading (c, s) to the given walls and robots.
