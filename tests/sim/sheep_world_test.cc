@@ -110,14 +110,14 @@ TEST(SheepWorldTest, SleepingSheepWakesWhenItsControllerDrivesIt) {
   EXPECT_GT(world->position(0).x, 0.1);
 }
 
-// Controller::CameraColorsRead lets the simulator skip the colours a controller never reads
-// (sheep read no yellow, R-Walk no camera). The same controllers claiming every colour must give
-// the same episode bit for bit; a sheep or R-Walk that read a colour it leaves out would not.
-class ClaimsEveryColour final : public Controller {
+// Controller::Reads lets the simulator skip what a controller does not read in a step (sheep
+// read no yellow and nothing once halted, R-Walk no camera). The same controllers claiming
+// everything must give the same episode bit for bit.
+class ClaimsEverything final : public Controller {
  public:
-  explicit ClaimsEveryColour(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  explicit ClaimsEverything(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
   void Step(const Readings& in, Actuators& out) override { inner_->Step(in, out); }
-  std::uint8_t CameraColorsRead() const override { return kAllCameraColors; }
+  SensorReads Reads() const override { return SensorReads::All(); }
 
  private:
   std::unique_ptr<Controller> inner_;
@@ -131,27 +131,34 @@ class TraceObserver final : public EpisodeObserver {
   std::vector<double> trace;
 };
 
-TEST(SheepWorldTest, SkippedCameraColoursChangeNothing) {
+TEST(SheepWorldTest, SkippedReadingsChangeNothing) {
   const ControllerFactory rwalk = *control::BuiltinShepherdFactory("rwalk");
+  // Walkers showing cyan and magenta, so that every kind of sheep has something to see.
+  const ControllerFactory lit = [](int index, std::uint64_t seed) -> std::unique_ptr<Controller> {
+    return std::make_unique<control::RandomWalkController>(
+        100, index % 2 == 0 ? Led::kCyan : Led::kMagenta, seed);
+  };
   auto claiming = [](ControllerFactory f) -> ControllerFactory {
     return [f](int index, std::uint64_t seed) -> std::unique_ptr<Controller> {
-      return std::make_unique<ClaimsEveryColour>(f(index, seed));
+      return std::make_unique<ClaimsEverything>(f(index, seed));
     };
   };
-  EXPECT_EQ(rwalk(0, 1)->CameraColorsRead(), 0);
+  EXPECT_EQ(rwalk(0, 1)->Reads().camera_colors, 0);
   for (SheepKind kind : {SheepKind::kRepulsion, SheepKind::kAttraction,
                          SheepKind::kAttractionRepulsion}) {
     const ControllerFactory sheep = control::SheepFactory(kind);
-    EXPECT_NE(sheep(0, 1)->CameraColorsRead(), kAllCameraColors);
+    EXPECT_NE(sheep(0, 1)->Reads().camera_colors, kAllCameraColors);
     const Scenario scenario{Mission::kHerding, kind};
-    for (std::uint64_t seed : {3u, 4u}) {
-      TraceObserver skipped, full;
-      auto a = RunEpisode(scenario, SimulationSettings{}, seed, rwalk, sheep, &skipped);
-      auto b = RunEpisode(scenario, SimulationSettings{}, seed, claiming(rwalk), claiming(sheep),
-                          &full);
-      ASSERT_TRUE(a.ok() && b.ok());
-      EXPECT_EQ(a->score, b->score);
-      EXPECT_EQ(skipped.trace, full.trace);  // every pose of every step, exactly
+    for (const ControllerFactory& shepherds : {rwalk, lit}) {
+      for (std::uint64_t seed : {3u, 4u}) {
+        TraceObserver skipped, full;
+        auto a = RunEpisode(scenario, SimulationSettings{}, seed, shepherds, sheep, &skipped);
+        auto b = RunEpisode(scenario, SimulationSettings{}, seed, claiming(shepherds),
+                            claiming(sheep), &full);
+        ASSERT_TRUE(a.ok() && b.ok());
+        EXPECT_EQ(a->score, b->score);
+        EXPECT_EQ(skipped.trace, full.trace);  // every pose of every step, exactly
+      }
     }
   }
 }

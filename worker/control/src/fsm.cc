@@ -97,23 +97,25 @@ bool ConditionStimulus(const FsmTransition& t, const sim::Readings& in) {
   return false;
 }
 
-std::uint8_t FsmCameraColors(const Fsm& fsm) {
-  std::uint8_t colors = 0;
-  for (const FsmState& s : fsm.states) {
-    if (s.behaviour == BehaviourId::kColorFollowing || s.behaviour == BehaviourId::kColorElusion) {
-      colors |= sim::CameraColorBit(CameraColorOfCode(s.color));
-    }
-    for (const FsmTransition& t : s.transitions) {
-      if (t.condition == ConditionId::kColorDetection) {
-        colors |= sim::CameraColorBit(CameraColorOfCode(t.color));
-      }
+sim::SensorReads FsmStateReads(const FsmState& s, bool conditions) {
+  sim::SensorReads reads{0, s.behaviour != BehaviourId::kStop};
+  if (s.behaviour == BehaviourId::kColorFollowing || s.behaviour == BehaviourId::kColorElusion) {
+    reads.camera_colors |= sim::CameraColorBit(CameraColorOfCode(s.color));
+  }
+  if (!conditions) return reads;
+  for (const FsmTransition& t : s.transitions) {
+    if (t.condition == ConditionId::kColorDetection) {
+      reads.camera_colors |= sim::CameraColorBit(CameraColorOfCode(t.color));
     }
   }
-  return colors;
+  return reads;
 }
 
 FsmController::FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed)
-    : fsm_(std::move(fsm)), rng_(seed), camera_colors_(FsmCameraColors(*fsm_)) {
+    : fsm_(std::move(fsm)), rng_(seed) {
+  for (const FsmState& s : fsm_->states) {
+    reads_.push_back({FsmStateReads(s, false), FsmStateReads(s, true)});
+  }
   for (const FsmState& s : fsm_->states) explorations_.emplace_back(s.rwm > 0 ? s.rwm : 1);
   order_.reserve(kMaxTransitions);
 }

@@ -10,6 +10,14 @@ Sheep::Sheep(shepherd::SheepKind kind)
       repelled_(kind == shepherd::SheepKind::kRepulsion ||
                 kind == shepherd::SheepKind::kAttractionRepulsion) {}
 
+sim::SensorReads Sheep::Reads() const {
+  if (halted_) return sim::SensorReads::None();
+  std::uint8_t colors = 0;
+  if (repelled_) colors |= sim::CameraColorBit(sim::CameraColor::kCyan);
+  if (attracted_) colors |= sim::CameraColorBit(sim::CameraColor::kMagenta);
+  return {colors, true};
+}
+
 void Sheep::Step(const sim::Readings& in, sim::Actuators& out) {
   if (halted_ || in.ground == sim::FloorColor::kWhite) {
     halted_ = true;

@@ -54,7 +54,6 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
       return absl::InvalidArgumentError("controller factory returned no controller for robot " +
                                         std::to_string(i));
     }
-    world.SetCameraColors(i, controllers.back()->CameraColorsRead());
   }
 
   std::vector<RobotSnapshot> snapshots(total);
@@ -68,6 +67,7 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
       return absl::CancelledError("stopped before control step " + std::to_string(step));
     }
+    for (int i = 0; i < total; ++i) world.SetReads(i, controllers[i]->Reads());
     world.Sense();
     for (int i = 0; i < total; ++i) {
       Actuators act;

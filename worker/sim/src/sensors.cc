@@ -147,6 +147,7 @@ void Sensors::AddRobot() {
   positions_.emplace_back();
   colours_.push_back(-1);
   reads_.push_back(kAllCameraColors);
+  reads_proximity_.push_back(1);
   leds_.emplace_back();
   cameras_.emplace_back();
   blobs_.emplace_back();
@@ -225,7 +226,7 @@ void Sensors::VisitPair(int i, int j) {
     if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
   }
-  // What each camera reports of the other: its LED's colour when lit and read (SetCameraColors).
+  // What each camera reports of the other: its LED's colour when lit and read (SetReads).
   const int led_i = colours_[i], led_j = colours_[j];
   const int colour_j = led_j >= 0 && ((reads_[i] >> led_j) & 1) ? led_j : -1;  // i sees j
   const int colour_i = led_i >= 0 && ((reads_[j] >> led_i) & 1) ? led_i : -1;  // j sees i
@@ -421,38 +422,51 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     out.camera[colour] = {world.seen, {c * world.vector.x + s * world.vector.y,
                                        -s * world.vector.x + c * world.vector.y}};
   }
-  const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
-  const int num_near = near_count_[id];
-
-  // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
-  std::array<int, 8> wall_ids;
-  int num_walls = 0;
-  const int walls_to_check = p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
-  for (int w = 0; w < walls_to_check; ++w) {
-    if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
-        num_walls < static_cast<int>(wall_ids.size())) {
-      wall_ids[num_walls++] = w;
-    }
-  }
-
   const RayTable& rays = Rays();
-  Vec2 sum{};
-  std::array<double, kNumProximity> t;
-  const bool anything_in_reach = num_walls > 0 || num_near > 0;
-  if (anything_in_reach) {
-    RayDistances(p, c, s, std::span<const int>(wall_ids.data(), num_walls), near, t);
-  }
-  for (int k = 0; k < kNumProximity; ++k) {
-    double value = 0.0;
-    if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
+  if (reads_proximity_[id] == 0) {
+    // Left out (SetReads): the readings stay 0; the noise is drawn all the same, so that the
+    // generator's later draws do not depend on what the controller reads.
     if (noise) {
-      value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
+      for (int k = 0; k < kNumProximity; ++k) {
+        self.noise.Uniform(-kProximityNoise, kProximityNoise);
+      }
     }
-    out.proximity[k] = value;
-    sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
+    out.proximity = {};
+    out.proximity_vector = {};
+  } else {
+    const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
+    const int num_near = near_count_[id];
+
+    // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
+    std::array<int, 8> wall_ids;
+    int num_walls = 0;
+    const int walls_to_check =
+        p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
+    for (int w = 0; w < walls_to_check; ++w) {
+      if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
+          num_walls < static_cast<int>(wall_ids.size())) {
+        wall_ids[num_walls++] = w;
+      }
+    }
+
+    Vec2 sum{};
+    std::array<double, kNumProximity> t;
+    const bool anything_in_reach = num_walls > 0 || num_near > 0;
+    if (anything_in_reach) {
+      RayDistances(p, c, s, std::span<const int>(wall_ids.data(), num_walls), near, t);
+    }
+    for (int k = 0; k < kNumProximity; ++k) {
+      double value = 0.0;
+      if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
+      if (noise) {
+        value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
+      }
+      out.proximity[k] = value;
+      sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
+    }
+    const double length = std::sqrt(sum.SquaredLength());
+    out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;
   }
-  const double length = std::sqrt(sum.SquaredLength());
-  out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;
 
   // Ground: this step's three samples into the 5-step history, then the majority filter.
   // Far from every floor disc all three sensors see the base colour.

@@ -40,8 +40,11 @@ class Sensors {
   // of the last Sense; valid until the robots move or are added.
   NearLists near_lists() const { return {near_count_.data(), near_.data(), kMaxNear, kProximityReach}; }
 
-  // The colours robot `id`'s camera reports (World::SetCameraColors; all by default).
-  void SetCameraColors(int id, std::uint8_t colors) { reads_[id] = colors; }
+  // What robot `id`'s readings need (World::SetReads; all by default).
+  void SetReads(int id, SensorReads reads) {
+    reads_[id] = reads.camera_colors;
+    reads_proximity_[id] = reads.proximity;
+  }
 
   // Whether Sense also keeps every robot's blobs (World::RecordBlobs), and those of the last Sense.
   void RecordBlobs(bool on) { record_blobs_ = on; }
@@ -84,6 +87,7 @@ class Sensors {
   std::vector<Vec2> positions_;
   std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
   std::vector<std::uint8_t> reads_;   // CameraColorBit set of the colours each robot's camera reports
+  std::vector<char> reads_proximity_;  // whether each robot's rays are computed
   std::vector<std::array<Vec2, kNumLeds>> leds_;  // LED offsets in the world frame
   // V_c in the world frame during the pass (rotated into each robot's frame once, in SenseRobot).
   std::vector<std::array<ColorSignal, kNumColors>> cameras_;

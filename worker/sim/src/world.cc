@@ -45,9 +45,7 @@ const Readings& World::readings(int id) const { return state_->robots[id].readin
 void World::RecordBlobs(bool on) { state_->sensors.RecordBlobs(on); }
 std::span<const Blob> World::blobs(int id) const { return state_->sensors.blobs(id); }
 
-void World::SetCameraColors(int id, std::uint8_t colors) {
-  state_->sensors.SetCameraColors(id, colors);
-}
+void World::SetReads(int id, SensorReads reads) { state_->sensors.SetReads(id, reads); }
 
 void World::SetActuators(int id, const Actuators& actuators) {
   RobotState& r = state_->robots[id];

@@ -93,8 +93,11 @@ class FsmController final : public sim::Controller {
   // `fsm` must be valid (ValidateFsm); it is shared, read-only, between robots.
   FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
-  // FsmCameraColors of the machine: the simulator computes no other colour for this robot.
-  std::uint8_t CameraColorsRead() const override { return camera_colors_; }
+  // What the current state's behaviour reads and, unless the state is being entered, its
+  // conditions (FsmStateReads).
+  sim::SensorReads Reads() const override {
+    return entering_ ? reads_[current_].entering : reads_[current_].testing;
+  }
 
   int current_state() const { return current_; }
 
@@ -103,15 +106,18 @@ class FsmController final : public sim::Controller {
   Rng rng_;
   std::vector<Exploration> explorations_;  // one per state (used by exploration states)
   std::vector<int> order_;                 // scratch: the transitions' testing order
+  struct StateReads {
+    sim::SensorReads entering, testing;
+  };
+  std::vector<StateReads> reads_;  // per state
   int current_ = 0;
   bool entering_ = true;
-  std::uint8_t camera_colors_ = 0;
 };
 
-// The camera colours a machine reads (sim::CameraColorBit each): those of its colour-following
-// and colour-elusion states and of its colour-detection conditions; no other part of Step
-// reads the camera. `fsm` must be valid.
-std::uint8_t FsmCameraColors(const Fsm& fsm);
+// What a step in state `s` reads: its behaviour's (P, except to stop; the colour it follows or
+// eludes), and with `conditions` also its transitions' (the colours they detect; floor
+// conditions read the ground, which is always computed).
+sim::SensorReads FsmStateReads(const FsmState& s, bool conditions);
 
 // A factory making an FsmController per robot with the robot's seed. `fsm` must be valid.
 sim::ControllerFactory FsmControllerFactory(Fsm fsm);

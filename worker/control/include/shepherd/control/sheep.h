@@ -17,11 +17,9 @@ class Sheep final : public sim::Controller {
  public:
   explicit Sheep(shepherd::SheepKind kind);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
-  // Cyan (repulsion) and magenta (attraction) only: a sheep never reads yellow.
-  std::uint8_t CameraColorsRead() const override {
-    return sim::CameraColorBit(sim::CameraColor::kCyan) |
-           sim::CameraColorBit(sim::CameraColor::kMagenta);
-  }
+  // Rules 2-4 read cyan if repelled, magenta if attracted, and P; a halted sheep reads only
+  // the ground (rule 1). Never yellow.
+  sim::SensorReads Reads() const override;
   bool halted() const { return halted_; }
 
  private:

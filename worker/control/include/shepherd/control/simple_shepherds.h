@@ -16,7 +16,7 @@ namespace shepherd::control {
 class StillController final : public sim::Controller {
  public:
   void Step(const sim::Readings& in, sim::Actuators& out) override;
-  std::uint8_t CameraColorsRead() const override { return 0; }  // no camera
+  sim::SensorReads Reads() const override { return sim::SensorReads::None(); }
 };
 
 // Exploration(tau) with a fixed LED colour and its own generator seeded by `seed`.
@@ -24,7 +24,7 @@ class RandomWalkController final : public sim::Controller {
  public:
   RandomWalkController(int tau, sim::Led led, std::uint64_t seed);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
-  std::uint8_t CameraColorsRead() const override { return 0; }  // no camera
+  sim::SensorReads Reads() const override { return {0, true}; }  // P only, no camera
 
  private:
   Exploration exploration_;

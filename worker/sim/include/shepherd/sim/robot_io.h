@@ -21,7 +21,7 @@ enum class FloorColor : std::uint8_t { kBlack = 0, kGray = 1, kWhite = 2 };
 // Index into Readings::camera.
 enum class CameraColor : std::uint8_t { kCyan = 0, kMagenta = 1, kYellow = 2 };
 
-// Sets of camera colours (Controller::CameraColorsRead).
+// Sets of camera colours (SensorReads::camera_colors).
 constexpr std::uint8_t CameraColorBit(CameraColor c) {
   return static_cast<std::uint8_t>(1u << static_cast<int>(c));
 }
@@ -44,6 +44,18 @@ struct Readings {
   const ColorSignal& color(CameraColor c) const { return camera[static_cast<int>(c)]; }
 };
 
+// What a controller's next Step reads (Controller::Reads). The simulator computes nothing else
+// of that robot's readings for that step: a colour left out stays empty (not seen, V_c zero,
+// no blobs), proximity left out reads 0 everywhere (P zero). Every noise draw is made all the
+// same, so what one robot skips changes no other reading and no later step.
+struct SensorReads {
+  std::uint8_t camera_colors = kAllCameraColors;  // CameraColorBit set
+  bool proximity = true;                          // proximity and proximity_vector
+  // Everything (the default), nothing.
+  static constexpr SensorReads All() { return {}; }
+  static constexpr SensorReads None() { return {0, false}; }
+};
+
 // What a controller sets each step. Wheel targets are clamped by the simulator to
 // [-kMaxWheelSpeed, kMaxWheelSpeed].
 struct Actuators {
@@ -59,10 +71,10 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual void Step(const Readings& in, Actuators& out) = 0;
-  // The camera colours Step reads (bit CameraColorBit(c) for colour c). The simulator leaves
-  // every other colour of this robot's readings empty (not seen, V_c zero) and skips its LEDs'
-  // blobs, so a controller must not read a colour it leaves out. Default: all three.
-  virtual std::uint8_t CameraColorsRead() const { return kAllCameraColors; }
+  // What the next call of Step reads, asked before each step's readings are computed (so it
+  // may change from step to step with the controller's state). A controller must not read what
+  // it leaves out (SensorReads). Default: everything.
+  virtual SensorReads Reads() const { return SensorReads::All(); }
 };
 
 // Makes the controller of the index-th robot of a group (0-based) with its own seed.

@@ -98,9 +98,9 @@ class World {
   void RecordBlobs(bool on);
   std::span<const Blob> blobs(int id) const;
 
-  // Which camera colours robot `id`'s readings need (Controller::CameraColorsRead; default
-  // all): the others stay empty and cost nothing.
-  void SetCameraColors(int id, std::uint8_t colors);
+  // What robot `id`'s readings of the next Sense() need (Controller::Reads; default all): the
+  // rest stays empty (SensorReads) and costs nothing but its noise draws.
+  void SetReads(int id, SensorReads reads);
 
   // Sets robot `id`'s wheel targets (clamped to +-kMaxWheelSpeed) and LED.
   void SetActuators(int id, const Actuators& actuators);
