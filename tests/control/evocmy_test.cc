@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gtest/gtest.h"
+#include "shepherd/common/rng.h"
 
 namespace shepherd::control {
 namespace {
@@ -41,6 +42,33 @@ TEST(EvoCmyTest, InputsFollowSpec) {
   EXPECT_EQ(EvoCmyInputs(in)[9], 0.5);
   in.ground = sim::FloorColor::kBlack;
   EXPECT_EQ(EvoCmyInputs(in)[10], 0.0);
+}
+
+// The table of the colour inputs' directions holds what the maths library returns at run time
+// (what the inputs used before the table), not what the compiler would fold.
+TEST(EvoCmyTest, QuadrantDirectionsAreTheLibrarysCosAndSin) {
+  for (int q = 0; q < 4; ++q) {
+    volatile double angle = (45.0 + 90.0 * q) * std::numbers::pi / 180.0;
+    EXPECT_EQ(EvoCmyQuadrantDirections()[q].x, std::cos(angle)) << q;
+    EXPECT_EQ(EvoCmyQuadrantDirections()[q].y, std::sin(angle)) << q;
+  }
+}
+
+// The outputs' packed sums are the plain loop's, bit for bit, for random weights and inputs.
+TEST(EvoCmyTest, OutputsAreThePlainSums) {
+  Rng rng(3);
+  for (int round = 0; round < 200; ++round) {
+    EvoCmyGenome genome(kEvoWeights);
+    for (double& w : genome) w = rng.Uniform(-kEvoWeightBound, kEvoWeightBound);
+    EvoCmyInputVector x{};
+    for (double& v : x) v = rng.Bernoulli(0.3) ? 0.0 : rng.Uniform(0.0, 1.0);
+    const EvoCmyOutputVector o = EvoCmyOutputs(genome, x);
+    for (int k = 0; k < kEvoOutputs; ++k) {
+      double sum = 0.0;
+      for (int i = 0; i < kEvoInputs; ++i) sum += genome[k * kEvoInputs + i] * x[i];
+      EXPECT_EQ(o[k], 1.0 / (1.0 + std::exp(-4.924273 * sum))) << round << " " << k;
+    }
+  }
 }
 
 TEST(EvoCmyTest, OutputsForKnownWeights) {

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,10 @@ using EvoCmyInputVector = std::array<double, kEvoInputs>;
 using EvoCmyOutputVector = std::array<double, kEvoOutputs>;
 
 EvoCmyInputVector EvoCmyInputs(const sim::Readings& in);
+// The colour inputs' directions (cos, sin) of 45 + 90 q degrees, q = 0..3, as the maths
+// library computes them at run time.
+std::span<const sim::Vec2, 4> EvoCmyQuadrantDirections();
+
 // Requires genome.size() == kEvoWeights.
 EvoCmyOutputVector EvoCmyOutputs(const EvoCmyGenome& genome, const EvoCmyInputVector& x);
 // Wheels and LEDs from the outputs.
