@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 namespace shepherd::sim {
@@ -28,29 +29,37 @@ NeighbourGrid::NeighbourGrid(double extent, double reach) {
 
 void NeighbourGrid::Build(std::span<const Vec2> positions) {
   const int n = static_cast<int>(positions.size());
-  cell_of_robot_.resize(positions.size());
   cell_items_.resize(positions.size());
+  keys_.resize(positions.size());
   occupied_.reserve(positions.size());
   for (int i = 0; i < n; ++i) {
     const Vec2 p = positions[i];
     const int cx = std::clamp(static_cast<int>((p.x - origin_x_) / cell_), 0, width_ - 1);
     const int cy = std::clamp(static_cast<int>((p.y - origin_y_) / cell_), 0, height_ - 1);
-    cell_of_robot_[i] = cy * width_ + cx;
-    cell_items_[i] = i;
+    keys_[i] = static_cast<std::uint64_t>(cy * width_ + cx) << 32 | static_cast<std::uint32_t>(i);
   }
   // Robot ids sorted by cell, increasing inside a cell (a total order, so the neighbour order is
-  // deterministic). Only occupied cells are touched: the grid may have many more cells than
-  // robots (cells of the rays' reach, sensors.cc), and a pass over every cell per step cost more
-  // than the pairs at 15 robots.
-  std::sort(cell_items_.begin(), cell_items_.end(), [this](int a, int b) {
-    return cell_of_robot_[a] != cell_of_robot_[b] ? cell_of_robot_[a] < cell_of_robot_[b] : a < b;
-  });
+  // deterministic): one integer key (cell, id) each; insertion sort for a few robots (fewer
+  // instructions than std::sort's indirect comparisons at 15 robots). Only occupied cells are
+  // touched: the grid may have many more cells than robots (cells of the rays' reach,
+  // sensors.cc), and a pass over every cell per step cost more than the pairs at 15 robots.
+  if (n <= 32) {
+    for (int a = 1; a < n; ++a) {
+      const std::uint64_t key = keys_[a];
+      int b = a;
+      for (; b > 0 && keys_[b - 1] > key; --b) keys_[b] = keys_[b - 1];
+      keys_[b] = key;
+    }
+  } else {
+    std::sort(keys_.begin(), keys_.end());
+  }
+  for (int a = 0; a < n; ++a) cell_items_[a] = static_cast<int>(keys_[a] & 0xffffffffu);
   for (int c : occupied_) cell_range_[c] = {0, 0};
   occupied_.clear();
   for (int a = 0; a < n;) {
-    const int c = cell_of_robot_[cell_items_[a]];
+    const int c = static_cast<int>(keys_[a] >> 32);
     int b = a + 1;
-    while (b < n && cell_of_robot_[cell_items_[b]] == c) ++b;
+    while (b < n && static_cast<int>(keys_[b] >> 32) == c) ++b;
     cell_range_[c] = {a, b};
     occupied_.push_back(c);
     a = b;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,9 +31,9 @@ class NeighbourGrid {
  private:
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_ = 1.0;
   int width_ = 1, height_ = 1;
-  std::vector<int> cell_of_robot_;
   std::vector<std::array<int, 2>> cell_range_;  // per cell: [begin, end) in cell_items_
   std::vector<int> cell_items_;                 // robot ids sorted by cell
+  std::vector<std::uint64_t> keys_;             // scratch of Build: (cell << 32 | id)
   std::vector<int> occupied_;                   // the cells with robots, in increasing order
   std::vector<std::array<int, 2>> forward_cells_;  // (dx, dy) of the cells a cell pairs with
 };
