@@ -422,13 +422,16 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     out.camera[colour] = {world.seen, {c * world.vector.x + s * world.vector.y,
                                        -s * world.vector.x + c * world.vector.y}};
   }
+  // The robot's generator in a local copy for the step's 11 draws: in registers rather than
+  // stored back to the robot after each draw (the readings' stores might alias it).
+  Rng noise_rng = self.noise;
   const RayTable& rays = Rays();
   if (reads_proximity_[id] == 0) {
     // Left out (SetReads): the readings stay 0; the noise is drawn all the same, so that the
     // generator's later draws do not depend on what the controller reads.
     if (noise) {
       for (int k = 0; k < kNumProximity; ++k) {
-        self.noise.Uniform(-kProximityNoise, kProximityNoise);
+        noise_rng.Uniform(-kProximityNoise, kProximityNoise);
       }
     }
     out.proximity = {};
@@ -459,7 +462,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       double value = 0.0;
       if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
       if (noise) {
-        value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
+        value = Clamp01(value + noise_rng.Uniform(-kProximityNoise, kProximityNoise));
       }
       out.proximity[k] = value;
       sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
@@ -483,11 +486,12 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = FloorValue(arena_.FloorAt(at));
     }
     if (noise) {
-      value = Clamp01(value + self.noise.Uniform(-kGroundNoise, kGroundNoise));
+      value = Clamp01(value + noise_rng.Uniform(-kGroundNoise, kGroundNoise));
     }
     out.ground_samples[g] = value;
     self.PushGroundSample(value);
   }
+  self.noise = noise_rng;
   out.ground = self.ground_black > 10   ? FloorColor::kBlack
                : self.ground_white > 10 ? FloorColor::kWhite
                                         : FloorColor::kGray;
