@@ -31,6 +31,9 @@ Physics::Physics(const ArenaModel& arena, const SimulationSettings& settings)
   b2World& w = *world_;
   w.SetContinuousPhysics(false);  // SPEC 9: costs 30%, no fewer overlaps
   w.SetAllowSleeping(settings_.sleeping);
+  // No force or torque is ever applied (the drive sets velocities), so they stay zero from the
+  // bodies' creation and Box2D's zeroing of every body after each step is work for nothing.
+  w.SetAutoClearForces(false);
 
   // The walls: one chain loop. Box2D gives chain edges a skin of b2_polygonRadius, so the
   // loop is pushed out by the skin to put the contact surface on the real wall. Chain edges
