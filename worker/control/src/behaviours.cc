@@ -28,9 +28,16 @@ void SteerTowards(sim::Vec2 r, sim::Actuators& out) {
   out.right_speed = sim::kMaxWheelSpeed * right;
 }
 
+sim::Vec2 CirclingHeading(double angle_degrees) {
+  return sim::Vec2::FromAngle(angle_degrees * std::numbers::pi / 180.0);
+}
+
+sim::Vec2 CirclingDirection(const sim::Readings& in, sim::Vec2 heading) {
+  return heading - 5.0 * in.proximity_vector;
+}
+
 sim::Vec2 CirclingDirection(const sim::Readings& in, double angle_degrees) {
-  const double theta = angle_degrees * std::numbers::pi / 180.0;
-  return sim::Vec2::FromAngle(theta) - 5.0 * in.proximity_vector;
+  return CirclingDirection(in, CirclingHeading(angle_degrees));
 }
 
 sim::Vec2 FollowingDirection(const sim::Readings& in, sim::CameraColor c) {

@@ -114,7 +114,7 @@ sim::SensorReads FsmStateReads(const FsmState& s, bool conditions) {
 FsmController::FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed)
     : fsm_(std::move(fsm)), rng_(seed) {
   for (const FsmState& s : fsm_->states) {
-    reads_.push_back({FsmStateReads(s, false), FsmStateReads(s, true)});
+    reads_.push_back({FsmStateReads(s, false), FsmStateReads(s, true), CirclingHeading(s.angle)});
   }
   for (const FsmState& s : fsm_->states) explorations_.emplace_back(s.rwm > 0 ? s.rwm : 1);
   order_.reserve(kMaxTransitions);
@@ -132,7 +132,7 @@ void FsmController::Step(const sim::Readings& in, sim::Actuators& out) {
       out.right_speed = 0.0;
       break;
     case BehaviourId::kCircling:
-      SteerTowards(CirclingDirection(in, state.angle), out);
+      SteerTowards(CirclingDirection(in, reads_[current_].circling), out);
       break;
     case BehaviourId::kColorFollowing:
       SteerTowards(FollowingDirection(in, CameraColorOfCode(state.color)), out);

@@ -17,6 +17,9 @@ void SteerTowards(sim::Vec2 r, sim::Actuators& out);
 
 // Direction vectors of the vector-field behaviours (before SteerTowards).
 sim::Vec2 CirclingDirection(const sim::Readings& in, double angle_degrees);   // (cos t, sin t) - 5P
+// The same with (cos t, sin t) given (CirclingHeading(angle_degrees), computed once per state).
+sim::Vec2 CirclingDirection(const sim::Readings& in, sim::Vec2 heading);
+sim::Vec2 CirclingHeading(double angle_degrees);
 sim::Vec2 FollowingDirection(const sim::Readings& in, sim::CameraColor c);    // V angle - 6P
 sim::Vec2 ElusionDirection(const sim::Readings& in, sim::CameraColor c);      // -V angle - 5P
 

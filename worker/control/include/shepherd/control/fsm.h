@@ -108,6 +108,7 @@ class FsmController final : public sim::Controller {
   std::vector<int> order_;                 // scratch: the transitions' testing order
   struct StateReads {
     sim::SensorReads entering, testing;
+    sim::Vec2 circling;  // CirclingHeading of the state's angle, for circling states
   };
   std::vector<StateReads> reads_;  // per state
   int current_ = 0;
