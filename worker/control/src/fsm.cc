@@ -97,8 +97,25 @@ bool ConditionStimulus(const FsmTransition& t, const sim::Readings& in) {
   return false;
 }
 
+sim::SensorReads FsmStateReads(const FsmState& s, bool conditions) {
+  sim::SensorReads reads{0, s.behaviour != BehaviourId::kStop};
+  if (s.behaviour == BehaviourId::kColorFollowing || s.behaviour == BehaviourId::kColorElusion) {
+    reads.camera_colors |= sim::CameraColorBit(CameraColorOfCode(s.color));
+  }
+  if (!conditions) return reads;
+  for (const FsmTransition& t : s.transitions) {
+    if (t.condition == ConditionId::kColorDetection) {
+      reads.camera_colors |= sim::CameraColorBit(CameraColorOfCode(t.color));
+    }
+  }
+  return reads;
+}
+
 FsmController::FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed)
     : fsm_(std::move(fsm)), rng_(seed) {
+  for (const FsmState& s : fsm_->states) {
+    reads_.push_back({FsmStateReads(s, false), FsmStateReads(s, true), CirclingHeading(s.angle)});
+  }
   for (const FsmState& s : fsm_->states) explorations_.emplace_back(s.rwm > 0 ? s.rwm : 1);
   order_.reserve(kMaxTransitions);
 }
@@ -115,7 +132,7 @@ void FsmController::Step(const sim::Readings& in, sim::Actuators& out) {
       out.right_speed = 0.0;
       break;
     case BehaviourId::kCircling:
-      SteerTowards(CirclingDirection(in, state.angle), out);
+      SteerTowards(CirclingDirection(in, reads_[current_].circling), out);
       break;
     case BehaviourId::kColorFollowing:
       SteerTowards(FollowingDirection(in, CameraColorOfCode(state.color)), out);

@@ -43,6 +43,9 @@ constexpr double kGroundSensorReach = 0.032;
 // a ray (centre to centre).
 constexpr double kRayReach = kProximityRayStart + kProximityRange;
 constexpr double kProximityReach = Sensors::kProximityReach;
+// Centre to centre (m) from which only the two rays around a robot's direction can meet it
+// (RayDistances).
+constexpr double kBracketFrom = 0.06;
 // Blobs at d >= 6 cm are summed into V_c (squared, in m^2).
 constexpr double kSummedFrom2 = 0.06 * 0.06;
 // The LEDs' largest distance from their robot's centre.
@@ -144,6 +147,7 @@ void Sensors::AddRobot() {
   positions_.emplace_back();
   colours_.push_back(-1);
   reads_.push_back(kAllCameraColors);
+  reads_proximity_.push_back(1);
   leds_.emplace_back();
   cameras_.emplace_back();
   blobs_.emplace_back();
@@ -222,7 +226,7 @@ void Sensors::VisitPair(int i, int j) {
     if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
   }
-  // What each camera reports of the other: its LED's colour when lit and read (SetCameraColors).
+  // What each camera reports of the other: its LED's colour when lit and read (SetReads).
   const int led_i = colours_[i], led_j = colours_[j];
   const int colour_j = led_j >= 0 && ((reads_[i] >> led_j) & 1) ? led_j : -1;  // i sees j
   const int colour_i = led_i >= 0 && ((reads_[j] >> led_i) & 1) ? led_i : -1;  // j sees i
@@ -321,28 +325,87 @@ void Sensors::FindNeighbours() {
   // No camera reports a colour that some LED shows: no pair has anything to see, so the grid of
   // the rays' reach finds the same near lists with far fewer pairs (the readings are the same:
   // only camera sums depend on the pair order).
-  NeighbourGrid& grid = (lit & read) != 0 ? grid_ : near_grid_;
-  grid.Build(positions_);
-  grid.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  if ((lit & read) != 0) {
+    grid_.Build(positions_);
+    grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  } else if (n <= kMaxNear + 1) {
+    FindNearByEveryPair();
+  } else {
+    near_grid_.Build(positions_);
+    near_grid_.ForEachPair([this](int i, int j) { VisitPair(i, j); });
+  }
 }
 
-double Sensors::RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
-                           std::span<const int> near) const {
-  const RayTable& rays = Rays();
-  const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
-  const Vec2 o = p + kProximityRayStart * u;
-  double t = std::numeric_limits<double>::infinity();
-  for (int w : wall_ids) {
-    const Wall& wall = walls_[w];
-    const double towards = Dot(wall.normal, u);
-    const double gap = wall.offset - Dot(wall.normal, o);
-    // A ray starting inside the wall's half-plane does not see that wall (SPEC 1). The arena
-    // is convex: the nearest wall line the ray crosses is the wall it hits.
-    if (towards <= 0.0 || gap <= 0.0) continue;
-    t = std::min(t, gap / towards);
+// The near lists alone, from every pair in id order: their order is not the grid's, which
+// changes no reading (the rays take a minimum over them, the physics asks whether any pair
+// may touch), and no list can be cut short (a robot has at most kMaxNear others). At 15 robots
+// the 105 distance tests cost less than the grid's sort and cell loops (docs/performance.md).
+// Without branches: which pairs are near is not predictable.
+void Sensors::FindNearByEveryPair() {
+  const int n = static_cast<int>(positions_.size());
+  constexpr double kReach2 = kProximityReach * kProximityReach;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = positions_[i];
+    int* near_i = near_.data() + i * kMaxNear;
+    for (int j = i + 1; j < n; ++j) {
+      const Vec2 d = positions_[j] - p;
+      const int hit = d.SquaredLength() < kReach2;
+      // Written whether or not it is near: a slot is kept only when counted. A robot has at
+      // most n - 1 <= kMaxNear others, so every slot written is inside its list.
+      near_i[near_count_[i]] = j;
+      near_[j * kMaxNear + near_count_[j]] = i;
+      near_count_[i] += hit;
+      near_count_[j] += hit;
+    }
   }
-  for (int j : near) t = std::min(t, RayDisc(o, u, positions_[j], kRobotRadius));
-  return t <= kProximityRange ? ProximityValue(t) : 0.0;
+}
+
+// Every ray against every wall in wall_ids, then every robot in `near` against the rays that
+// can meet it: a ray meets a disc only if its line passes within kRobotRadius of the disc's
+// centre, which a ray 45 degrees or more off the centre's direction does not once the centres
+// are kBracketFrom apart (it passes at D sin 45 >= 0.042 m), so there only the two rays around
+// the centre's direction are tested. The others would return +inf, and a minimum of the same
+// values is the same in any order: the distances are exactly those of testing every pair.
+void Sensors::RayDistances(Vec2 p, double c, double s, std::span<const int> wall_ids,
+                           std::span<const int> near,
+                           std::array<double, kNumProximity>& t) const {
+  const RayTable& rays = Rays();
+  // Each ray's direction u and start o; plain arrays: Vec2's zero-initialisation of an array
+  // cost a `rep stos` per robot (perf).
+  double ux[kNumProximity], uy[kNumProximity], ox[kNumProximity], oy[kNumProximity];
+  for (int k = 0; k < kNumProximity; ++k) {
+    const Vec2 u{c * rays.cos[k] - s * rays.sin[k], s * rays.cos[k] + c * rays.sin[k]};
+    const Vec2 o = p + kProximityRayStart * u;
+    ux[k] = u.x, uy[k] = u.y, ox[k] = o.x, oy[k] = o.y;
+    t[k] = std::numeric_limits<double>::infinity();
+    for (int w : wall_ids) {
+      const Wall& wall = walls_[w];
+      const double towards = Dot(wall.normal, u);
+      const double gap = wall.offset - Dot(wall.normal, o);
+      // A ray starting inside the wall's half-plane does not see that wall (SPEC 1). The arena
+      // is convex: the nearest wall line the ray crosses is the wall it hits.
+      if (towards <= 0.0 || gap <= 0.0) continue;
+      t[k] = std::min(t[k], gap / towards);
+    }
+  }
+  auto ray_disc = [&](int k, Vec2 centre) {
+    t[k] = std::min(t[k], RayDisc({ox[k], oy[k]}, {ux[k], uy[k]}, centre, kRobotRadius));
+  };
+  // Ray k points at 45 k degrees in the frame turned by ray 0's direction u[0]. The octant of a
+  // centre in that frame from its signs and whether |y| > |x|: (y < 0, x < 0, steep) -> octant.
+  static constexpr std::array<int, 8> kOctant = {0, 1, 3, 2, 7, 6, 4, 5};
+  for (int j : near) {
+    const Vec2 centre = positions_[j];
+    const Vec2 rel = centre - p;
+    if (rel.SquaredLength() < kBracketFrom * kBracketFrom) {  // overlapping: every ray
+      for (int k = 0; k < kNumProximity; ++k) ray_disc(k, centre);
+      continue;
+    }
+    const double x = ux[0] * rel.x + uy[0] * rel.y, y = ux[0] * rel.y - uy[0] * rel.x;
+    const int octant = kOctant[(y < 0.0) << 2 | (x < 0.0) << 1 | (std::abs(y) > std::abs(x))];
+    ray_disc(octant, centre);
+    ray_disc((octant + 1) % kNumProximity, centre);
+  }
 }
 
 void Sensors::SenseRobot(RobotState& self, int id) {
@@ -359,36 +422,54 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     out.camera[colour] = {world.seen, {c * world.vector.x + s * world.vector.y,
                                        -s * world.vector.x + c * world.vector.y}};
   }
-  const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
-  const int num_near = near_count_[id];
-
-  // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
-  std::array<int, 8> wall_ids;
-  int num_walls = 0;
-  const int walls_to_check = p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
-  for (int w = 0; w < walls_to_check; ++w) {
-    if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
-        num_walls < static_cast<int>(wall_ids.size())) {
-      wall_ids[num_walls++] = w;
-    }
-  }
-
+  // The robot's generator in a local copy for the step's 11 draws: in registers rather than
+  // stored back to the robot after each draw (the readings' stores might alias it).
+  Rng noise_rng = self.noise;
   const RayTable& rays = Rays();
-  Vec2 sum{};
-  const bool anything_in_reach = num_walls > 0 || num_near > 0;
-  for (int k = 0; k < kNumProximity; ++k) {
-    double value = 0.0;
-    if (anything_in_reach) {
-      value = RayReading(p, c, s, k, std::span<const int>(wall_ids.data(), num_walls), near);
-    }
+  if (reads_proximity_[id] == 0) {
+    // Left out (SetReads): the readings stay 0; the noise is drawn all the same, so that the
+    // generator's later draws do not depend on what the controller reads.
     if (noise) {
-      value = Clamp01(value + self.noise.Uniform(-kProximityNoise, kProximityNoise));
+      for (int k = 0; k < kNumProximity; ++k) {
+        noise_rng.Uniform(-kProximityNoise, kProximityNoise);
+      }
     }
-    out.proximity[k] = value;
-    sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
+    out.proximity = {};
+    out.proximity_vector = {};
+  } else {
+    const std::span<const int> near(near_.data() + id * kMaxNear, near_count_[id]);
+    const int num_near = near_count_[id];
+
+    // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
+    std::array<int, 8> wall_ids;
+    int num_walls = 0;
+    const int walls_to_check =
+        p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
+    for (int w = 0; w < walls_to_check; ++w) {
+      if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
+          num_walls < static_cast<int>(wall_ids.size())) {
+        wall_ids[num_walls++] = w;
+      }
+    }
+
+    Vec2 sum{};
+    std::array<double, kNumProximity> t;
+    const bool anything_in_reach = num_walls > 0 || num_near > 0;
+    if (anything_in_reach) {
+      RayDistances(p, c, s, std::span<const int>(wall_ids.data(), num_walls), near, t);
+    }
+    for (int k = 0; k < kNumProximity; ++k) {
+      double value = 0.0;
+      if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
+      if (noise) {
+        value = Clamp01(value + noise_rng.Uniform(-kProximityNoise, kProximityNoise));
+      }
+      out.proximity[k] = value;
+      sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
+    }
+    const double length = std::sqrt(sum.SquaredLength());
+    out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;
   }
-  const double length = std::sqrt(sum.SquaredLength());
-  out.proximity_vector = length > 1.0 ? sum * (1.0 / length) : sum;
 
   // Ground: this step's three samples into the 5-step history, then the majority filter.
   // Far from every floor disc all three sensors see the base colour.
@@ -405,11 +486,12 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = FloorValue(arena_.FloorAt(at));
     }
     if (noise) {
-      value = Clamp01(value + self.noise.Uniform(-kGroundNoise, kGroundNoise));
+      value = Clamp01(value + noise_rng.Uniform(-kGroundNoise, kGroundNoise));
     }
     out.ground_samples[g] = value;
     self.PushGroundSample(value);
   }
+  self.noise = noise_rng;
   out.ground = self.ground_black > 10   ? FloorColor::kBlack
                : self.ground_white > 10 ? FloorColor::kWhite
                                         : FloorColor::kGray;

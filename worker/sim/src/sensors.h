@@ -40,8 +40,11 @@ class Sensors {
   // of the last Sense; valid until the robots move or are added.
   NearLists near_lists() const { return {near_count_.data(), near_.data(), kMaxNear, kProximityReach}; }
 
-  // The colours robot `id`'s camera reports (World::SetCameraColors; all by default).
-  void SetCameraColors(int id, std::uint8_t colors) { reads_[id] = colors; }
+  // What robot `id`'s readings need (World::SetReads; all by default).
+  void SetReads(int id, SensorReads reads) {
+    reads_[id] = reads.camera_colors;
+    reads_proximity_[id] = reads.proximity;
+  }
 
   // Whether Sense also keeps every robot's blobs (World::RecordBlobs), and those of the last Sense.
   void RecordBlobs(bool on) { record_blobs_ = on; }
@@ -59,11 +62,12 @@ class Sensors {
   // Appends the blobs `viewer` sees of `owner`'s LEDs to blobs_ (only with record_blobs_).
   void AppendBlobs(int viewer, int owner, int colour, Vec2 rel);
   void FindNeighbours();
+  void FindNearByEveryPair();
   void SenseRobot(RobotState& self, int id);
-  // Noise-free reading of ray k of a robot at p with heading (c, s) against the given walls
-  // and robots.
-  double RayReading(Vec2 p, double c, double s, int k, std::span<const int> wall_ids,
-                    std::span<const int> near) const;
+  // Noise-free distances t[k] along ray k (from its start; +inf: nothing) of a robot at p with
+  // heading (c, s) to the given walls and robots.
+  void RayDistances(Vec2 p, double c, double s, std::span<const int> wall_ids,
+                    std::span<const int> near, std::array<double, kNumProximity>& t) const;
 
   const ArenaModel& arena_;
   bool noise_;
@@ -83,6 +87,7 @@ class Sensors {
   std::vector<Vec2> positions_;
   std::vector<std::int8_t> colours_;  // CameraColor index of the LED, -1 when off
   std::vector<std::uint8_t> reads_;   // CameraColorBit set of the colours each robot's camera reports
+  std::vector<char> reads_proximity_;  // whether each robot's rays are computed
   std::vector<std::array<Vec2, kNumLeds>> leds_;  // LED offsets in the world frame
   // V_c in the world frame during the pass (rotated into each robot's frame once, in SenseRobot).
   std::vector<std::array<ColorSignal, kNumColors>> cameras_;

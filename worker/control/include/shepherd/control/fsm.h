@@ -93,6 +93,11 @@ class FsmController final : public sim::Controller {
   // `fsm` must be valid (ValidateFsm); it is shared, read-only, between robots.
   FsmController(std::shared_ptr<const Fsm> fsm, std::uint64_t seed);
   void Step(const sim::Readings& in, sim::Actuators& out) override;
+  // What the current state's behaviour reads and, unless the state is being entered, its
+  // conditions (FsmStateReads).
+  sim::SensorReads Reads() const override {
+    return entering_ ? reads_[current_].entering : reads_[current_].testing;
+  }
 
   int current_state() const { return current_; }
 
@@ -101,9 +106,19 @@ class FsmController final : public sim::Controller {
   Rng rng_;
   std::vector<Exploration> explorations_;  // one per state (used by exploration states)
   std::vector<int> order_;                 // scratch: the transitions' testing order
+  struct StateReads {
+    sim::SensorReads entering, testing;
+    sim::Vec2 circling;  // CirclingHeading of the state's angle, for circling states
+  };
+  std::vector<StateReads> reads_;  // per state
   int current_ = 0;
   bool entering_ = true;
 };
+
+// What a step in state `s` reads: its behaviour's (P, except to stop; the colour it follows or
+// eludes), and with `conditions` also its transitions' (the colours they detect; floor
+// conditions read the ground, which is always computed).
+sim::SensorReads FsmStateReads(const FsmState& s, bool conditions);
 
 // A factory making an FsmController per robot with the robot's seed. `fsm` must be valid.
 sim::ControllerFactory FsmControllerFactory(Fsm fsm);
