@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "shepherd/wire/wire.h"
 
 namespace shepherd::service {
 namespace {
@@ -239,6 +240,43 @@ TEST(SchedulerTest, UnassignPutsAnEvaluationBackAtTheFront) {
   EXPECT_EQ(job.in_flight, 0);
   ASSERT_NE(job.NextQueued(), nullptr);
   EXPECT_EQ(job.NextQueued()->task.id, 1u);
+}
+
+TEST(SchedulerTest, ARepeatedControllerIsLeftOutOnlyForWorkersThatRestoreIt) {
+  // Candidates 0, 1, 1, 2, 2, 3 (ids 1-6 of MakeJob with pairs made equal): a worker that said
+  // repeated_controllers gets each run of equal controllers once; an older worker every one.
+  for (bool repeated : {true, false}) {
+    Worker a = MakeWorker("worker-a", 1, 16);
+    a.repeated_controllers = repeated;
+    JobQueue job = MakeJob(7, 1, 6);
+    for (auto& [id, o] : job.outstanding) o.task.controller = "c" + std::to_string(id / 2);
+    Scheduler scheduler(256);
+    RecordingSink sink;
+    scheduler.Dispatch({&job}, {&a}, sink);
+    ASSERT_EQ(sink.sent.size(), 1u);
+    proto::EvaluationBatch batch = sink.sent[0].batch;
+    std::vector<bool> left_out;
+    for (const proto::Evaluation& ev : batch.evaluations()) {
+      left_out.push_back(ev.same_controller());
+      EXPECT_EQ(ev.controller().empty(), ev.same_controller());
+    }
+    const std::vector<bool> expected =
+        repeated ? std::vector<bool>{false, false, true, false, true, false}
+                 : std::vector<bool>(6, false);
+    EXPECT_EQ(left_out, expected);
+    ASSERT_TRUE(wire::RestoreControllers(batch).ok());
+    for (const proto::Evaluation& ev : batch.evaluations()) {
+      EXPECT_EQ(ev.controller(), "c" + std::to_string(ev.evaluation_id() / 2));
+      EXPECT_FALSE(ev.same_controller());
+    }
+  }
+}
+
+TEST(SchedulerTest, ABatchStartingWithALeftOutControllerIsRefused) {
+  proto::EvaluationBatch batch;
+  batch.add_evaluations()->set_same_controller(true);
+  EXPECT_FALSE(wire::RestoreControllers(batch).ok());
+  EXPECT_TRUE(batch.evaluations(0).same_controller());
 }
 
 }  // namespace

@@ -48,7 +48,12 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
   }
   if (order.empty()) return;
   std::rotate(order.begin(), order.begin() + (cursor_++ % order.size()), order.end());
-  std::map<std::pair<Worker*, JobQueue*>, proto::Envelope> batches;
+  // A batch being filled, and the last controller written into it in full.
+  struct Open {
+    proto::Envelope e;
+    const std::string* last_controller = nullptr;
+  };
+  std::map<std::pair<Worker*, JobQueue*>, Open> batches;
   std::set<Worker*> blocked;  // a send failed: nothing more for it this round
   // Gives the batch's evaluations back: in their place at the front of the job's queue.
   auto take_back = [&](Worker& w, JobQueue& job, proto::Envelope& e) {
@@ -95,10 +100,12 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
     }
     if (job == nullptr) break;
     job->queue.pop_front();
-    proto::Envelope& e = batches[{w, job}];
+    Open& open = batches[{w, job}];
+    proto::Envelope& e = open.e;
     proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
     if (batch->evaluations_size() == 0) {
       e = wire::NewEnvelope();
+      open.last_controller = nullptr;
       batch = e.mutable_evaluation_batch();
       batch->set_job_id(job->job_id);
       batch->set_batch_id(next_batch_id_++);
@@ -109,7 +116,13 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
     proto::Evaluation* ev = batch->add_evaluations();
     ev->set_evaluation_id(t.id);
     ev->set_candidate(t.candidate);
-    ev->set_controller(t.controller);
+    if (w->repeated_controllers && open.last_controller != nullptr &&
+        *open.last_controller == t.controller) {
+      ev->set_same_controller(true);  // the worker copies the previous one (protocol.proto)
+    } else {
+      ev->set_controller(t.controller);
+      open.last_controller = &t.controller;
+    }
     ev->set_instance_index(t.instance_index);
     ev->set_instance(t.instance);
     ev->set_seed(t.seed);
@@ -122,7 +135,7 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
       batches.erase({w, job});
     }
   }
-  for (auto& [key, e] : batches) send(*key.first, *key.second, e);
+  for (auto& [key, open] : batches) send(*key.first, *key.second, open.e);
 }
 
 }  // namespace shepherd::service

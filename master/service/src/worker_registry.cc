@@ -31,6 +31,7 @@ Worker& WorkerRegistry::Add(const std::string& identity, const proto::Hello& hel
   w.info.set_zero_cost(hello.zero_cost());
   w.info.set_connected_unix_ms(now_unix_ms);
   w.credit = std::min<std::int64_t>(hello.slots(), kMaxCredit);
+  w.repeated_controllers = hello.repeated_controllers();
   w.last_seen_ms = now;
   return workers_.insert_or_assign(identity, std::move(w)).first->second;
 }

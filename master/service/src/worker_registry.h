@@ -26,6 +26,7 @@ struct Worker {
   std::int64_t last_sent_ms = 0;  // last message sent to it
   std::set<std::pair<std::uint64_t, std::uint64_t>> in_flight;  // (job, evaluation)
   proto::ResultAck pending_ack;  // journaled results not yet acknowledged to the worker
+  bool repeated_controllers = false;  // its Hello: it takes Evaluation.same_controller
 };
 
 class WorkerRegistry {

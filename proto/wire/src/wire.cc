@@ -13,6 +13,20 @@ proto::Envelope NewEnvelope(std::uint64_t request_id) {
 
 std::string Encode(const proto::Envelope& envelope) { return envelope.SerializeAsString(); }
 
+absl::Status RestoreControllers(proto::EvaluationBatch& batch) {
+  if (batch.evaluations_size() > 0 && batch.evaluations(0).same_controller()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "batch ", batch.batch_id(), ": its first evaluation has same_controller set"));
+  }
+  for (int i = 1; i < batch.evaluations_size(); ++i) {
+    proto::Evaluation* ev = batch.mutable_evaluations(i);
+    if (!ev->same_controller()) continue;
+    ev->set_controller(batch.evaluations(i - 1).controller());
+    ev->set_same_controller(false);
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code) {
   *code = proto::ERROR_UNSPECIFIED;
   if (frame.size() > kMaxMessageBytes) {

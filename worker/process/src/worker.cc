@@ -82,7 +82,7 @@ class Worker::Impl {
   absl::Status Connect();
   void SendHello();
   void Send(const proto::Envelope& e);
-  void HandleMessage(const proto::Envelope& e, std::int64_t now);
+  void HandleMessage(proto::Envelope& e, std::int64_t now);  // e's batch is completed in place
   void QueueBatch(const proto::EvaluationBatch& batch);
   // The master's CancelEvaluations: stops the job's running evaluations, drops its queued ones.
   void CancelJob(std::uint64_t job_id);
@@ -193,6 +193,7 @@ void Worker::Impl::SendHello() {
   gethostname(host, sizeof(host) - 1);
   h->set_hostname(host);
   h->set_zero_cost(options_.zero_cost);
+  h->set_repeated_controllers(true);
   Send(hello);
   last_hello_ms_ = NowMs();
   if (!unacked_.empty()) {
@@ -318,7 +319,7 @@ int Worker::Impl::SendFinished(bool force) {
   return -1;
 }
 
-void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
+void Worker::Impl::HandleMessage(proto::Envelope& e, std::int64_t now) {
   switch (e.body_case()) {
     case proto::Envelope::kWelcome:
       connected_ = true;
@@ -331,6 +332,10 @@ void Worker::Impl::HandleMessage(const proto::Envelope& e, std::int64_t now) {
       const auto& ack = e.evaluation_batch().ack();
       for (int i = 0; i < ack.job_ids_size() && i < ack.evaluation_ids_size(); ++i) {
         unacked_.erase({ack.job_ids(i), ack.evaluation_ids(i)});
+      }
+      if (absl::Status st = wire::RestoreControllers(*e.mutable_evaluation_batch()); !st.ok()) {
+        // Left as sent: the evaluations without a controller fail and say so.
+        spdlog::warn("worker {}: {}", worker_id_, std::string(st.message()));
       }
       QueueBatch(e.evaluation_batch());
       return;

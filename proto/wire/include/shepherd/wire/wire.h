@@ -31,6 +31,11 @@ std::string Encode(const proto::Envelope& envelope);
 // too large, not an Envelope, wrong version, no body.
 absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code);
 
+// A worker's side of Evaluation.same_controller: fills each left-out controller in with the
+// previous evaluation's, in place. Error (the batch is left as it is): a batch's first
+// evaluation has same_controller set.
+absl::Status RestoreControllers(proto::EvaluationBatch& batch);
+
 // Who may send a message to the master: the protocol's one table of senders (wire.cc). The
 // master refuses a worker message from a client key and a client message from a worker key
 // (docs/security.md); it accepts no message of kNoPeer (replies and what only it sends).
