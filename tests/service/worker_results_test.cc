@@ -2,6 +2,8 @@
 // results are held while every thread still has queued work and sent together, but never held
 // when a thread would run dry (a race step's last results must not wait for the linger).
 #include <chrono>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 #include "gtest/gtest.h"
@@ -147,6 +149,54 @@ TEST(WorkerResultsTest, ALoneResultIsNotHeldForTheLinger) {
   const std::vector<int> sizes = master.CollectResults(1, 5s);
   EXPECT_EQ(sizes, (std::vector<int>{1}));
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);  // not the 10 s linger
+}
+
+TEST(WorkerResultsTest, ALeftOutControllerIsThePreviousEvaluationsOne) {
+  // The worker says it restores left-out controllers, and its evaluator sees each one whole.
+  FakeMaster master;
+  auto seen = std::make_shared<std::vector<std::string>>();
+  auto seen_mutex = std::make_shared<std::mutex>();
+  worker::WorkerOptions o = OneThreadWorker(master.endpoint(), /*linger_ms=*/0);
+  o.evaluate = [seen, seen_mutex](const proto::Evaluation& e, const proto::SimulationSettings&)
+      -> absl::StatusOr<eval::EvaluationOutcome> {
+    std::lock_guard<std::mutex> lock(*seen_mutex);
+    seen->push_back(e.controller());
+    return worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
+  };
+  test::WorkerThread worker(o);
+  auto hello = master.Receive(5s);
+  ASSERT_TRUE(hello && hello->has_hello());
+  EXPECT_TRUE(hello->hello().repeated_controllers());
+  proto::Envelope welcome = wire::NewEnvelope();
+  welcome.mutable_welcome()->set_heartbeat_interval_ms(1000);
+  welcome.mutable_welcome()->set_liveness(10);
+  master.Send(welcome);
+  proto::Envelope e = wire::NewEnvelope();
+  proto::EvaluationBatch* b = e.mutable_evaluation_batch();
+  b->set_job_id(1);
+  b->set_batch_id(1);
+  const std::vector<std::string> controllers = {"synthetic 0.1 0.2 0.3", "", "",
+                                                "synthetic 0.4 0.5 0.6", ""};
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    proto::Evaluation* ev = b->add_evaluations();
+    ev->set_evaluation_id(i + 1);
+    if (controllers[i].empty()) {
+      ev->set_same_controller(true);
+    } else {
+      ev->set_controller(controllers[i]);
+    }
+    ev->set_instance("herding-c2");
+    ev->set_seed(100 + i);
+  }
+  master.Send(e);
+  const std::vector<int> sizes = master.CollectResults(5, 5s);
+  int total = 0;
+  for (int n : sizes) total += n;
+  ASSERT_EQ(total, 5);
+  std::lock_guard<std::mutex> lock(*seen_mutex);
+  EXPECT_EQ(*seen, (std::vector<std::string>{"synthetic 0.1 0.2 0.3", "synthetic 0.1 0.2 0.3",
+                                             "synthetic 0.1 0.2 0.3", "synthetic 0.4 0.5 0.6",
+                                             "synthetic 0.4 0.5 0.6"}));
 }
 
 }  // namespace
