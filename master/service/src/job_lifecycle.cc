@@ -130,11 +130,16 @@ absl::StatusOr<std::uint64_t> JobLifecycle::Start(const proto::JobSpec& spec,
 
 std::optional<std::int64_t> JobLifecycle::AddResults(const std::string& worker_id,
                                                      const proto::ResultBatch& batch) {
-  std::vector<EvaluationRecord> records;
-  records.reserve(batch.results_size());
+  const std::int64_t staged = StageResults(worker_id, batch);
+  if (!JournalStaged()) return std::nullopt;
+  return staged;
+}
+
+std::int64_t JobLifecycle::StageResults(const std::string& worker_id,
+                                        const proto::ResultBatch& batch) {
+  const std::size_t before = staged_.size();
   const std::int64_t now_unix = clock_.UnixMillis();
   std::int64_t ignored = 0;
-  std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
   for (const proto::EvaluationResult& r : batch.results()) {
     auto job_it = jobs_.find(r.job_id());
     if (job_it == jobs_.end() || job_it->second.status.state() != proto::JOB_RUNNING) {
@@ -144,7 +149,7 @@ std::optional<std::int64_t> JobLifecycle::AddResults(const std::string& worker_i
     Job& job = job_it->second;
     auto o = job.work.outstanding.find(r.evaluation_id());
     if (o == job.work.outstanding.end() || o->second.task.seed != r.seed() ||
-        !seen.insert({r.job_id(), r.evaluation_id()}).second) {
+        !staged_keys_.insert({r.job_id(), r.evaluation_id()}).second) {
       ++ignored;  // late (already journaled), duplicate, or not ours
       continue;
     }
@@ -168,14 +173,29 @@ std::optional<std::int64_t> JobLifecycle::AddResults(const std::string& worker_i
     rec.worker = worker_id;
     rec.wall_seconds = r.wall_seconds();
     rec.finished_unix_ms = now_unix;
-    records.push_back(std::move(rec));
+    staged_.push_back(std::move(rec));
   }
   if (ignored > 0) spdlog::debug("master: ignored {} late or duplicate results", ignored);
+  return static_cast<std::int64_t>(staged_.size() - before);
+}
+
+bool JobLifecycle::JournalStaged() {
+  if (!fatal_.ok()) return false;
+  if (staged_.empty()) return true;
+  std::vector<EvaluationRecord> records;
+  records.swap(staged_);
+  staged_keys_.clear();
+  // A job cancelled or failed since its results were staged keeps none of them (as if they had
+  // come after): its engine and queues may be gone.
+  std::erase_if(records, [this](const EvaluationRecord& rec) {
+    auto it = jobs_.find(rec.job_id);
+    return it == jobs_.end() || it->second.status.state() != proto::JOB_RUNNING;
+  });
   // Journal first: only a committed result is acknowledged or shown to an engine.
   if (absl::Status st = store_.AppendEvaluations(records); !st.ok()) {
     spdlog::error("master: cannot journal results, stopping: {}", st.message());
     fatal_ = st;
-    return std::nullopt;
+    return false;
   }
   std::set<std::uint64_t> touched;
   for (const EvaluationRecord& rec : records) {
@@ -202,7 +222,7 @@ std::optional<std::int64_t> JobLifecycle::AddResults(const std::string& worker_i
     PullTasks(job);
     MaybeFinish(job);
   }
-  return static_cast<std::int64_t>(records.size());
+  return true;
 }
 
 absl::Status JobLifecycle::FeedResult(Job& job, const EvaluationRecord& r) {

@@ -13,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,6 +86,12 @@ class JobLifecycle {
   // they hand out next. Returns how many were journaled; nullopt if the store failed (fatal).
   std::optional<std::int64_t> AddResults(const std::string& worker_id,
                                          const proto::ResultBatch& batch);
+  // AddResults in two steps, so that results of many messages share one transaction (group
+  // commit): StageResults checks and holds them (returns how many), JournalStaged commits
+  // every held result, then gives them to the engines. A held result is not durable: nothing
+  // may acknowledge it before JournalStaged returned true (false: the store failed, fatal).
+  std::int64_t StageResults(const std::string& worker_id, const proto::ResultBatch& batch);
+  bool JournalStaged();
   // Cancels a running job (checkpointed first). Error: the store could not record it.
   absl::Status Cancel(Job& job);
 
@@ -133,6 +140,8 @@ class JobLifecycle {
   std::function<void()> job_stored_;
   StoppedListener stopped_;
   std::map<std::uint64_t, Job> jobs_;  // unfinished jobs (and finished ones of this session)
+  std::vector<EvaluationRecord> staged_;  // StageResults' results, not journaled yet
+  std::set<std::pair<std::uint64_t, std::uint64_t>> staged_keys_;  // their (job, evaluation)
   absl::Status fatal_;
 };
 

@@ -34,9 +34,10 @@ void WorkerHandlers::OnWorkRequest(Worker& w, const proto::WorkRequest& request)
 }
 
 void WorkerHandlers::OnResults(Worker& w, const proto::ResultBatch& batch) {
-  std::optional<std::int64_t> journaled = jobs_.AddResults(w.info.worker_id(), batch);
-  if (!journaled) return;  // the store failed: the master stops
-  w.info.set_completed(w.info.completed() + *journaled);
+  // Journaled with the other messages' results of this round (group commit) before anything
+  // is sent to a worker: Dispatch and FlushAcks journal first.
+  const std::int64_t staged = jobs_.StageResults(w.info.worker_id(), batch);
+  w.info.set_completed(w.info.completed() + staged);
   // Acknowledged with the next batch sent to this worker, or alone after this round (FlushAcks).
   for (const proto::EvaluationResult& r : batch.results()) {
     w.pending_ack.add_job_ids(r.job_id());
@@ -79,6 +80,7 @@ void WorkerHandlers::SendHeartbeats(std::int64_t now) {
 }
 
 void WorkerHandlers::FlushAcks() {
+  if (!jobs_.JournalStaged()) return;  // the store failed: nothing is acknowledged
   for (Worker* w : workers_.All()) {
     if (w->pending_ack.job_ids_size() == 0) continue;
     proto::Envelope ack = wire::NewEnvelope();
@@ -88,7 +90,8 @@ void WorkerHandlers::FlushAcks() {
 }
 
 void WorkerHandlers::Dispatch() {
-  if (workers_.empty()) return;
+  // The held results first: acks ride on batches, and the engines' next tasks come from them.
+  if (!jobs_.JournalStaged() || workers_.empty()) return;
   scheduler_.Dispatch(jobs_.RunningQueues(), workers_.All(), *this);
   jobs_.AnnounceTaken();
 }

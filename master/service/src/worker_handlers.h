@@ -29,6 +29,8 @@ class WorkerHandlers final : private BatchSink {
 
   void OnHello(const std::string& identity, const proto::Hello& hello);
   void OnWorkRequest(Worker& w, const proto::WorkRequest& request);
+  // Holds the batch's results for this round's one transaction (JobLifecycle::StageResults)
+  // and queues their acknowledgements, which leave only after it committed.
   void OnResults(Worker& w, const proto::ResultBatch& batch);
   // Removes the worker (logged, published); what it held goes back to its jobs' queues.
   void Remove(const std::string& identity, const std::string& why);
@@ -37,12 +39,13 @@ class WorkerHandlers final : private BatchSink {
   bool RemoveSilent(std::int64_t now);
   // Sends a heartbeat to every worker sent nothing for an interval at `now`.
   void SendHeartbeats(std::int64_t now);
-  // Sends the acknowledgements no batch carried this round.
+  // Journals the held results, then sends the acknowledgements no batch carried this round.
   void FlushAcks();
   // Tells the workers `holders` (identities) to stop and drop their evaluations of `job_id`
   // (the job failed or was cancelled); a holder that is gone is skipped.
   void CancelEvaluations(std::uint64_t job_id, const std::vector<std::string>& holders);
-  // Runs the scheduler over the running jobs and the workers.
+  // Journals the held results (and feeds them to the engines), then runs the scheduler over
+  // the running jobs and the workers.
   void Dispatch();
 
  private:
