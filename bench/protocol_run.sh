@@ -4,7 +4,8 @@
 # Starts a shepherd-master (state in OUT_DIR/state) and WORKERS (2) shepherd-workers with THREADS
 # (2) threads each, --zero-cost or, with EMULATE_MS=N, --emulate-ms N; runs
 # `shepherd experiment EXPERIMENT --master ...` into OUT_DIR/results and prints its wall time,
-# the master's CPU (every thread) and peak RSS, and the disk used. BUILD (default build) names
+# the CPU (every thread) and peak RSS of the master, each worker and the client, and the disk
+# used. BUILD (default build) names
 # the build tree; PORT (default 47911) the master's port.
 set -euo pipefail
 spec=$1; out=$2; shift 2
@@ -24,12 +25,17 @@ done
 sleep 2
 start=$(date +%s.%N)
 rc=0
-"$B/cli/shepherd" experiment "$spec" --master "tcp://127.0.0.1:$port" --out "$out/results" "$@" \
+/usr/bin/time -o "$out/client.time" -f "client cpu_s=%U+%S peak_rss_kb=%M" \
+  "$B/cli/shepherd" experiment "$spec" --master "tcp://127.0.0.1:$port" --out "$out/results" "$@" \
   > "$out/experiment.log" 2>&1 || rc=$?
 end=$(date +%s.%N)
 echo "experiment exit=$rc wall_s=$(echo "$end - $start" | bc)"
-echo "master cpu_s=$(cat /proc/$master/task/*/schedstat | awk '{s += $1} END {print s / 1e9}')" \
-     "$(grep VmHWM /proc/$master/status | tr -s ' \t' ' ')"
+cpu() { cat /proc/$1/task/*/schedstat | awk '{s += $1} END {print s / 1e9}'; }
+echo "master cpu_s=$(cpu $master) $(grep VmHWM /proc/$master/status | tr -s ' \t' ' ')"
+for w in "${workers[@]}"; do
+  echo "worker cpu_s=$(cpu $w) $(grep VmHWM /proc/$w/status | tr -s ' \t' ' ')"
+done
+cat "$out/client.time"
 du -sh "$out/state" "$out/results"
 kill "${workers[@]}" "$master"
 wait || true
