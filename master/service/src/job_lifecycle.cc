@@ -344,8 +344,7 @@ absl::Status JobLifecycle::Cancel(Job& job) {
 void JobLifecycle::Timers(std::int64_t now) {
   for (auto& [id, job] : jobs_) {
     if (job.status.state() != proto::JOB_RUNNING) continue;
-    if (now - job.last_checkpoint_ms >= options_.checkpoint_interval_ms &&
-        job.status.results() != job.results_at_checkpoint) {
+    if (now - job.last_checkpoint_ms >= options_.checkpoint_interval_ms && CheckpointWorthIt(job)) {
       Checkpoint(job);
     }
     if (now - job.last_progress_ms >= options_.progress_interval_ms &&
@@ -357,10 +356,19 @@ void JobLifecycle::Timers(std::int64_t now) {
   }
 }
 
+bool JobLifecycle::CheckpointWorthIt(const Job& job) {
+  // An engine's state grows with its results (an F-race state is its log of results), so a
+  // checkpoint every interval would cost O(results) each time, O(results^2) over a job. Waiting
+  // for a quarter more results than the last checkpoint held keeps the total O(results) and
+  // leaves at most that quarter to replay from the journal after a crash.
+  const std::int64_t since = job.status.results() - job.results_at_checkpoint;
+  return since > 0 && since >= job.results_at_checkpoint / 4;
+}
+
 std::int64_t JobLifecycle::NextDue(std::int64_t due) const {
   for (const auto& [id, job] : jobs_) {
     if (job.status.state() != proto::JOB_RUNNING) continue;
-    if (job.status.results() != job.results_at_checkpoint) {
+    if (CheckpointWorthIt(job)) {
       due = std::min<std::int64_t>(due, job.last_checkpoint_ms + options_.checkpoint_interval_ms);
     }
     if (job.status.results() != job.results_at_progress) {

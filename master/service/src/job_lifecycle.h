@@ -128,6 +128,8 @@ class JobLifecycle {
   // A finished job keeps only its status: the engine and the queues go.
   void Release(Job& job);
   void Checkpoint(Job& job);
+  // Enough new results since the job's last checkpoint for another (see the .cc).
+  static bool CheckpointWorthIt(const Job& job);
   void PublishJob(Job& job, const char* kind);
   // Logs what the journal lost (see Restore). Error: the store cannot be read.
   absl::Status ReportJournalLosses();
