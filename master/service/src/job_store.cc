@@ -185,8 +185,11 @@ std::int64_t CommittedWalFrames(const std::string& wal_path) {
 absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path) {
   const std::int64_t wal_frames_on_disk = CommittedWalFrames(path + "-wal");
   sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
+  // NOMUTEX: one thread owns the connection (see the header), so SQLite's per-call mutexes
+  // are pure cost (a few % of a result's journaling).
+  if (sqlite3_open_v2(path.c_str(), &db,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                      nullptr) != SQLITE_OK) {
     std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     return absl::UnavailableError(absl::StrCat("cannot open job store ", path, ": ", msg));
