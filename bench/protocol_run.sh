@@ -6,10 +6,11 @@
 # `shepherd experiment EXPERIMENT --master ...` into OUT_DIR/results and prints its wall time,
 # the CPU (every thread) and peak RSS of the master, each worker and the client, and the disk
 # used. BUILD (default build) names
-# the build tree; PORT (default 47911) the master's port.
+# the build tree; PORT (default 27911, below the ephemeral range, so that no TIME_WAIT
+# connection of a test holds it) the master's port.
 set -euo pipefail
 spec=$1; out=$2; shift 2
-B=${BUILD:-build}; port=${PORT:-47911}
+B=${BUILD:-build}; port=${PORT:-27911}
 rm -rf "$out"; mkdir -p "$out/state"
 "$B/master/shepherd-master" --listen "tcp://127.0.0.1:$port" --status "tcp://127.0.0.1:$((port + 1))" \
   --state-dir "$out/state" --log-level warn > "$out/master.log" 2>&1 &
