@@ -7,6 +7,7 @@ shepherd_test(service_master_test SOURCES master_test.cc LIBS ${SHEPHERD_SERVICE
               TIMEOUT 120)
 shepherd_test(service_worker_results_test SOURCES worker_results_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
+shepherd_test(service_ack_test SOURCES ack_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 # The master's parts on their own (private headers of master/service/src), no sockets or sleeps.
 foreach(part scheduler worker_registry message_table)
   shepherd_test(service_${part}_test SOURCES ${part}_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
