@@ -12,6 +12,7 @@
 #include "CLI/CLI.hpp"
 #include "shepherd/command_line/command_line.h"
 #include "shepherd/common/log.h"
+#include "shepherd/sim/numeric_platform.h"
 #include "shepherd/worker/worker.h"
 #include "spdlog/spdlog.h"
 
@@ -56,9 +57,18 @@ int main(int argc, char** argv) {
                  "this worker's key pair file (NAME.key of shepherd keygen; NAME.pub must be in "
                  "the master's allowed folder)")
       ->envname("SHEPHERD_CURVE_KEY");
+  bool print_platform = false;
+  app.add_flag("--numeric-platform", print_platform,
+               "print this machine's numeric platform (C library, maths variant, probe) and exit; "
+               "a master takes workers of one platform only (docs/determinism.md)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str();
   if (auto code = shepherd::command_line::Parse(app, argc, argv, "shepherd-worker")) return *code;
+  if (print_platform) {
+    std::cout << shepherd::sim::NumericPlatform() << "\n";
+    return EXIT_SUCCESS;
+  }
+  options.numeric_platform = shepherd::sim::NumericPlatform();
   options.prefetch = prefetch > 0 ? prefetch : (options.zero_cost ? 512 : 8);
   if (emulate_ms > 0) {
     // Sleeps, not spins: the thread stands for a core that simulates for N ms.

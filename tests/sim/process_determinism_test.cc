@@ -66,6 +66,39 @@ TEST(ProcessDeterminismTest, TwoProcessesSameSeedSameScoreAndTrace) {
   std::remove(c.c_str());
 }
 
+std::string WorkerBinary() {
+  const char* dir = std::getenv("SHEPHERD_BINARY_DIR");
+  return std::string(dir ? dir : ".") + "/worker/shepherd-worker";
+}
+
+// Why a master takes workers of one numeric platform only: glibc's FMA versions of its maths
+// functions (chosen on CPUs with FMA and AVX2) round differently from the SSE2 ones, and an
+// episode's trace shows it. GLIBC_TUNABLES turns the FMA versions off for one process, as a
+// CPU without FMA would; the worker's platform string must tell the two apart.
+TEST(ProcessDeterminismTest, TheNumericPlatformTellsMathsVariantsApart) {
+  int status = -1;
+  const std::string platform = RunCommand(WorkerBinary() + " --numeric-platform", &status);
+  ASSERT_EQ(status, 0) << platform;
+  EXPECT_EQ(platform.rfind("glibc ", 0), 0u) << platform;
+  EXPECT_EQ(RunCommand(WorkerBinary() + " --numeric-platform", &status), platform);
+  if (platform.find("maths fma,") == std::string::npos) {
+    GTEST_SKIP() << "this CPU does not select glibc's FMA maths: " << platform;
+  }
+  const std::string no_fma = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA ";
+  const std::string other = RunCommand(no_fma + WorkerBinary() + " --numeric-platform", &status);
+  ASSERT_EQ(status, 0) << other;
+  EXPECT_NE(other, platform);
+  const std::string a = TempPath("fma.csv"), b = TempPath("sse2.csv");
+  const std::string run = Binary() + " simulate --scenario aggregation-c2 --seed 5 --trace ";
+  RunCommand(run + a, &status);
+  ASSERT_EQ(status, 0);
+  RunCommand(no_fma + run + b, &status);
+  ASSERT_EQ(status, 0);
+  EXPECT_NE(ReadFile(a), ReadFile(b)) << "the maths variants gave the same trace";
+  std::remove(a.c_str());
+  std::remove(b.c_str());
+}
+
 TEST(ProcessDeterminismTest, BadInputIsOneLineAndNonZeroExit) {
   int status = 0;
   const std::string cmd = Binary() + " simulate --scenario herding-c9 --seed 1 2>&1";

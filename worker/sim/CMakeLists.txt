@@ -3,6 +3,6 @@
 shepherd_library(shepherd_sim
   SOURCES src/arena.cc src/world.cc src/physics.cc src/neighbour_grid.cc
           src/sensors.cc src/box2d_timer.cc src/placement.cc src/missions.cc
-          src/episode.cc
+          src/episode.cc src/numeric_platform.cc
   PUBLIC_LIBS shepherd_common absl::status absl::statusor
-  PRIVATE_LIBS box2d::box2d)
+  PRIVATE_LIBS box2d::box2d absl::str_format)
