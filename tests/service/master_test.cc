@@ -2,6 +2,7 @@
 #include "shepherd/service/master.h"
 
 #include <fstream>
+#include <optional>
 
 #include "gtest/gtest.h"
 #include "shepherd/service/job_store.h"
@@ -59,6 +60,38 @@ void ExpectSameAsInProcess(int workers, std::uint64_t shuffle) {
 
 TEST(MasterTest, OneWorkerGivesTheInProcessResult) { ExpectSameAsInProcess(1, 100); }
 TEST(MasterTest, ThreeWorkersGiveTheInProcessResult) { ExpectSameAsInProcess(3, 200); }
+
+// The first worker that names its numeric platform fixes it: one of another platform is
+// refused (its Run ends with the reason), one of the same platform or naming none joins.
+TEST(MasterTest, WorkersOfAnotherNumericPlatformAreRefused) {
+  const proto::JobSpec spec = test::SyntheticJob(120, 21);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 4);
+  const std::string dir = test::TempDir("master");
+  test::MasterThread master(test::FastMasterOptions(dir));
+  auto with_platform = [&](const std::string& platform, std::uint64_t shuffle) {
+    worker::WorkerOptions o = test::FastWorkerOptions(master.endpoint(), 1, shuffle);
+    o.numeric_platform = platform;
+    return o;
+  };
+  test::WorkerThread first(with_platform("glibc 2.36, maths fma, probe 1", 1));
+  Client client(master.endpoint(), 2000);
+  const std::uint64_t job = test::Submit(client, spec);
+  while (first.evaluations_run() < 5) std::this_thread::sleep_for(1ms);
+  test::WorkerThread other(with_platform("glibc 2.36, maths sse2, probe 2", 2));
+  const std::optional<absl::Status> refused = other.WaitForExit(10s);
+  ASSERT_TRUE(refused.has_value()) << "a worker of another platform was not refused";
+  EXPECT_EQ(refused->code(), absl::StatusCode::kFailedPrecondition) << *refused;
+  EXPECT_NE(refused->message().find("numeric platform 'glibc 2.36, maths sse2, probe 2'"),
+            std::string::npos) << *refused;
+  EXPECT_EQ(other.evaluations_run(), 0);
+  test::WorkerThread same(with_platform("glibc 2.36, maths fma, probe 1", 3));
+  test::WorkerThread unnamed(with_platform("", 4));
+  const proto::JobStatus s = test::WaitForJob(client, job, 30s);
+  EXPECT_EQ(s.state(), proto::JOB_DONE);
+  EXPECT_EQ(s.best().controller(), reference.best.controller);
+  EXPECT_FALSE(same.WaitForExit(0ms).has_value());
+  EXPECT_FALSE(unnamed.WaitForExit(0ms).has_value());
+}
 
 // Submits `spec` and expects ERROR_INVALID_ARGUMENT with one line holding `message`.
 void ExpectRefused(Client& client, const proto::JobSpec& spec, const std::string& message) {

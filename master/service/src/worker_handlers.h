@@ -18,6 +18,8 @@
 
 namespace shepherd::service {
 
+inline constexpr std::size_t kMaxNumericPlatformBytes = 256;
+
 class WorkerHandlers final : private BatchSink {
  public:
   // Every reference must outlive the object.
@@ -61,6 +63,7 @@ class WorkerHandlers final : private BatchSink {
   JobLifecycle& jobs_;
   Scheduler& scheduler_;
   StatusPublisher& publisher_;
+  std::string numeric_platform_;  // the first worker's (Hello.numeric_platform); empty: none yet
 };
 
 }  // namespace shepherd::service

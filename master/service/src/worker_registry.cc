@@ -29,6 +29,7 @@ Worker& WorkerRegistry::Add(const std::string& identity, const proto::Hello& hel
   w.info.set_hostname(hello.hostname());
   w.info.set_threads(hello.threads());
   w.info.set_zero_cost(hello.zero_cost());
+  w.info.set_numeric_platform(hello.numeric_platform());
   w.info.set_connected_unix_ms(now_unix_ms);
   w.credit = std::min<std::int64_t>(hello.slots(), kMaxCredit);
   w.repeated_controllers = hello.repeated_controllers();

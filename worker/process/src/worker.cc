@@ -193,6 +193,7 @@ void Worker::Impl::SendHello() {
   gethostname(host, sizeof(host) - 1);
   h->set_hostname(host);
   h->set_zero_cost(options_.zero_cost);
+  h->set_numeric_platform(options_.numeric_platform);
   h->set_repeated_controllers(true);
   Send(hello);
   last_hello_ms_ = NowMs();
@@ -366,6 +367,15 @@ void Worker::Impl::HandleMessage(proto::Envelope& e, std::int64_t now) {
         spdlog::error("worker {}: the master refuses this worker: {}", worker_id_,
                       e.error().message());
         fatal_ = absl::PermissionDeniedError(
+            absl::StrCat("the master at ", options_.master_endpoint, " refuses this worker: ",
+                         e.error().message()));
+        return;
+      }
+      if (e.error().code() == proto::ERROR_INCOMPATIBLE) {
+        // Its scores would differ from the other workers': it must not take part.
+        spdlog::error("worker {}: the master refuses this worker: {}", worker_id_,
+                      e.error().message());
+        fatal_ = absl::FailedPreconditionError(
             absl::StrCat("the master at ", options_.master_endpoint, " refuses this worker: ",
                          e.error().message()));
         return;

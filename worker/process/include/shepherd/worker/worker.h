@@ -57,6 +57,9 @@ struct WorkerOptions {
   int initial_backoff_ms = 100;
   int max_backoff_ms = 4000;
   EvaluateFn evaluate;        // empty: Simulate, stoppable (or ZeroCostEvaluator())
+  // Sent in Hello (sim::NumericPlatform() in shepherd-worker); a master with workers of
+  // another platform refuses this one and Run returns FailedPrecondition. Empty: unchecked.
+  std::string numeric_platform;
   shepherd::CurveClientKeys curve;  // enabled: the connection is a CURVE client of the master
 };
 
