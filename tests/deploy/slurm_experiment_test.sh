@@ -40,13 +40,15 @@ export SHEPHERD_MASTER_HOST=127.0.0.1 SHEPHERD_MOVE_PORT=1
 # Below the ephemeral range (32768-60999) and the local cluster's ports' top (31999), with room
 # for the moved master's ports (+2 a restart, status +1).
 port=$(( 20000 + RANDOM % 11000 ))
-# 2 scenarios x 4 methods x 2 runs = 16 runs, 8 of them design runs of 500 simulations.
+# 2 scenarios x 4 methods x 2 runs = 16 runs, 8 of them design runs of 1 500 simulations: long
+# enough (about 1.5 min) that every kill and requeue happens well before the end, now that the
+# simulator is fast (at 500 the experiment ended before the killed worker's job ran again).
 cat > "$work/test.txtpb" <<SPEC
 name: "slurm-exp-test"
 seed: 11
 scenarios: ["aggregation-c1", "herding-c1"]
 runs: 2
-budget: 500
+budget: 1500
 frace { iterations: 2 }
 evolution { population: 10 elites: 2 seeds_per_generation: 2 }
 SPEC
@@ -66,10 +68,10 @@ client=$(awk '$1 == "client" {print $2}' <<< "$ids")
 state_of() { scontrol show job "$1" -o 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -1 | cut -d= -f2; }
 rows() { local n=1; [[ -f "$exp/results/designs.csv" ]] && n=$(wc -l < "$exp/results/designs.csv"); echo $(( n > 0 ? n - 1 : 0 )); }
 elapsed() { echo $(( $(date +%s) - start )); }
-wait_for() {  # wait_for WHAT CONDITION...: up to 300 s from the start of the test
+wait_for() {  # wait_for WHAT CONDITION...: up to 480 s from the start of the test
   local what=$1; shift
   until "$@"; do
-    (( $(elapsed) < 300 )) || fail "timed out waiting for $what"
+    (( $(elapsed) < 480 )) || fail "timed out waiting for $what"
     sleep 1
   done
 }
