@@ -362,22 +362,17 @@ void Worker::Impl::HandleMessage(proto::Envelope& e, std::int64_t now) {
         }
         return;
       }
-      if (e.error().code() == proto::ERROR_PERMISSION_DENIED) {
-        // Retrying cannot help: the key has to change.
+      if (e.error().code() == proto::ERROR_PERMISSION_DENIED ||
+          e.error().code() == proto::ERROR_INCOMPATIBLE) {
+        // Retrying cannot help: the key has to change, or this worker's scores would differ
+        // from the other workers' (its numeric platform).
         spdlog::error("worker {}: the master refuses this worker: {}", worker_id_,
                       e.error().message());
-        fatal_ = absl::PermissionDeniedError(
-            absl::StrCat("the master at ", options_.master_endpoint, " refuses this worker: ",
-                         e.error().message()));
-        return;
-      }
-      if (e.error().code() == proto::ERROR_INCOMPATIBLE) {
-        // Its scores would differ from the other workers': it must not take part.
-        spdlog::error("worker {}: the master refuses this worker: {}", worker_id_,
-                      e.error().message());
-        fatal_ = absl::FailedPreconditionError(
-            absl::StrCat("the master at ", options_.master_endpoint, " refuses this worker: ",
-                         e.error().message()));
+        const std::string why = absl::StrCat("the master at ", options_.master_endpoint,
+                                             " refuses this worker: ", e.error().message());
+        fatal_ = e.error().code() == proto::ERROR_PERMISSION_DENIED
+                     ? absl::PermissionDeniedError(why)
+                     : absl::FailedPreconditionError(why);
         return;
       }
       spdlog::warn("worker: master reports {}: {}", proto::ErrorCode_Name(e.error().code()),
