@@ -152,6 +152,52 @@ TEST(JobStoreTest, EvaluationPagesStartAtTheirFirstIdAndKeepOrder) {
   EXPECT_EQ((*first)[0].worker, "w1");
 }
 
+// Large batches go in as multi-row statements plus one-row ones for the rest: every row of
+// every size of batch is stored exactly once, field for field, duplicates within the batch
+// and of earlier rows included.
+TEST(JobStoreTest, BatchesOfEverySizeStoreEveryRowOnce) {
+  auto store = JobStore::Open(test::TempDir("store") + "/jobs.db");
+  ASSERT_TRUE(store.ok());
+  std::uint64_t next = 1;
+  std::vector<EvaluationRecord> expected;
+  for (int size : {1, 15, 16, 17, 33, 48, 100}) {
+    std::vector<EvaluationRecord> batch;
+    for (int k = 0; k < size; ++k) {
+      EvaluationRecord r = Record(1, next, 0.001 * static_cast<double>(next));
+      r.worker = "worker-" + std::to_string(next % 3);
+      ++next;
+      batch.push_back(r);
+      expected.push_back(r);
+    }
+    // A repeat of a row of this batch and of the very first row: both ignored.
+    EvaluationRecord again = batch.front();
+    again.cost = 99.0;
+    batch.insert(batch.begin() + size / 2 + 1, again);
+    EvaluationRecord first = expected.front();
+    first.cost = 98.0;
+    batch.push_back(first);
+    ASSERT_TRUE((*store)->AppendEvaluations(batch).ok()) << size;
+  }
+  auto loaded = (*store)->LoadEvaluations(1);
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_EQ(loaded->size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const EvaluationRecord& a = (*loaded)[i];
+    const EvaluationRecord& b = expected[i];
+    EXPECT_EQ(a.evaluation_id, b.evaluation_id);
+    EXPECT_EQ(a.candidate, b.candidate);
+    EXPECT_EQ(a.instance_index, b.instance_index);
+    EXPECT_EQ(a.instance, b.instance);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.cost, b.cost) << a.evaluation_id;
+    EXPECT_EQ(a.score, b.score);
+    EXPECT_EQ(a.worker, b.worker);
+    EXPECT_EQ(a.wall_seconds, b.wall_seconds);
+    EXPECT_EQ(a.finished_unix_ms, b.finished_unix_ms);
+    EXPECT_EQ(a.controller, b.controller);
+  }
+}
+
 TEST(JobStoreTest, CheckpointsReplaceEachOtherAndKeepBinaryData) {
   std::string dir = test::TempDir("store");
   auto store = JobStore::Open(dir + "/jobs.db");

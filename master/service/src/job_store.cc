@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/text_format.h"
 #include "shepherd/common/evaluations_csv.h"
+#include "src/wal_frames.h"
 
 namespace shepherd::service {
 namespace {
@@ -150,34 +150,35 @@ EvaluationRecord EvaluationFromRow(sqlite3_stmt* s) {
   return r;
 }
 
-std::uint32_t BigEndian32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-         std::uint32_t{p[3]};
+// Evaluation rows a multi-row INSERT carries: SQLite's cost of a statement (start, halt,
+// reset) is then paid once for many rows, about a fifth of a one-row INSERT's instructions.
+constexpr int kRowsPerInsert = 16;
+constexpr int kEvaluationColumns = 11;
+
+std::string InsertEvaluationsSql(int rows) {
+  std::string sql =
+      "INSERT OR IGNORE INTO evaluations (job_id, evaluation_id, candidate, instance_index, "
+      "instance, seed, cost, score, worker, wall_seconds, finished_unix_ms) VALUES ";
+  for (int r = 0; r < rows; ++r) sql += r == 0 ? "(?,?,?,?,?,?,?,?,?,?,?)" : ",(?,?,?,?,?,?,?,?,?,?,?)";
+  return sql;
 }
 
-// The committed frames of the write-ahead log at `wal_path` as the file holds them (the WAL
-// format of sqlite.org/fileformat.html): frames carrying the header's salts, up to the last
-// commit frame among them. SQLite keeps only those before the first damaged frame; the
-// difference is what a torn log lost. 0 if there is no usable log.
-std::int64_t CommittedWalFrames(const std::string& wal_path) {
-  std::ifstream in(wal_path, std::ios::binary);
-  unsigned char header[32];
-  if (!in.read(reinterpret_cast<char*>(header), sizeof(header))) return 0;
-  const std::uint32_t magic = BigEndian32(header);
-  const std::uint32_t page_size = BigEndian32(header + 8);
-  if ((magic != 0x377f0682 && magic != 0x377f0683) || page_size < 512 || page_size > 65536 ||
-      (page_size & (page_size - 1)) != 0) {
-    return 0;
-  }
-  std::int64_t committed = 0;
-  unsigned char frame[24];
-  for (std::int64_t i = 0;; ++i) {
-    in.seekg(32 + i * (24 + static_cast<std::int64_t>(page_size)));
-    if (!in.read(reinterpret_cast<char*>(frame), sizeof(frame))) break;
-    const bool ours = std::memcmp(frame + 8, header + 16, 8) == 0;
-    if (ours && BigEndian32(frame + 4) != 0) committed = i + 1;
-  }
-  return committed;
+// Binds `r` as the row whose first parameter is `first` (1-based) of an InsertEvaluationsSql
+// statement. The texts are bound without a copy: they must outlive the statement's step.
+void BindEvaluation(sqlite3_stmt* e, int first, const EvaluationRecord& r) {
+  sqlite3_bind_int64(e, first, ToSql(r.job_id));
+  sqlite3_bind_int64(e, first + 1, ToSql(r.evaluation_id));
+  sqlite3_bind_int64(e, first + 2, ToSql(r.candidate));
+  sqlite3_bind_int(e, first + 3, r.instance_index);
+  sqlite3_bind_text(e, first + 4, r.instance.data(), static_cast<int>(r.instance.size()),
+                    SQLITE_STATIC);
+  sqlite3_bind_int64(e, first + 5, ToSql(r.seed));
+  sqlite3_bind_double(e, first + 6, r.cost);
+  sqlite3_bind_double(e, first + 7, r.score);
+  sqlite3_bind_text(e, first + 8, r.worker.data(), static_cast<int>(r.worker.size()),
+                    SQLITE_STATIC);
+  sqlite3_bind_double(e, first + 9, r.wall_seconds);
+  sqlite3_bind_int64(e, first + 10, r.finished_unix_ms);
 }
 
 }  // namespace
@@ -212,12 +213,12 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
   }
   if (absl::Status st = store->Exec(kSchema); !st.ok()) return st;
   if (absl::Status st = store->AddOwnerColumn(); !st.ok()) return st;
-  auto ins = store->Prepare(
-      "INSERT OR IGNORE INTO evaluations (job_id, evaluation_id, candidate, instance_index, "
-      "instance, seed, cost, score, worker, wall_seconds, finished_unix_ms) "
-      "VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  auto ins = store->Prepare(InsertEvaluationsSql(1).c_str());
   if (!ins.ok()) return ins.status();
   store->insert_evaluation_ = *ins;
+  auto many = store->Prepare(InsertEvaluationsSql(kRowsPerInsert).c_str());
+  if (!many.ok()) return many.status();
+  store->insert_evaluations_ = *many;
   auto cand = store->Prepare(
       "INSERT OR IGNORE INTO candidates (job_id, candidate, controller) VALUES (?,?,?)");
   if (!cand.ok()) return cand.status();
@@ -233,6 +234,7 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
 
 JobStore::~JobStore() {
   sqlite3_finalize(insert_evaluation_);
+  sqlite3_finalize(insert_evaluations_);
   sqlite3_finalize(insert_candidate_);
   sqlite3_finalize(begin_);
   sqlite3_finalize(commit_);
@@ -403,43 +405,39 @@ absl::StatusOr<proto::JobStatus> JobStore::GetJob(std::uint64_t job_id) {
 absl::Status JobStore::AppendEvaluations(std::span<const EvaluationRecord> records) {
   if (records.empty()) return absl::OkStatus();
   if (absl::Status st = Step(begin_, "begin"); !st.ok()) return st;
+  auto fail = [this](absl::string_view what) {
+    absl::Status err = Error(what);
+    Exec("ROLLBACK").IgnoreError();
+    return err;
+  };
   for (const EvaluationRecord& r : records) {
     // An empty controller: the candidate's controller was stored with an earlier evaluation.
-    if (!r.controller.empty()) {
-      sqlite3_stmt* c = insert_candidate_;
-      sqlite3_reset(c);
-      sqlite3_bind_int64(c, 1, ToSql(r.job_id));
-      sqlite3_bind_int64(c, 2, ToSql(r.candidate));
-      sqlite3_bind_text(c, 3, r.controller.data(), static_cast<int>(r.controller.size()),
-                        SQLITE_STATIC);
-      if (sqlite3_step(c) != SQLITE_DONE) {
-        absl::Status err = Error("insert candidate");
-        Exec("ROLLBACK").IgnoreError();
-        return err;
-      }
-    }
+    if (r.controller.empty()) continue;
+    sqlite3_stmt* c = insert_candidate_;
+    sqlite3_reset(c);
+    sqlite3_bind_int64(c, 1, ToSql(r.job_id));
+    sqlite3_bind_int64(c, 2, ToSql(r.candidate));
+    sqlite3_bind_text(c, 3, r.controller.data(), static_cast<int>(r.controller.size()),
+                      SQLITE_STATIC);
+    if (sqlite3_step(c) != SQLITE_DONE) return fail("insert candidate");
+  }
+  // Rows kRowsPerInsert at a time, the rest one by one (the table's order is its key's).
+  std::size_t i = 0;
+  for (; records.size() - i >= kRowsPerInsert; i += kRowsPerInsert) {
+    sqlite3_stmt* e = insert_evaluations_;
+    sqlite3_reset(e);
+    for (int k = 0; k < kRowsPerInsert; ++k) BindEvaluation(e, 1 + k * kEvaluationColumns, records[i + k]);
+    if (sqlite3_step(e) != SQLITE_DONE) return fail("insert evaluations");
+  }
+  for (; i < records.size(); ++i) {
     sqlite3_stmt* e = insert_evaluation_;
     sqlite3_reset(e);
-    sqlite3_bind_int64(e, 1, ToSql(r.job_id));
-    sqlite3_bind_int64(e, 2, ToSql(r.evaluation_id));
-    sqlite3_bind_int64(e, 3, ToSql(r.candidate));
-    sqlite3_bind_int(e, 4, r.instance_index);
-    sqlite3_bind_text(e, 5, r.instance.data(), static_cast<int>(r.instance.size()),
-                      SQLITE_STATIC);
-    sqlite3_bind_int64(e, 6, ToSql(r.seed));
-    sqlite3_bind_double(e, 7, r.cost);
-    sqlite3_bind_double(e, 8, r.score);
-    sqlite3_bind_text(e, 9, r.worker.data(), static_cast<int>(r.worker.size()), SQLITE_STATIC);
-    sqlite3_bind_double(e, 10, r.wall_seconds);
-    sqlite3_bind_int64(e, 11, r.finished_unix_ms);
-    if (sqlite3_step(e) != SQLITE_DONE) {
-      absl::Status err = Error("insert evaluation");
-      Exec("ROLLBACK").IgnoreError();
-      return err;
-    }
+    BindEvaluation(e, 1, records[i]);
+    if (sqlite3_step(e) != SQLITE_DONE) return fail("insert evaluation");
   }
   sqlite3_reset(insert_candidate_);
   sqlite3_reset(insert_evaluation_);
+  sqlite3_reset(insert_evaluations_);
   if (absl::Status st = Step(commit_, "commit"); !st.ok()) {
     Exec("ROLLBACK").IgnoreError();
     return st;

@@ -112,7 +112,8 @@ class JobStore {
 
   sqlite3* db_;
   std::int64_t wal_frames_dropped_ = 0;
-  sqlite3_stmt* insert_evaluation_ = nullptr;
+  sqlite3_stmt* insert_evaluation_ = nullptr;   // one row
+  sqlite3_stmt* insert_evaluations_ = nullptr;  // kRowsPerInsert rows (job_store.cc)
   sqlite3_stmt* insert_candidate_ = nullptr;
   sqlite3_stmt* begin_ = nullptr;   // BEGIN IMMEDIATE / COMMIT, prepared once: one pair a
   sqlite3_stmt* commit_ = nullptr;  // result message is the master's hottest SQL
