@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "google/protobuf/arena.h"
 #include "shepherd/wire/wire.h"
 
 namespace shepherd::service {
@@ -48,9 +49,13 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
   }
   if (order.empty()) return;
   std::rotate(order.begin(), order.begin() + (cursor_++ % order.size()), order.end());
+  // The round's batches live on one arena: their thousands of small messages and strings are
+  // allocated by bumping a pointer and freed at once when the round ends (a sink that keeps a
+  // batch copies it).
+  google::protobuf::Arena arena;
   // A batch being filled, and the last controller written into it in full.
   struct Open {
-    proto::Envelope e;
+    proto::Envelope* e = nullptr;
     const std::string* last_controller = nullptr;
   };
   std::map<std::pair<Worker*, JobQueue*>, Open> batches;
@@ -101,12 +106,14 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
     if (job == nullptr) break;
     job->queue.pop_front();
     Open& open = batches[{w, job}];
-    proto::Envelope& e = open.e;
+    if (open.e == nullptr) {
+      open.e = google::protobuf::Arena::CreateMessage<proto::Envelope>(&arena);
+      *open.e = wire::NewEnvelope();
+      open.last_controller = nullptr;
+    }
+    proto::Envelope& e = *open.e;
     proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
     if (batch->evaluations_size() == 0) {
-      e = wire::NewEnvelope();
-      open.last_controller = nullptr;
-      batch = e.mutable_evaluation_batch();
       batch->set_job_id(job->job_id);
       batch->set_batch_id(next_batch_id_++);
       *batch->mutable_simulation() = job->simulation;
@@ -135,7 +142,7 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
       batches.erase({w, job});
     }
   }
-  for (auto& [key, open] : batches) send(*key.first, *key.second, open.e);
+  for (auto& [key, open] : batches) send(*key.first, *key.second, *open.e);
 }
 
 }  // namespace shepherd::service
