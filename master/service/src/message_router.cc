@@ -1,5 +1,6 @@
 #include "src/message_router.h"
 
+#include "google/protobuf/arena.h"
 #include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
 #include "src/fmt_absl.h"
@@ -92,10 +93,12 @@ void MessageRouter::Handle(const std::vector<zmq::message_t>& parts) {
     return;
   }
   proto::ErrorCode code;
-  auto envelope = wire::Decode(in.payload, &code);
-  if (!envelope.ok()) {
-    if (log_.Allowed()) spdlog::warn("master: dropped a frame: {}", envelope.status().message());
-    transport_.Send(in.identity, in.req_style, wire::MakeError(code, envelope.status().message()));
+  // Parsed on an arena: a result message's many small messages are freed at once.
+  google::protobuf::Arena arena;
+  proto::Envelope* envelope = google::protobuf::Arena::CreateMessage<proto::Envelope>(&arena);
+  if (absl::Status st = wire::DecodeInto(in.payload, envelope, &code); !st.ok()) {
+    if (log_.Allowed()) spdlog::warn("master: dropped a frame: {}", st.message());
+    transport_.Send(in.identity, in.req_style, wire::MakeError(code, st.message()));
     return;
   }
   const std::string peer = PeerName(parts.back(), in.identity);

@@ -27,7 +27,7 @@ absl::Status RestoreControllers(proto::EvaluationBatch& batch) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code) {
+absl::Status DecodeInto(std::string_view frame, proto::Envelope* out, proto::ErrorCode* code) {
   *code = proto::ERROR_UNSPECIFIED;
   if (frame.size() > kMaxMessageBytes) {
     *code = proto::ERROR_TOO_LARGE;
@@ -39,7 +39,7 @@ absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode*
     *code = proto::ERROR_MALFORMED;
     return absl::InvalidArgumentError("empty frame");
   }
-  proto::Envelope e;
+  proto::Envelope& e = *out;
   if (!e.ParseFromArray(frame.data(), static_cast<int>(frame.size()))) {
     *code = proto::ERROR_MALFORMED;
     return absl::InvalidArgumentError(
@@ -55,6 +55,12 @@ absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode*
     *code = proto::ERROR_MALFORMED;
     return absl::InvalidArgumentError("envelope without a message body");
   }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code) {
+  proto::Envelope e;
+  if (absl::Status st = DecodeInto(frame, &e, code); !st.ok()) return st;
   return e;
 }
 

@@ -30,6 +30,9 @@ std::string Encode(const proto::Envelope& envelope);
 // Parses and checks one frame. Errors (with the ErrorCode to send back in `*code`):
 // too large, not an Envelope, wrong version, no body.
 absl::StatusOr<proto::Envelope> Decode(std::string_view frame, proto::ErrorCode* code);
+// Decode into `*out` (which may live on a protobuf arena; it is overwritten). The same checks
+// and errors; on an error `*out` holds whatever was parsed and must not be used.
+absl::Status DecodeInto(std::string_view frame, proto::Envelope* out, proto::ErrorCode* code);
 
 // A worker's side of Evaluation.same_controller: fills each left-out controller in with the
 // previous evaluation's, in place. Error (the batch is left as it is): a batch's first
