@@ -110,7 +110,9 @@ bool Transport::Receive(std::vector<zmq::message_t>& parts) {
 }
 
 bool Transport::Send(const std::string& identity, bool req_style, const proto::Envelope& e) {
-  std::string payload = wire::Encode(e);
+  // Encoded straight into the message ZeroMQ sends (no string, no copy).
+  zmq::message_t payload(wire::EncodedSize(e));
+  wire::EncodeInto(e, payload.data());
   try {
     // ROUTER_MANDATORY: the identity frame is refused (EAGAIN, or EHOSTUNREACH for a peer that
     // is gone) when the message cannot be queued; once it is accepted, the rest is too.
@@ -121,7 +123,7 @@ bool Transport::Send(const std::string& identity, bool req_style, const proto::E
       return false;
     }
     if (req_style) router_.send(zmq::message_t(), zmq::send_flags::sndmore);
-    router_.send(zmq::buffer(payload), zmq::send_flags::dontwait);
+    router_.send(payload, zmq::send_flags::dontwait);
   } catch (const zmq::error_t& err) {
     ++dropped_replies_;
     spdlog::debug("master: send failed: {}", err.what());

@@ -13,6 +13,12 @@ proto::Envelope NewEnvelope(std::uint64_t request_id) {
 
 std::string Encode(const proto::Envelope& envelope) { return envelope.SerializeAsString(); }
 
+std::size_t EncodedSize(const proto::Envelope& envelope) { return envelope.ByteSizeLong(); }
+
+void EncodeInto(const proto::Envelope& envelope, void* out) {
+  envelope.SerializeWithCachedSizesToArray(static_cast<std::uint8_t*>(out));
+}
+
 absl::Status RestoreControllers(proto::EvaluationBatch& batch) {
   if (batch.evaluations_size() > 0 && batch.evaluations(0).same_controller()) {
     return absl::InvalidArgumentError(absl::StrCat(

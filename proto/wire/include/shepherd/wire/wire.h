@@ -26,6 +26,11 @@ inline constexpr std::int64_t kHardMaxMessageBytes = 64ll << 20;
 proto::Envelope NewEnvelope(std::uint64_t request_id = 0);
 
 std::string Encode(const proto::Envelope& envelope);
+// Encode without the string: EncodedSize first (it also caches the sizes the encoding uses,
+// so `envelope` must not change in between), then EncodeInto a buffer of exactly that many
+// bytes (a ZeroMQ message, sent without another copy).
+std::size_t EncodedSize(const proto::Envelope& envelope);
+void EncodeInto(const proto::Envelope& envelope, void* out);
 
 // Parses and checks one frame. Errors (with the ErrorCode to send back in `*code`):
 // too large, not an Envelope, wrong version, no body.
