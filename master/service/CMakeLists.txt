@@ -10,5 +10,6 @@ shepherd_library(shepherd_service
           src/server_security.cc src/wal_frames.cc
   PUBLIC_LIBS shepherd_wire shepherd_curve shepherd_job shepherd_proto shepherd_common
               shepherd_engine cppzmq SQLite::SQLite3 absl::status absl::statusor absl::strings
-              absl::str_format spdlog::spdlog)
+              absl::str_format absl::btree absl::flat_hash_set absl::node_hash_map
+              spdlog::spdlog)
 target_include_directories(shepherd_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

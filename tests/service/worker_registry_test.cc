@@ -120,7 +120,7 @@ TEST(WorkerRegistryTest, InfoShowsInFlightAndSilenceOnTheClock) {
   EXPECT_EQ(info.last_seen_ms_ago(), 42);
   EXPECT_EQ(info.connected_unix_ms(), 1700000000000);
   registry.ForgetJob(1);
-  EXPECT_EQ(w.in_flight, (std::set<std::pair<std::uint64_t, std::uint64_t>>{{2, 1}}));
+  EXPECT_EQ(w.in_flight, (absl::btree_set<std::pair<std::uint64_t, std::uint64_t>>{{2, 1}}));
 }
 
 }  // namespace

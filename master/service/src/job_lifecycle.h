@@ -18,10 +18,10 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
+#include "absl/container/flat_hash_set.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "shepherd/common/clock.h"
@@ -42,7 +42,7 @@ struct Job {
   JobQueue work;
   // Results journaled before a restart that the restored engine has not seen yet.
   std::unordered_map<std::uint64_t, EvaluationRecord> stored;
-  std::unordered_set<std::uint64_t> candidates_journaled;  // controller text already stored
+  absl::flat_hash_set<std::uint64_t> candidates_journaled;  // controller text already stored
   std::int64_t last_checkpoint_ms = 0;
   std::int64_t results_at_checkpoint = -1;
   std::int64_t last_progress_ms = 0;
@@ -143,7 +143,7 @@ class JobLifecycle {
   StoppedListener stopped_;
   std::map<std::uint64_t, Job> jobs_;  // unfinished jobs (and finished ones of this session)
   std::vector<EvaluationRecord> staged_;  // StageResults' results, not journaled yet
-  std::set<std::pair<std::uint64_t, std::uint64_t>> staged_keys_;  // their (job, evaluation)
+  absl::flat_hash_set<std::pair<std::uint64_t, std::uint64_t>> staged_keys_;  // their (job, evaluation)
   absl::Status fatal_;
 };
 

@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <deque>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "absl/container/node_hash_map.h"
 #include "shepherd/engine/engine.h"
 #include "shepherd/protocol.pb.h"
 #include "src/worker_registry.h"
@@ -32,7 +32,7 @@ struct Outstanding {
 struct JobQueue {
   std::uint64_t job_id = 0;
   proto::SimulationSettings simulation;  // sent with every batch
-  std::unordered_map<std::uint64_t, Outstanding> outstanding;
+  absl::node_hash_map<std::uint64_t, Outstanding> outstanding;  // nodes: pointers stay valid
   std::deque<std::uint64_t> queue;  // ids waiting for a worker (may hold stale ids)
   std::int64_t in_flight = 0;       // outstanding evaluations a worker holds
   std::int64_t dispatched = 0;      // evaluations sent to workers, ever

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "absl/container/btree_set.h"
 #include "shepherd/protocol.pb.h"
 
 namespace shepherd::service {
@@ -24,7 +25,9 @@ struct Worker {
   std::int64_t credit = 0;
   std::int64_t last_seen_ms = 0;  // last message received from it
   std::int64_t last_sent_ms = 0;  // last message sent to it
-  std::set<std::pair<std::uint64_t, std::uint64_t>> in_flight;  // (job, evaluation)
+  // (job, evaluation), ordered (given back in order when the worker leaves); a B-tree: one
+  // insert and one erase per evaluation without a node allocation each.
+  absl::btree_set<std::pair<std::uint64_t, std::uint64_t>> in_flight;
   proto::ResultAck pending_ack;  // journaled results not yet acknowledged to the worker
   bool repeated_controllers = false;  // its Hello: it takes Evaluation.same_controller
 };
