@@ -5,6 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "shepherd/engine/job_config.h"
 #include "spdlog/spdlog.h"
+#include "src/checkpoint_rule.h"
 #include "src/fmt_absl.h"
 
 namespace shepherd::service {
@@ -357,12 +358,7 @@ void JobLifecycle::Timers(std::int64_t now) {
 }
 
 bool JobLifecycle::CheckpointWorthIt(const Job& job) {
-  // An engine's state grows with its results (an F-race state is its log of results), so a
-  // checkpoint every interval would cost O(results) each time, O(results^2) over a job. Waiting
-  // for a quarter more results than the last checkpoint held keeps the total O(results) and
-  // leaves at most that quarter to replay from the journal after a crash.
-  const std::int64_t since = job.status.results() - job.results_at_checkpoint;
-  return since > 0 && since >= job.results_at_checkpoint / 4;
+  return service::CheckpointWorthIt(job.status.results(), job.results_at_checkpoint);
 }
 
 std::int64_t JobLifecycle::NextDue(std::int64_t due) const {
