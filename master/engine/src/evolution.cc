@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -204,7 +205,11 @@ class EvolutionEngine : public Engine {
   }
 
   void StartGeneration() {
-    genome_cache_.clear();
+    // The elites carry over with their ids and genomes: their lines stay formatted (a fifth of
+    // the formatting, which is most of the engine's work); the others' are dropped.
+    std::unordered_set<std::uint64_t> alive;
+    for (const auto& ind : state_.population()) alive.insert(ind.id());
+    std::erase_if(genome_cache_, [&](const auto& entry) { return !alive.count(entry.first); });
     Rng rng = LoadRng();
     state_.set_generation(state_.generation() + 1);
     state_.clear_seeds();
