@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
 
 namespace shepherd::irace {
 
@@ -37,33 +36,48 @@ double FromChars(std::string_view text) {
 // is, x is not a power of two), so the precision the search below finds is d, its %e exponent
 // is s's, and the fixed text has s's digits.
 namespace {
-std::optional<std::string> FormatShortDecimal(double x) {
+// Writes that text into *out (no allocation beyond the string's own) and returns true, or
+// returns false for the other values. This needs no x == %.15g(x) check: a shortest text of
+// at most 15 digits implies it.
+bool FormatShortDecimal(double x, std::string* out) {
   if (std::fabs(x) < 1e15 && x == std::trunc(x)) {  // an integer: %.0f prints it exactly
-    char out[24];
-    const std::to_chars_result r = std::to_chars(out, out + sizeof out, static_cast<long long>(x));
-    return std::string(out, r.ptr);
+    char buf[24];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(x));
+    out->assign(buf, r.ptr);
+    return true;
   }
   int binary_exponent = 0;
-  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return std::nullopt;  // a power of two
+  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return false;  // a power of two
   char buf[64];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
-  const std::string_view text(buf, static_cast<size_t>(r.ptr - buf));
-  const size_t e = text.find('e');
-  std::string digits;
-  for (char c : text.substr(0, e)) {
-    if (c >= '0' && c <= '9') digits += c;
+  char digits[32];  // a shortest text has at most 17 digits
+  int d = 0;
+  const char* p = buf;
+  for (; p < r.ptr && *p != 'e'; ++p) {
+    if (*p >= '0' && *p <= '9' && d < static_cast<int>(sizeof digits)) digits[d++] = *p;
   }
-  const int d = static_cast<int>(digits.size());
-  const int exponent = std::atoi(std::string(text.substr(e + 1)).c_str());
-  if (d > 15 || exponent > d - 1) return std::nullopt;  // 16-17 digits, or a large integer
-  std::string out = x < 0 ? "-" : "";
+  if (p == r.ptr) return false;
+  ++p;  // the exponent: e[+-]dd
+  const bool negative = p < r.ptr && *p == '-';
+  if (p < r.ptr && (*p == '-' || *p == '+')) ++p;
+  int exponent = 0;
+  for (; p < r.ptr; ++p) exponent = exponent * 10 + (*p - '0');
+  if (negative) exponent = -exponent;
+  if (d > 15 || exponent > d - 1) return false;  // 16-17 digits, or a large integer
+  out->clear();
+  if (x < 0) *out += '-';
   if (exponent >= 0) {
-    out += digits.substr(0, static_cast<size_t>(exponent + 1));
-    if (exponent + 1 < d) out += "." + digits.substr(static_cast<size_t>(exponent + 1));
+    out->append(digits, static_cast<size_t>(exponent + 1));
+    if (exponent + 1 < d) {
+      *out += '.';
+      out->append(digits + exponent + 1, static_cast<size_t>(d - exponent - 1));
+    }
   } else {
-    out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+    *out += "0.";
+    out->append(static_cast<size_t>(-exponent - 1), '0');
+    out->append(digits, static_cast<size_t>(d));
   }
-  return out;
+  return true;
 }
 }  // namespace
 
@@ -71,12 +85,15 @@ std::string FormatNumberR(double x) {
   if (std::isnan(x)) return "NA";
   if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
   if (x == 0.0) return "0";
+  {
+    std::string text;
+    if (FormatShortDecimal(x, &text)) return text;  // the usual value, without the search
+  }
   char buf[64];
   const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
   int first = 1;  // the first precision worth trying
   if (x == target) {
-    if (std::optional<std::string> text = FormatShortDecimal(x)) return *std::move(text);
     // x has a decimal text of at most 15 digits (sampled values are rounded): no precision
     // below the digits of its shortest exact text gives x back, so the search starts there.
     const std::to_chars_result shortest =
