@@ -264,4 +264,103 @@ Value Condition::Evaluate(const std::vector<Parameter>& params,
   return Value::Na();
 }
 
+
+void Condition::Compile(const std::vector<Parameter>& params) {
+  std::vector<std::string> names;
+  CollectVariables(names);
+  if (names.size() != 1) return;
+  int v = -1;
+  const std::function<void(const Condition&)> find = [&](const Condition& e) {
+    if (e.op == Op::kVariable) v = e.variable;
+    for (const auto& a : e.args) find(*a);
+  };
+  find(*this);
+  if (v < 0 || v >= static_cast<int>(params.size())) return;
+  const Parameter& p = params[v];
+  double base = 0, count = 0;
+  if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+    count = static_cast<double>(p.values.size());
+  } else if (p.type == ParameterType::kInteger && !p.lower_expr && !p.upper_expr &&
+             std::isfinite(p.lower) && std::isfinite(p.upper)) {
+    base = p.lower;
+    count = p.upper - p.lower + 1;
+  }
+  if (!(count >= 1 && count <= kMaxTable)) return;
+  Configuration config(params.size(), kInactive);
+  std::vector<signed char> truth(static_cast<size_t>(count));
+  for (size_t k = 0; k < truth.size(); ++k) {
+    config[v] = base + static_cast<double>(k);
+    truth[k] = static_cast<signed char>(EvaluateTruth(params, config));
+  }
+  config[v] = kInactive;
+  table_na = static_cast<signed char>(EvaluateTruth(params, config));
+  table = std::move(truth);
+  table_base = base;
+  table_variable = v;
+}
+
+int Condition::EvaluateTruth(const std::vector<Parameter>& params,
+                             const Configuration& config) const {
+  if (table_variable >= 0 && table_variable < static_cast<int>(config.size())) {
+    const double x = config[table_variable];
+    if (IsInactive(x)) return table_na;
+    const double k = x - table_base;
+    if (k >= 0 && k < static_cast<double>(table.size()) && k == std::floor(k)) {
+      return table[static_cast<size_t>(k)];
+    }
+  }
+  switch (op) {
+    case Op::kLogical: return number != 0.0 ? 1 : 0;
+    case Op::kNa: return -1;
+    case Op::kNot: {
+      const int t = args[0]->EvaluateTruth(params, config);
+      return t < 0 ? -1 : (t == 0 ? 1 : 0);
+    }
+    case Op::kAnd: {  // both sides are pure: the answer is Evaluate's, in its order
+      const int a = args[0]->EvaluateTruth(params, config);
+      if (a == 0) return 0;
+      const int b = args[1]->EvaluateTruth(params, config);
+      if (b == 0) return 0;
+      return a < 0 || b < 0 ? -1 : 1;
+    }
+    case Op::kOr: {
+      const int a = args[0]->EvaluateTruth(params, config);
+      if (a == 1) return 1;
+      const int b = args[1]->EvaluateTruth(params, config);
+      if (b == 1) return 1;
+      return a < 0 || b < 0 ? -1 : 0;
+    }
+    case Op::kEq: case Op::kNe: case Op::kLt: case Op::kLe: case Op::kGt: case Op::kGe: {
+      const std::optional<int> c = CompareLeaves(*args[0], *args[1], params, config);
+      if (!c) break;
+      if (*c == 2) return -1;
+      switch (op) {
+        case Op::kEq: return *c == 0 ? 1 : 0;
+        case Op::kNe: return *c != 0 ? 1 : 0;
+        case Op::kLt: return *c < 0 ? 1 : 0;
+        case Op::kLe: return *c <= 0 ? 1 : 0;
+        case Op::kGt: return *c > 0 ? 1 : 0;
+        default: return *c >= 0 ? 1 : 0;
+      }
+    }
+    case Op::kIn: {
+      // A string (or NA) leaf in c("a", "b"): equal texts match, NA matches no string literal.
+      const Condition& set_expr = *args[1];
+      if (set_expr.op != Op::kCall || set_expr.text != "c") break;
+      irace::Scalar x;
+      if (!irace::LeafScalar(*args[0], params, config, &x) || x.kind == Value::Kind::kNumber) break;
+      const bool literals = std::all_of(set_expr.args.begin(), set_expr.args.end(),
+                                        [](const auto& a) { return a->op == Op::kString; });
+      if (!literals) break;
+      if (x.kind == Value::Kind::kNa) return 0;
+      for (const auto& arg : set_expr.args) {
+        if (*x.text == arg->text) return 1;
+      }
+      return 0;
+    }
+    default: break;
+  }
+  return Truth(Evaluate(params, config));
+}
+
 }  // namespace shepherd

@@ -96,6 +96,23 @@ class Condition {
   // The value of the expression for `config`, variables read through `params` (an inactive
   // parameter is NA; a categorical or ordinal value is its text). Needs Resolve() first.
   irace::Value Evaluate(const std::vector<Parameter>& params, const Configuration& config) const;
+
+  // irace::Truth(Evaluate(params, config)) (-1 NA, 0 false, 1 true), without building values
+  // for the usual nodes of conditions (! & | comparisons of leaves, %in% c("...")): the
+  // parameter space asks it of every parameter of every sampled configuration. With a truth
+  // table (Compile), a lookup.
+  int EvaluateTruth(const std::vector<Parameter>& params, const Configuration& config) const;
+
+  // After Resolve, for a tree whose only variable is one categorical/ordinal parameter or one
+  // integer parameter of a fixed domain of at most kMaxTable values: tabulates EvaluateTruth
+  // for each of its values and for NA, so that EvaluateTruth reads the table for such values
+  // (anything else still evaluates the tree). Otherwise leaves the tree as it is.
+  void Compile(const std::vector<Parameter>& params);
+  static constexpr int kMaxTable = 256;
+  int table_variable = -1;       // the tabulated parameter, -1: no table
+  double table_base = 0.0;       // the value of table[0]
+  signed char table_na = -1;     // the truth when the parameter is inactive
+  std::vector<signed char> table;
 };
 
 namespace irace {

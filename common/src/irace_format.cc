@@ -396,6 +396,9 @@ absl::StatusOr<ParameterSpace> ParameterSpace::ParseIrace(std::string_view text,
     space.parameters_.push_back(std::move(p));
   }
   for (int k = 0; k < n; ++k) space.file_order_.push_back(new_position[k]);
+  for (const Parameter& p : space.parameters_) {
+    if (p.condition) std::const_pointer_cast<Condition>(p.condition)->Compile(space.parameters_);
+  }
   return space;
 }
 

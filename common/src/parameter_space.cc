@@ -44,8 +44,7 @@ int ParameterSpace::NumFreeParameters() const {
 bool ParameterSpace::IsActive(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.condition) return true;
-  const Value v = p.condition->Evaluate(parameters_, config);
-  return Truth(v) == 1;
+  return p.condition->EvaluateTruth(parameters_, config) == 1;
 }
 
 double ParameterSpace::Lower(int i, const Configuration& config) const {

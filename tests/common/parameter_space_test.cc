@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "gmock/gmock.h"
+#include "shepherd/common/expression.h"
 #include "gtest/gtest.h"
 
 namespace shepherd {
@@ -345,6 +347,46 @@ TEST(ParameterSpaceTest, RefusesExpressionsNestedTooDeeply) {
                                        std::string(50, '(') + "n + 1" + std::string(50, ')') +
                                        ") | !!(n > 1)\n");
   EXPECT_TRUE(ok.ok()) << ok.status();
+}
+
+// IsActive reads a truth table for conditions over one categorical/ordinal or small integer
+// parameter, and evaluates the tree otherwise: both must give the tree's answer (Expression
+// evaluates the tree) for every value, out-of-range and fractional values and NA included.
+TEST(ParameterSpaceTest, TabulatedConditionsAgreeWithTheTree) {
+  constexpr char kSpace[] = R"(
+s   "--s "  c  (0, 1, 6, 8, 9)
+o   "--o "  o  (low, mid, high)
+n   "--n "  i  (1, 4)
+w   "--w "  i  (-3, 300)
+r   "--r "  r  (0, 1)
+a   "--a "  i  (1, 2)  | s == "6"
+b   "--b "  i  (1, 2)  | s %in% c("8", "9")
+c   "--c "  i  (1, 2)  | !(s != "1") | s == "0"
+d   "--d "  i  (1, 2)  | n > 1 & n <= 3
+e   "--e "  i  (1, 2)  | o >= "low"
+f   "--f "  i  (1, 2)  | n %in% c(2, 4)
+g   "--g "  i  (1, 2)  | w > 7
+h   "--h "  i  (1, 2)  | r > 0.5
+k   "--k "  i  (1, 2)  | s == "6" & n > 2
+)";
+  auto space = ParameterSpace::ParseIrace(kSpace);
+  ASSERT_TRUE(space.ok()) << space.status();
+  const std::vector<double> probes = {kInactive, -1, -0.5, 0, 0.5, 1, 1.5, 2, 3, 4, 5, 7, 8,
+                                      299, 300, 301, 1e9};
+  for (int i = 0; i < space->size(); ++i) {
+    const Parameter& p = space->parameters()[i];
+    if (!p.condition) continue;
+    auto tree = Expression::Parse(p.condition_text, *space);
+    ASSERT_TRUE(tree.ok()) << tree.status();
+    for (double x : probes) {
+      for (double y : probes) {
+        Configuration c(space->size(), kInactive);
+        for (int v : p.depends) c[v] = v == p.depends.front() ? x : y;
+        EXPECT_EQ(space->IsActive(i, c), tree->Truth(*space, c) == 1)
+            << p.name << " | " << p.condition_text << " at " << x << ", " << y;
+      }
+    }
+  }
 }
 
 }  // namespace
