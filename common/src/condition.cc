@@ -301,14 +301,7 @@ void Condition::Compile(const std::vector<Parameter>& params) {
 
 int Condition::EvaluateTruth(const std::vector<Parameter>& params,
                              const Configuration& config) const {
-  if (table_variable >= 0 && table_variable < static_cast<int>(config.size())) {
-    const double x = config[table_variable];
-    if (IsInactive(x)) return table_na;
-    const double k = x - table_base;
-    if (k >= 0 && k < static_cast<double>(table.size()) && k == std::floor(k)) {
-      return table[static_cast<size_t>(k)];
-    }
-  }
+  if (const int t = TableTruth(config); t != kNoTableAnswer) return t;
   switch (op) {
     case Op::kLogical: return number != 0.0 ? 1 : 0;
     case Op::kNa: return -1;

@@ -109,6 +109,20 @@ class Condition {
   // (anything else still evaluates the tree). Otherwise leaves the tree as it is.
   void Compile(const std::vector<Parameter>& params);
   static constexpr int kMaxTable = 256;
+  // The table's answer for `config` (-1, 0, 1), or kNoTableAnswer (no table, or a value that
+  // is not one of the tabulated ones). Inline: IsActive's usual path.
+  static constexpr int kNoTableAnswer = -2;
+  int TableTruth(const Configuration& config) const {
+    if (table_variable < 0 || table_variable >= static_cast<int>(config.size())) {
+      return kNoTableAnswer;
+    }
+    const double x = config[static_cast<size_t>(table_variable)];
+    if (std::isnan(x)) return table_na;  // inactive
+    const double k = x - table_base;
+    if (!(k >= 0 && k < static_cast<double>(table.size()))) return kNoTableAnswer;
+    const auto j = static_cast<size_t>(k);
+    return static_cast<double>(j) == k ? table[j] : kNoTableAnswer;
+  }
   int table_variable = -1;       // the tabulated parameter, -1: no table
   double table_base = 0.0;       // the value of table[0]
   signed char table_na = -1;     // the truth when the parameter is inactive

@@ -44,7 +44,8 @@ int ParameterSpace::NumFreeParameters() const {
 bool ParameterSpace::IsActive(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.condition) return true;
-  return p.condition->EvaluateTruth(parameters_, config) == 1;
+  const int t = p.condition->TableTruth(config);
+  return (t != Condition::kNoTableAnswer ? t : p.condition->EvaluateTruth(parameters_, config)) == 1;
 }
 
 double ParameterSpace::Lower(int i, const Configuration& config) const {
