@@ -46,6 +46,33 @@ bool FormatShortDecimal(double x, std::string* out) {
     out->assign(buf, r.ptr);
     return true;
   }
+  // The most usual of all, a sampled real: x is the double nearest m / 10^p for an integer m of
+  // at most 15 digits (the smallest such p). No other decimal of at most 15 digits lies within
+  // half an ulp of x (two of them are at least 1e-14 |x| apart, the ulp at most 2.3e-16 |x|),
+  // so m 10^-p is x's shortest text, the one the general way below prints.
+  static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+  for (int p = 1; p <= 8; ++p) {
+    const double scaled = x * kPow10[p];
+    if (!(std::fabs(scaled) < 1e15)) break;
+    const double m = std::nearbyint(scaled);
+    if (m / kPow10[p] != x) continue;
+    char digits[24];
+    const std::to_chars_result r =
+        std::to_chars(digits, digits + sizeof digits, static_cast<long long>(std::fabs(m)));
+    const int d = static_cast<int>(r.ptr - digits);
+    out->clear();
+    if (x < 0) *out += '-';
+    if (d <= p) {
+      *out += "0.";
+      out->append(static_cast<size_t>(p - d), '0');
+      out->append(digits, static_cast<size_t>(d));
+    } else {
+      out->append(digits, static_cast<size_t>(d - p));
+      *out += '.';
+      out->append(digits + d - p, static_cast<size_t>(p));
+    }
+    return true;
+  }
   int binary_exponent = 0;
   if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return false;  // a power of two
   char buf[64];

@@ -114,25 +114,35 @@ absl::Status ParameterSpace::Validate(const Configuration& config) const {
   return absl::OkStatus();
 }
 
-std::string ParameterSpace::ValueText(int i, const Configuration& config) const {
-  const Parameter& p = parameters_[i];
-  const double v = config[i];
-  if (IsInactive(v)) return "NA";
-  if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+namespace {
+// ValueText's rule, appending to `out` (ToCommandLine builds one string, no temporaries).
+void AppendValueText(const Parameter& p, double v, std::string& out) {
+  if (IsInactive(v)) {
+    out += "NA";
+  } else if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
     const int k = static_cast<int>(v);
-    if (k < 0 || k >= static_cast<int>(p.values.size())) return "NA";
-    return p.values[k];
+    out += k < 0 || k >= static_cast<int>(p.values.size()) ? std::string_view("NA")
+                                                              : std::string_view(p.values[k]);
+  } else {
+    out += FormatNumberR(v);
   }
-  return FormatNumberR(v);
+}
+}  // namespace
+
+std::string ParameterSpace::ValueText(int i, const Configuration& config) const {
+  std::string out;
+  AppendValueText(parameters_[i], config[i], out);
+  return out;
 }
 
 std::string ParameterSpace::ToCommandLine(const Configuration& config) const {
   std::string out;
+  out.reserve(256);
   for (int k : file_order_) {
     if (k >= static_cast<int>(config.size()) || IsInactive(config[k])) continue;
     if (!out.empty()) out += ' ';
     out += parameters_[k].switch_text;
-    out += ValueText(k, config);
+    AppendValueText(parameters_[k], config[k], out);
   }
   return out;
 }
