@@ -402,14 +402,14 @@ class FRaceEngine : public Engine {
       std::vector<std::pair<std::uint64_t, Configuration>> fresh = *std::move(sampled);
       // Soft restart: when sampled configurations duplicate (nearly) each other or an elite,
       // widen the models of the elites involved and sample once more.
-      std::vector<Configuration> all;
+      std::vector<const Configuration*> all;  // candidates_ and fresh stay as they are meanwhile
       std::vector<std::uint64_t> owner;  // elite whose model made it
       for (std::uint64_t e : elites_) {
-        all.push_back(Get(e).config);
+        all.push_back(&Get(e).config);
         owner.push_back(e);
       }
       for (const auto& [parent, config] : fresh) {
-        all.push_back(config);
+        all.push_back(&config);
         owner.push_back(parent);
       }
       const std::vector<int> similar = SimilarConfigurations(space_, all, options_.soft_restart_threshold);

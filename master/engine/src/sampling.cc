@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
+#include <cstring>
 #include <numbers>
 #include <optional>
 
@@ -336,20 +336,36 @@ bool Similar(const ParameterSpace& space, const Configuration& x, const Configur
 }
 
 // What two configurations must share to be similar: their active categorical/ordinal values
-// and which numeric parameters are inactive. Empty when the configuration can be similar to
-// none (an active discrete value that is NaN never compares equal).
-std::optional<std::vector<double>> SimilarityKey(const ParameterSpace& space, const Configuration& x) {
-  std::vector<double> key;
+// and which numeric parameters are inactive. SimilarityHash is a hash of it, or nullopt when
+// the configuration can be similar to none (an active discrete value that is NaN never
+// compares equal); SameSimilarityKey compares it (-0 == 0, as the pairwise check says).
+std::optional<std::uint64_t> SimilarityHash(const ParameterSpace& space, const Configuration& x) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
   for (int i = 0; i < space.size(); ++i) {
     const Parameter& p = space.parameters()[i];
     if (p.fixed) continue;
     const bool inactive = IsInactive(x[i]);
-    key.push_back(inactive ? 1.0 : 0.0);
+    mix(inactive ? 1 : 0);
     if (IsNumeric(p) || inactive) continue;
     if (std::isnan(x[i])) return std::nullopt;
-    key.push_back(x[i] == 0 ? 0.0 : x[i]);  // -0 == 0, as the pairwise check says
+    const double v = x[i] == 0 ? 0.0 : x[i];
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    mix(bits);
   }
-  return key;
+  return h;
+}
+
+bool SameSimilarityKey(const ParameterSpace& space, const Configuration& x, const Configuration& y) {
+  for (int i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters()[i];
+    if (p.fixed) continue;
+    const bool xi = IsInactive(x[i]), yi = IsInactive(y[i]);
+    if (xi != yi) return false;
+    if (!IsNumeric(p) && !xi && x[i] != y[i]) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -357,22 +373,57 @@ std::optional<std::vector<double>> SimilarityKey(const ParameterSpace& space, co
 std::vector<int> SimilarConfigurations(const ParameterSpace& space,
                                        const std::vector<Configuration>& configurations,
                                        double threshold) {
+  std::vector<const Configuration*> pointers;
+  pointers.reserve(configurations.size());
+  for (const Configuration& c : configurations) pointers.push_back(&c);
+  return SimilarConfigurations(space, pointers, threshold);
+}
+
+std::vector<int> SimilarConfigurations(const ParameterSpace& space,
+                                       const std::vector<const Configuration*>& config_pointers,
+                                       double threshold) {
   // The same answer as checking every pair with Similar(), in O(n log n) for sampled
-  // configurations: only configurations with one SimilarityKey can be similar, and within such a
+  // configurations: only configurations with one similarity key can be similar, and within such a
   // group, along one independent numeric parameter of positive range, |x - y| / range must be at
   // most `threshold`; so a sweep over the group sorted by that parameter meets only the pairs
   // that can be similar (differences of sorted values grow monotonically, rounding included).
-  const int n = static_cast<int>(configurations.size());
+  struct ByIndex {
+    const std::vector<const Configuration*>& c;
+    const Configuration& operator[](int a) const { return *c[static_cast<size_t>(a)]; }
+  } configurations{config_pointers};
+  const int n = static_cast<int>(config_pointers.size());
   std::vector<bool> similar(n, false);
-  std::map<std::vector<double>, std::vector<int>> groups;
+  // The groups of one key, each in increasing index: sorted by (hash, index), then a run of one
+  // hash split by the exact key (a collision puts two keys in one run).
+  std::vector<std::pair<std::uint64_t, int>> hashed;
+  hashed.reserve(static_cast<size_t>(n));
   for (int a = 0; a < n; ++a) {
-    if (auto key = SimilarityKey(space, configurations[a])) groups[*std::move(key)].push_back(a);
+    if (auto h = SimilarityHash(space, configurations[a])) hashed.emplace_back(*h, a);
+  }
+  std::sort(hashed.begin(), hashed.end());
+  std::vector<std::vector<int>> groups;
+  for (size_t s = 0; s < hashed.size();) {
+    size_t e = s + 1;
+    while (e < hashed.size() && hashed[e].first == hashed[s].first) ++e;
+    if (e - s >= 2) {
+      std::vector<int> run;
+      for (size_t r = s; r < e; ++r) run.push_back(hashed[r].second);
+      while (!run.empty()) {
+        std::vector<int> group, rest;
+        for (int a : run) {
+          (SameSimilarityKey(space, configurations[run[0]], configurations[a]) ? group : rest).push_back(a);
+        }
+        groups.push_back(std::move(group));
+        run = std::move(rest);
+      }
+    }
+    s = e;
   }
   auto check = [&](int a, int b) {
     if (similar[a] && similar[b]) return;
     if (Similar(space, configurations[a], configurations[b], threshold)) similar[a] = similar[b] = true;
   };
-  for (auto& [key, members] : groups) {
+  for (const std::vector<int>& members : groups) {
     const int m = static_cast<int>(members.size());
     if (m < 2) continue;
     // The sweep's parameter: the one that leaves the fewest candidate pairs.

@@ -79,5 +79,9 @@ Model RestartModel(const ParameterSpace& space, Model model, int new_configurati
 std::vector<int> SimilarConfigurations(const ParameterSpace& space,
                                        const std::vector<Configuration>& configurations,
                                        double threshold);
+// The same over configurations the caller keeps (none null), without copying them.
+std::vector<int> SimilarConfigurations(const ParameterSpace& space,
+                                       const std::vector<const Configuration*>& configurations,
+                                       double threshold);
 
 }  // namespace shepherd::engine
