@@ -137,7 +137,6 @@ std::string ParameterSpace::ValueText(int i, const Configuration& config) const 
 
 std::string ParameterSpace::ToCommandLine(const Configuration& config) const {
   std::string out;
-  out.reserve(256);
   for (int k : file_order_) {
     if (k >= static_cast<int>(config.size()) || IsInactive(config[k])) continue;
     if (!out.empty()) out += ' ';

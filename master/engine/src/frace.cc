@@ -14,7 +14,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -166,7 +165,7 @@ class FRaceEngine : public Engine {
     const Candidate& c = candidates_[elites_[0] - 1];
     Design d;
     d.candidate = c.id;
-    d.controller = space_.ToCommandLine(c.config);
+    d.controller = c.controller;
     double sum = 0;
     int n = 0;
     for (double x : c.costs) {
@@ -307,10 +306,7 @@ class FRaceEngine : public Engine {
     EvaluationTask out;
     out.id = t.id;
     out.candidate = c.id;
-    // A member runs on many rows: its command line is formatted once a race.
-    auto cached = controllers_.find(c.id);
-    if (cached == controllers_.end()) cached = controllers_.emplace(c.id, space_.ToCommandLine(c.config)).first;
-    out.controller = cached->second;
+    out.controller = c.controller;
     out.instance_index = row;
     out.instance_position = instances_[row].instance;
     out.instance = config_.instances(instances_[row].instance);
@@ -322,6 +318,7 @@ class FRaceEngine : public Engine {
     Candidate c;
     c.id = candidates_.size() + 1;
     c.config = std::move(config);
+    c.controller = space_.ToCommandLine(c.config);
     c.parent = parent;
     candidates_.push_back(std::move(c));
     return candidates_.back().id;
@@ -470,7 +467,6 @@ class FRaceEngine : public Engine {
       for (int r = fresh_end; r < total; ++r) order.push_back(r);
     }
     race_ = Race(std::move(members), std::move(order), budget, seen_instances_, candidates_);
-    controllers_.clear();
     in_race_ = true;
   }
 
@@ -536,8 +532,6 @@ class FRaceEngine : public Engine {
   std::uint64_t next_task_id_ = 1;
   std::uint64_t next_unhanded_task_id_ = 1;
   std::vector<EvaluationResult> log_;
-  // The current race's members' command lines by candidate id (derived, not saved).
-  mutable std::unordered_map<std::uint64_t, std::string> controllers_;
 };
 
 absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "shepherd/common/parameter_space.h"
@@ -38,6 +39,10 @@ struct Candidate {
   std::uint64_t id = 0;
   Configuration config;
   std::uint64_t parent = 0;  // 0: sampled uniformly
+  // Its command line (ParameterSpace::ToCommandLine of config), formatted once when it is
+  // created: every task and BestDesign hand out this text (a few hundred bytes a candidate,
+  // less than its costs and config).
+  std::string controller;
   std::vector<double> costs;  // per global instance row, NaN where not evaluated
   double Cost(int row) const {
     return row < static_cast<int>(costs.size()) ? costs[row] : kNaN;
