@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
@@ -102,6 +103,44 @@ std::vector<double> AverageRanks(const std::vector<double>& row) {
   return ranks;
 }
 
+namespace {
+// AverageRanks(row) into `ranks`, with `sorted` as scratch (both reused from row to row); adds
+// the row's t^3 - t of each tie group to `ties`, in increasing order of value. Ties get one average
+// rank whatever their order, so sorting (value, index) pairs gives AverageRanks' ranks; a row
+// with a NaN (no order) goes through AverageRanks itself.
+void RankRow(const std::vector<double>& row, std::vector<std::pair<double, size_t>>& sorted,
+             std::vector<double>& ranks, double& ties) {
+  const size_t n = row.size();
+  ranks.resize(n);
+  const bool has_nan = std::any_of(row.begin(), row.end(), [](double v) { return std::isnan(v); });
+  if (has_nan) {
+    ranks = AverageRanks(row);
+    std::vector<double> by_rank = ranks;
+    std::sort(by_rank.begin(), by_rank.end());
+    for (size_t i = 0; i < by_rank.size();) {
+      size_t j = i;
+      while (j < by_rank.size() && by_rank[j] == by_rank[i]) ++j;
+      const double t = static_cast<double>(j - i);
+      ties += t * t * t - t;
+      i = j;
+    }
+    return;
+  }
+  sorted.resize(n);
+  for (size_t c = 0; c < n; ++c) sorted[c] = {row[c], c};
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < n;) {
+    size_t j = i;
+    while (j + 1 < n && sorted[j + 1].first == sorted[i].first) ++j;
+    const double average = 0.5 * static_cast<double>(i + j) + 1.0;
+    for (size_t m = i; m <= j; ++m) ranks[sorted[m].second] = average;
+    const double t = static_cast<double>(j - i + 1);
+    ties += t * t * t - t;
+    i = j + 1;
+  }
+}
+}  // namespace
+
 FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence) {
   FriedmanResult result;
   const double n = static_cast<double>(rows.size());
@@ -110,20 +149,13 @@ FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double
   result.rank_sums.assign(k_columns, 0.0);
   double sum_squared_ranks = 0.0;  // A
   double ties = 0.0;               // sum over rows and tie groups of (t^3 - t)
+  std::vector<std::pair<double, size_t>> sorted;
+  std::vector<double> r;
   for (const auto& row : rows) {
-    const std::vector<double> r = AverageRanks(row);
+    RankRow(row, sorted, r, ties);
     for (size_t c = 0; c < k_columns; ++c) {
       result.rank_sums[c] += r[c];
       sum_squared_ranks += r[c] * r[c];
-    }
-    std::vector<double> sorted = r;
-    std::sort(sorted.begin(), sorted.end());
-    for (size_t i = 0; i < sorted.size();) {
-      size_t j = i;
-      while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
-      const double t = static_cast<double>(j - i);
-      ties += t * t * t - t;
-      i = j;
     }
   }
   double deviation = 0.0, sum_rank_sums_squared = 0.0;

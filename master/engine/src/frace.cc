@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "google/protobuf/arena.h"
 #include "engine_internal.h"
 #include "race.h"
 #include "shepherd/common/forbidden.h"
@@ -183,7 +184,10 @@ class FRaceEngine : public Engine {
     proto::EngineState s;
     s.set_format_version(kStateFormatVersion);
     *s.mutable_config() = config_;
-    proto::FRaceState f;
+    // One message a result: built on an arena (freed at once, not message by message).
+    google::protobuf::Arena arena;
+    auto& f = *google::protobuf::Arena::CreateMessage<proto::FRaceState>(&arena);
+    f.mutable_results()->Reserve(static_cast<int>(log_.size()));
     for (const EvaluationResult& r : log_) {
       auto* out = f.add_results();
       out->set_task_id(r.task_id);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -9,6 +10,25 @@
 #include "shepherd/engine/elimination.h"
 
 namespace shepherd::engine {
+namespace {
+
+// A hash of a configuration that equal configurations share (inactive values alike, 0 == -0).
+std::uint64_t ConfigurationHash(const Configuration& c) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (double v : c) {
+    std::uint64_t bits = 0;
+    if (IsInactive(v)) {
+      bits = 1;
+    } else {
+      const double x = v == 0 ? 0.0 : v;
+      std::memcpy(&bits, &x, sizeof bits);
+    }
+    h = (h ^ bits) * 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
 
 Race::Race(std::vector<std::uint64_t> members, std::vector<int> instances, std::int64_t budget,
            int old_instances, const std::vector<Candidate>& candidates)
@@ -210,21 +230,46 @@ std::vector<std::uint64_t> Race::Elites(const FRaceOptions& options,
   const std::vector<double> ranks = OverallRanks(alive, candidates);
   // irace's extractElites: drop duplicated configurations (keeping the oldest), then the
   // best min(alive, minimum survivors) by rank, ties by id.
-  std::vector<std::pair<std::uint64_t, double>> by_id;
-  for (size_t a = 0; a < alive.size(); ++a) by_id.push_back({members_[alive[a]], ranks[a]});
-  std::sort(by_id.begin(), by_id.end());
-  std::vector<std::pair<std::uint64_t, double>> unique;
-  for (const auto& [id, rank] : by_id) {
-    const Configuration& c = candidates[id - 1].config;
-    const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const auto& u) {
-      const Configuration& o = candidates[u.first - 1].config;
-      for (size_t i = 0; i < c.size(); ++i) {
-        if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
-      }
-      return true;
-    });
-    if (!duplicate) unique.push_back({id, rank});
+  // Two configurations are duplicates when every value is equal or both are inactive; only
+  // configurations of one ConfigurationHash can be, so each is compared with the kept ones of
+  // its hash (sorted by hash, then id: the oldest of a kind comes first).
+  const auto same = [&](std::uint64_t x, std::uint64_t y) {
+    const Configuration& c = candidates[x - 1].config;
+    const Configuration& o = candidates[y - 1].config;
+    for (size_t i = 0; i < c.size(); ++i) {
+      if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
+    }
+    return true;
+  };
+  struct Entry {
+    std::uint64_t hash, id;
+    double rank;
+    bool kept;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(alive.size());
+  for (size_t a = 0; a < alive.size(); ++a) {
+    const std::uint64_t id = members_[alive[a]];
+    entries.push_back({ConfigurationHash(candidates[id - 1].config), id, ranks[a], false});
   }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.hash != b.hash ? a.hash < b.hash : a.id < b.id;
+  });
+  for (size_t s = 0; s < entries.size();) {
+    size_t e = s + 1;
+    while (e < entries.size() && entries[e].hash == entries[s].hash) ++e;
+    for (size_t k = s; k < e; ++k) {
+      bool duplicate = false;
+      for (size_t j = s; j < k && !duplicate; ++j) duplicate = entries[j].kept && same(entries[k].id, entries[j].id);
+      entries[k].kept = !duplicate;
+    }
+    s = e;
+  }
+  std::vector<std::pair<std::uint64_t, double>> unique;  // by id, as irace keeps them
+  for (const Entry& e : entries) {
+    if (e.kept) unique.push_back({e.id, e.rank});
+  }
+  std::sort(unique.begin(), unique.end());
   std::stable_sort(unique.begin(), unique.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   const size_t n_elites = std::min(unique.size(), std::min(alive.size(), static_cast<size_t>(options.min_survivors)));
   std::vector<std::uint64_t> elites;
