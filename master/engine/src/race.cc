@@ -146,11 +146,12 @@ void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
   const std::vector<int> alive = AliveMembers();
   std::vector<bool> survives = alive_;
   if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
-    std::vector<std::vector<double>> rows;
+    std::vector<std::vector<double>>& rows = test_rows_;  // reused: capacity kept step to step
+    rows.resize(static_cast<size_t>(task_) + 1);
     for (int t = 0; t <= task_; ++t) {
-      std::vector<double> values;
+      std::vector<double>& values = rows[static_cast<size_t>(t)];
+      values.clear();
       for (int m : alive) values.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
-      rows.push_back(std::move(values));
     }
     const RaceTestResult test = RaceTest(rows, options.confidence);
     for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];

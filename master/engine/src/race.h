@@ -102,6 +102,7 @@ class Race {
   int no_elimination_ = 0;
   int old_instances_ = 0;              // rows seen before this race
   std::vector<int> executing_elites_;  // members evaluated at this step that were elites
+  std::vector<std::vector<double>> test_rows_;  // FinishStep's test matrix (scratch)
 };
 
 }  // namespace shepherd::engine
