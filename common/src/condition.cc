@@ -292,9 +292,16 @@ void Condition::Compile(const std::vector<Parameter>& params) {
     config[v] = base + static_cast<double>(k);
     truth[k] = static_cast<signed char>(EvaluateTruth(params, config));
   }
+  std::vector<double> number(truth.size());
+  for (size_t k = 0; k < number.size(); ++k) {
+    config[v] = base + static_cast<double>(k);
+    number[k] = AsNumber(Evaluate(params, config));
+  }
   config[v] = kInactive;
   table_na = static_cast<signed char>(EvaluateTruth(params, config));
+  number_na = AsNumber(Evaluate(params, config));
   table = std::move(truth);
+  numbers = std::move(number);
   table_base = base;
   table_variable = v;
 }

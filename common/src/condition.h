@@ -105,28 +105,46 @@ class Condition {
 
   // After Resolve, for a tree whose only variable is one categorical/ordinal parameter or one
   // integer parameter of a fixed domain of at most kMaxTable values: tabulates EvaluateTruth
-  // for each of its values and for NA, so that EvaluateTruth reads the table for such values
-  // (anything else still evaluates the tree). Otherwise leaves the tree as it is.
+  // and AsNumber(Evaluate) for each of its values and for NA, so that TableTruth and
+  // TableNumber answer for such values by a lookup (anything else still evaluates the tree).
+  // Otherwise leaves the tree as it is.
   void Compile(const std::vector<Parameter>& params);
   static constexpr int kMaxTable = 256;
-  // The table's answer for `config` (-1, 0, 1), or kNoTableAnswer (no table, or a value that
+  // The table's truth for `config` (-1, 0, 1), or kNoTableAnswer (no table, or a value that
   // is not one of the tabulated ones). Inline: IsActive's usual path.
   static constexpr int kNoTableAnswer = -2;
   int TableTruth(const Configuration& config) const {
-    if (table_variable < 0 || table_variable >= static_cast<int>(config.size())) {
-      return kNoTableAnswer;
-    }
-    const double x = config[static_cast<size_t>(table_variable)];
-    if (std::isnan(x)) return table_na;  // inactive
-    const double k = x - table_base;
-    if (!(k >= 0 && k < static_cast<double>(table.size()))) return kNoTableAnswer;
-    const auto j = static_cast<size_t>(k);
-    return static_cast<double>(j) == k ? table[j] : kNoTableAnswer;
+    const long k = TableIndex(config);
+    return k == kNoTableIndex ? kNoTableAnswer : (k < 0 ? table_na : table[static_cast<size_t>(k)]);
+  }
+  // AsNumber(Evaluate(...)) from the table into *out (NaN for NA); false: no table answer.
+  bool TableNumber(const Configuration& config, double* out) const {
+    const long k = TableIndex(config);
+    if (k == kNoTableIndex) return false;
+    *out = k < 0 ? number_na : numbers[static_cast<size_t>(k)];
+    return true;
   }
   int table_variable = -1;       // the tabulated parameter, -1: no table
   double table_base = 0.0;       // the value of table[0]
   signed char table_na = -1;     // the truth when the parameter is inactive
   std::vector<signed char> table;
+  double number_na = 0.0;        // the number when the parameter is inactive
+  std::vector<double> numbers;
+
+ private:
+  static constexpr long kNoTableIndex = -2;
+  // The table row of config's value, -1 when it is inactive, kNoTableIndex when none.
+  long TableIndex(const Configuration& config) const {
+    if (table_variable < 0 || table_variable >= static_cast<int>(config.size())) {
+      return kNoTableIndex;
+    }
+    const double x = config[static_cast<size_t>(table_variable)];
+    if (std::isnan(x)) return -1;  // inactive
+    const double k = x - table_base;
+    if (!(k >= 0 && k < static_cast<double>(table.size()))) return kNoTableIndex;
+    const auto j = static_cast<long>(k);
+    return static_cast<double>(j) == k ? j : kNoTableIndex;
+  }
 };
 
 namespace irace {

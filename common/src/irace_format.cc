@@ -397,7 +397,9 @@ absl::StatusOr<ParameterSpace> ParameterSpace::ParseIrace(std::string_view text,
   }
   for (int k = 0; k < n; ++k) space.file_order_.push_back(new_position[k]);
   for (const Parameter& p : space.parameters_) {
-    if (p.condition) std::const_pointer_cast<Condition>(p.condition)->Compile(space.parameters_);
+    for (const auto* e : {&p.condition, &p.lower_expr, &p.upper_expr}) {
+      if (*e) std::const_pointer_cast<Condition>(*e)->Compile(space.parameters_);
+    }
   }
   return space;
 }

@@ -171,7 +171,11 @@ bool ParseNumber(std::string_view text, double* out) {
 }
 
 double RoundDecimals(double v, int digits) {
-  const double scale = std::pow(10.0, digits);
+  // 10^digits: the exact powers (what std::pow returns for them) from a table.
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const double scale = digits >= 0 && digits <= 22 ? kPowers[digits] : std::pow(10.0, digits);
   const double r = std::nearbyint(v * scale) / scale;
   return r == 0.0 ? 0.0 : r;  // no "-0"
 }

@@ -51,14 +51,16 @@ bool ParameterSpace::IsActive(int i, const Configuration& config) const {
 double ParameterSpace::Lower(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.lower_expr) return p.lower;
-  const double v = AsNumber(p.lower_expr->Evaluate(parameters_, config));
+  double v;
+  if (!p.lower_expr->TableNumber(config, &v)) v = AsNumber(p.lower_expr->Evaluate(parameters_, config));
   return p.type == ParameterType::kInteger ? std::ceil(v) : v;
 }
 
 double ParameterSpace::Upper(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.upper_expr) return p.upper;
-  const double v = AsNumber(p.upper_expr->Evaluate(parameters_, config));
+  double v;
+  if (!p.upper_expr->TableNumber(config, &v)) v = AsNumber(p.upper_expr->Evaluate(parameters_, config));
   return p.type == ParameterType::kInteger ? std::floor(v) : v;
 }
 

@@ -1,5 +1,6 @@
 #include "shepherd/common/parameter_space.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -387,6 +388,29 @@ k   "--k "  i  (1, 2)  | s == "6" & n > 2
       }
     }
   }
+}
+
+// Dependent bounds over one small integer parameter are tabulated too: the same numbers as
+// evaluating the expression, for tabulated values, others, and NA.
+TEST(ParameterSpaceTest, TabulatedBoundsAgreeWithTheExpression) {
+  auto space = ParameterSpace::ParseIrace(R"(
+n   "--n "  i  (1, 4)
+x   "--x "  i  (0, n - 2)
+y   "--y "  r  (n / 4, max(n, 2) * 1.5)
+)");
+  ASSERT_TRUE(space.ok()) << space.status();
+  const int n = space->IndexOf("n"), x = space->IndexOf("x"), y = space->IndexOf("y");
+  for (double v : {1.0, 2.0, 3.0, 4.0, 0.0, 2.5, 7.0, -3.0}) {
+    Configuration c(space->size(), kInactive);
+    c[n] = v;
+    EXPECT_EQ(space->Lower(x, c), 0) << v;
+    EXPECT_EQ(space->Upper(x, c), std::floor(v - 2)) << v;
+    EXPECT_EQ(space->Lower(y, c), v / 4) << v;
+    EXPECT_EQ(space->Upper(y, c), std::max(v, 2.0) * 1.5) << v;
+  }
+  Configuration inactive(space->size(), kInactive);
+  EXPECT_TRUE(std::isnan(space->Upper(x, inactive)));
+  EXPECT_TRUE(std::isnan(space->Lower(y, inactive)));
 }
 
 }  // namespace
