@@ -141,36 +141,47 @@ void RankRow(const std::vector<double>& row, std::vector<std::pair<double, size_
 }
 }  // namespace
 
-FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence) {
-  FriedmanResult result;
-  const double n = static_cast<double>(rows.size());
-  const size_t k_columns = rows.empty() ? 0 : rows[0].size();
-  const double k = static_cast<double>(k_columns);
-  result.rank_sums.assign(k_columns, 0.0);
-  double sum_squared_ranks = 0.0;  // A
-  double ties = 0.0;               // sum over rows and tie groups of (t^3 - t)
-  std::vector<std::pair<double, size_t>> sorted;
-  std::vector<double> r;
-  for (const auto& row : rows) {
-    RankRow(row, sorted, r, ties);
-    for (size_t c = 0; c < k_columns; ++c) {
-      result.rank_sums[c] += r[c];
-      sum_squared_ranks += r[c] * r[c];
-    }
+void FriedmanSums::Reset(size_t k) {
+  rows_ = 0;
+  rank_sums_.assign(k, 0.0);
+  sum_squared_ranks_ = 0.0;
+  ties_ = 0.0;
+}
+
+void FriedmanSums::AddRow(const std::vector<double>& row) {
+  RankRow(row, sorted_, ranks_, ties_);
+  for (size_t c = 0; c < rank_sums_.size(); ++c) {
+    rank_sums_[c] += ranks_[c];
+    sum_squared_ranks_ += ranks_[c] * ranks_[c];
   }
+  ++rows_;
+}
+
+FriedmanResult FriedmanSums::Result(double confidence) const {
+  FriedmanResult result;
+  const double n = static_cast<double>(rows_);
+  const double k = static_cast<double>(rank_sums_.size());
+  result.rank_sums = rank_sums_;
   double deviation = 0.0, sum_rank_sums_squared = 0.0;
   for (double rs : result.rank_sums) {
     deviation += (rs - n * (k + 1.0) / 2.0) * (rs - n * (k + 1.0) / 2.0);
     sum_rank_sums_squared += rs * rs;
   }
-  result.statistic = 12.0 * deviation / (n * k * (k + 1.0) - ties / (k - 1.0));
+  result.statistic = 12.0 * deviation / (n * k * (k + 1.0) - ties_ / (k - 1.0));
   result.p_value = ChiSquareUpperTail(result.statistic, k - 1.0);
   const double alpha = 1.0 - confidence;
   const double df = (n - 1.0) * (k - 1.0);
   result.critical_difference =
       StudentTQuantile(1.0 - alpha / 2.0, df) *
-      std::sqrt(2.0 * (n * sum_squared_ranks - sum_rank_sums_squared) / df);
+      std::sqrt(2.0 * (n * sum_squared_ranks_ - sum_rank_sums_squared) / df);
   return result;
+}
+
+FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence) {
+  FriedmanSums sums;
+  sums.Reset(rows.empty() ? 0 : rows[0].size());
+  for (const auto& row : rows) sums.AddRow(row);
+  return sums.Result(confidence);
 }
 
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y) {

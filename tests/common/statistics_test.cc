@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <vector>
 
 namespace shepherd {
@@ -200,6 +201,36 @@ TEST(QuantileTest, TheMedianIsRsToTheBit) {
   const std::vector<double> x = {303.18594544552593, -10.101787042252369};
   EXPECT_EQ(Quantile(x, 0.5), 146.5420792016368);
   EXPECT_EQ(Quantile(x, 0.5), 0.5 * (x[0] + x[1]));
+}
+
+// Row by row, the same result as FriedmanTest of the rows so far, to the bit (ties, -0 and 0,
+// and a fresh Reset included).
+TEST(FriedmanTest, RowByRowEqualsTheWholeMatrix) {
+  std::vector<std::vector<double>> rows;
+  FriedmanSums sums;
+  sums.Reset(6);
+  unsigned state = 7;
+  for (int r = 0; r < 40; ++r) {
+    std::vector<double> row;
+    for (int c = 0; c < 6; ++c) {
+      state = state * 1103515245u + 12345u;
+      const int v = static_cast<int>((state >> 16) % 5);
+      row.push_back(v == 0 && c % 2 == 1 ? -0.0 : v * 0.1);
+    }
+    rows.push_back(row);
+    sums.AddRow(row);
+    if (r < 1) continue;
+    const FriedmanResult whole = FriedmanTest(rows, 0.95), step = sums.Result(0.95);
+    EXPECT_EQ(step.rank_sums, whole.rank_sums);
+    EXPECT_EQ(std::memcmp(&step.statistic, &whole.statistic, sizeof(double)), 0) << r;
+    EXPECT_EQ(std::memcmp(&step.p_value, &whole.p_value, sizeof(double)), 0) << r;
+    EXPECT_EQ(std::memcmp(&step.critical_difference, &whole.critical_difference, sizeof(double)), 0) << r;
+  }
+  EXPECT_EQ(sums.rows(), 40u);
+  sums.Reset(6);
+  sums.AddRow(rows[0]);
+  sums.AddRow(rows[1]);
+  EXPECT_EQ(sums.Result(0.95).rank_sums, FriedmanTest({rows[0], rows[1]}, 0.95).rank_sums);
 }
 
 }  // namespace

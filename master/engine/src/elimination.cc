@@ -40,7 +40,14 @@ RaceTestResult RaceTest(const std::vector<std::vector<double>>& rows, double con
     if (result.dropped_any) result.survives[1 - result.best] = false;
     return result;
   }
-  const FriedmanResult f = FriedmanTest(rows, confidence);
+  return FriedmanElimination(FriedmanTest(rows, confidence), confidence);
+}
+
+RaceTestResult FriedmanElimination(const FriedmanResult& f, double confidence) {
+  RaceTestResult result;
+  const size_t k = f.rank_sums.size();
+  result.survives.assign(k, true);
+  const double alpha = 1.0 - confidence;
   std::vector<size_t> order(k);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),

@@ -145,13 +145,28 @@ void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
   const int current = task_ + 1;
   const std::vector<int> alive = AliveMembers();
   std::vector<bool> survives = alive_;
-  if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
-    std::vector<std::vector<double>>& rows = test_rows_;  // reused: capacity kept step to step
-    rows.resize(static_cast<size_t>(task_) + 1);
-    for (int t = 0; t <= task_; ++t) {
-      std::vector<double>& values = rows[static_cast<size_t>(t)];
+  if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 2) {
+    // Friedman over rows 0..task_ of the alive members: a row's ranks do not change while the
+    // alive members stay the same, so only the rows since the last test are ranked (added in
+    // row order, the sums are FriedmanTest's to the bit).
+    if (alive != friedman_members_) {
+      friedman_members_ = alive;
+      friedman_.Reset(alive.size());
+    }
+    std::vector<double>& values = test_row_;
+    for (int t = static_cast<int>(friedman_.rows()); t <= task_; ++t) {
       values.clear();
       for (int m : alive) values.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
+      friedman_.AddRow(values);
+    }
+    const RaceTestResult test = FriedmanElimination(friedman_.Result(options.confidence), options.confidence);
+    for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];
+  } else if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
+    std::vector<std::vector<double>> rows;
+    for (int t = 0; t <= task_; ++t) {
+      std::vector<double> pair;
+      for (int m : alive) pair.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
+      rows.push_back(std::move(pair));
     }
     const RaceTestResult test = RaceTest(rows, options.confidence);
     for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "shepherd/common/parameter_space.h"
+#include "shepherd/common/statistics.h"
 
 namespace shepherd::engine {
 
@@ -102,7 +103,10 @@ class Race {
   int no_elimination_ = 0;
   int old_instances_ = 0;              // rows seen before this race
   std::vector<int> executing_elites_;  // members evaluated at this step that were elites
-  std::vector<std::vector<double>> test_rows_;  // FinishStep's test matrix (scratch)
+  // FinishStep's Friedman test so far: the rows 0..friedman_.rows()-1 of friedman_members_.
+  FriedmanSums friedman_;
+  std::vector<int> friedman_members_;
+  std::vector<double> test_row_;  // scratch
 };
 
 }  // namespace shepherd::engine

@@ -6,6 +6,8 @@
 // one column per configuration); callers pass only complete rows.
 #pragma once
 
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace shepherd {
@@ -45,6 +47,27 @@ struct FriedmanResult {
 };
 // Friedman's test over rows x k columns (k >= 2, rows >= 1).
 FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence);
+
+// FriedmanTest row by row: Result() after AddRow of some rows is FriedmanTest of those rows, to
+// the bit (its sums are of multiples of 1/4 far below 2^50, so exact in any order). For a
+// caller whose matrix grows by rows (a race adds one a step) and keeps its columns. Not
+// thread-safe; reuses its buffers from row to row.
+class FriedmanSums {
+ public:
+  // Forgets the rows; the next ones have k columns.
+  void Reset(size_t k);
+  void AddRow(const std::vector<double>& row);  // row.size() == k
+  size_t rows() const { return rows_; }
+  FriedmanResult Result(double confidence) const;
+
+ private:
+  size_t rows_ = 0;
+  std::vector<double> rank_sums_;
+  double sum_squared_ranks_ = 0.0;  // A
+  double ties_ = 0.0;               // sum over rows and tie groups of (t^3 - t)
+  std::vector<std::pair<double, size_t>> sorted_;
+  std::vector<double> ranks_;
+};
 
 struct WilcoxonResult {
   double statistic = 0.0;   // V: sum of the ranks of the positive differences

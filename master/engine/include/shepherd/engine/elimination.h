@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "shepherd/common/statistics.h"
+
 namespace shepherd::engine {
 
 // One elimination test of a race (irace's aux_friedman): `rows` holds the results of the
@@ -21,5 +23,8 @@ struct RaceTestResult {
   double p_value = 1.0;
 };
 RaceTestResult RaceTest(const std::vector<std::vector<double>>& rows, double confidence);
+// RaceTest's decision for more than two columns, from the Friedman test of its rows (a caller
+// that accumulates the test row by row, FriedmanSums, decides with this).
+RaceTestResult FriedmanElimination(const FriedmanResult& friedman, double confidence);
 
 }  // namespace shepherd::engine
