@@ -87,10 +87,15 @@ void Race::DecrementElites(const std::vector<int>& executed) {
 
 std::vector<int> Race::AliveMembers() const {
   std::vector<int> alive;
+  AliveMembers(alive);
+  return alive;
+}
+
+void Race::AliveMembers(std::vector<int>& alive) const {
+  alive.clear();
   for (size_t m = 0; m < members_.size(); ++m) {
     if (alive_[m]) alive.push_back(static_cast<int>(m));
   }
-  return alive;
 }
 
 std::optional<std::vector<int>> Race::NextStep(const FRaceOptions& options,
@@ -100,7 +105,8 @@ std::optional<std::vector<int>> Race::NextStep(const FRaceOptions& options,
     if (task_ >= static_cast<int>(instances_.size())) return std::nullopt;
     const int current = task_ + 1;  // irace's 1-based current.task
     const int row = instances_[task_];
-    const std::vector<int> alive = AliveMembers();
+    std::vector<int>& alive = alive_scratch_;
+    AliveMembers(alive);
     std::vector<int> execute = alive;
     if (AnyElite()) {
       execute.clear();
@@ -143,7 +149,8 @@ void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
   used_ += evaluated;
   DecrementElites(executing_elites_);
   const int current = task_ + 1;
-  const std::vector<int> alive = AliveMembers();
+  std::vector<int>& alive = alive_scratch_;
+  AliveMembers(alive);
   std::vector<bool> survives = alive_;
   if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 2) {
     // Friedman over rows 0..task_ of the alive members: a row's ranks do not change while the
@@ -209,6 +216,8 @@ std::vector<double> Race::OverallRanks(const std::vector<int>& members,
   std::sort(distinct.rbegin(), distinct.rend());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   double last = 0;
+  FriedmanSums sums;
+  std::vector<double> values;
   for (int k : distinct) {
     std::vector<size_t> group;
     for (size_t i = 0; i < members.size(); ++i) {
@@ -216,19 +225,19 @@ std::vector<double> Race::OverallRanks(const std::vector<int>& members,
     }
     std::vector<double> r(group.size(), 1.0);
     if (group.size() > 1) {
-      std::fill(r.begin(), r.end(), 0.0);
+      // The rank sums over the rows the whole group has (FriedmanSums adds AverageRanks).
+      sums.Reset(group.size());
       for (int row : rows) {
-        std::vector<double> values;
+        values.clear();
         bool complete = true;
         for (size_t g : group) {
           const double v = candidates[members_[members[g]] - 1].Cost(row);
           if (std::isnan(v)) complete = false;
           values.push_back(v);
         }
-        if (!complete) continue;
-        const std::vector<double> rr = AverageRanks(values);
-        for (size_t g = 0; g < group.size(); ++g) r[g] += rr[g];
+        if (complete) sums.AddRow(values);
       }
+      r = sums.rank_sums();
     }
     double top = 0;
     for (size_t g = 0; g < group.size(); ++g) {

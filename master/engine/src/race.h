@@ -90,6 +90,7 @@ class Race {
   bool AllEliteInstancesEvaluated(const std::vector<Candidate>& candidates) const;
   void DecrementElites(const std::vector<int>& executed);
   std::vector<int> AliveMembers() const;
+  void AliveMembers(std::vector<int>& alive) const;  // into `alive`, reusing its capacity
   std::vector<double> OverallRanks(const std::vector<int>& members,
                                    const std::vector<Candidate>& candidates) const;
 
@@ -106,7 +107,8 @@ class Race {
   // FinishStep's Friedman test so far: the rows 0..friedman_.rows()-1 of friedman_members_.
   FriedmanSums friedman_;
   std::vector<int> friedman_members_;
-  std::vector<double> test_row_;  // scratch
+  std::vector<double> test_row_;     // scratch
+  std::vector<int> alive_scratch_;   // NextStep's and FinishStep's alive members (scratch)
 };
 
 }  // namespace shepherd::engine

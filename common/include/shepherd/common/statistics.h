@@ -58,6 +58,8 @@ class FriedmanSums {
   void Reset(size_t k);
   void AddRow(const std::vector<double>& row);  // row.size() == k
   size_t rows() const { return rows_; }
+  // Per column, the sum of its AverageRanks over the rows added (0 before any).
+  const std::vector<double>& rank_sums() const { return rank_sums_; }
   FriedmanResult Result(double confidence) const;
 
  private:
