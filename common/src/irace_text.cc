@@ -36,14 +36,14 @@ double FromChars(std::string_view text) {
 // is, x is not a power of two), so the precision the search below finds is d, its %e exponent
 // is s's, and the fixed text has s's digits.
 namespace {
-// Writes that text into *out (no allocation beyond the string's own) and returns true, or
-// returns false for the other values. This needs no x == %.15g(x) check: a shortest text of
+// Appends that text to *out and returns true, or returns false (appending nothing) for the
+// other values. This needs no x == %.15g(x) check: a shortest text of
 // at most 15 digits implies it.
 bool FormatShortDecimal(double x, std::string* out) {
   if (std::fabs(x) < 1e15 && x == std::trunc(x)) {  // an integer: %.0f prints it exactly
     char buf[24];
     const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(x));
-    out->assign(buf, r.ptr);
+    out->append(buf, r.ptr);
     return true;
   }
   // The most usual of all, a sampled real: x is the double nearest m / 10^p for an integer m of
@@ -60,7 +60,6 @@ bool FormatShortDecimal(double x, std::string* out) {
     const std::to_chars_result r =
         std::to_chars(digits, digits + sizeof digits, static_cast<long long>(std::fabs(m)));
     const int d = static_cast<int>(r.ptr - digits);
-    out->clear();
     if (x < 0) *out += '-';
     if (d <= p) {
       *out += "0.";
@@ -91,7 +90,6 @@ bool FormatShortDecimal(double x, std::string* out) {
   for (; p < r.ptr; ++p) exponent = exponent * 10 + (*p - '0');
   if (negative) exponent = -exponent;
   if (d > 15 || exponent > d - 1) return false;  // 16-17 digits, or a large integer
-  out->clear();
   if (x < 0) *out += '-';
   if (exponent >= 0) {
     out->append(digits, static_cast<size_t>(exponent + 1));
@@ -109,13 +107,25 @@ bool FormatShortDecimal(double x, std::string* out) {
 }  // namespace
 
 std::string FormatNumberR(double x) {
-  if (std::isnan(x)) return "NA";
-  if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
-  if (x == 0.0) return "0";
-  {
-    std::string text;
-    if (FormatShortDecimal(x, &text)) return text;  // the usual value, without the search
+  std::string text;
+  AppendNumberR(x, text);
+  return text;
+}
+
+void AppendNumberR(double x, std::string& out) {
+  if (std::isnan(x)) {
+    out += "NA";
+    return;
   }
+  if (std::isinf(x)) {
+    out += x > 0 ? "Inf" : "-Inf";
+    return;
+  }
+  if (x == 0.0) {
+    out += '0';
+    return;
+  }
+  if (FormatShortDecimal(x, &out)) return;  // the usual value, without the search
   char buf[64];
   const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
@@ -150,7 +160,7 @@ std::string FormatNumberR(double x) {
     if (!s.empty() && s.back() == '.') s.pop_back();
   }
   if (s == "-0") s = "0";
-  return s;
+  out += s;
 }
 
 bool ParseNumber(std::string_view text, double* out) {

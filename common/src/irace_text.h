@@ -10,6 +10,8 @@ namespace shepherd::irace {
 // R's as.character for a number: up to 15 significant digits, no exponent for ordinary
 // magnitudes. Used when a number meets a string in a comparison, and to print values.
 std::string FormatNumberR(double x);
+// The same text appended to `out` (ToCommandLine builds a command line without temporaries).
+void AppendNumberR(double x, std::string& out);
 
 // Reads a finite decimal number as R would here (no hexadecimal or other strtod extensions);
 // false if `text` is not one.

@@ -17,6 +17,7 @@
 
 namespace shepherd {
 
+using irace::AppendNumberR;
 using irace::AsNumber;
 using irace::FormatNumberR;
 using irace::ParseNumber;
@@ -126,7 +127,7 @@ void AppendValueText(const Parameter& p, double v, std::string& out) {
     out += k < 0 || k >= static_cast<int>(p.values.size()) ? std::string_view("NA")
                                                               : std::string_view(p.values[k]);
   } else {
-    out += FormatNumberR(v);
+    AppendNumberR(v, out);
   }
 }
 }  // namespace
