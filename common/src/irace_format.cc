@@ -396,6 +396,11 @@ absl::StatusOr<ParameterSpace> ParameterSpace::ParseIrace(std::string_view text,
     space.parameters_.push_back(std::move(p));
   }
   for (int k = 0; k < n; ++k) space.file_order_.push_back(new_position[k]);
+  for (const Parameter& p : space.parameters_) {
+    for (const auto* e : {&p.condition, &p.lower_expr, &p.upper_expr}) {
+      if (*e) std::const_pointer_cast<Condition>(*e)->Compile(space.parameters_);
+    }
+  }
   return space;
 }
 

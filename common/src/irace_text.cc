@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
 
 namespace shepherd::irace {
 
@@ -37,46 +36,101 @@ double FromChars(std::string_view text) {
 // is, x is not a power of two), so the precision the search below finds is d, its %e exponent
 // is s's, and the fixed text has s's digits.
 namespace {
-std::optional<std::string> FormatShortDecimal(double x) {
+// Appends that text to *out and returns true, or returns false (appending nothing) for the
+// other values. This needs no x == %.15g(x) check: a shortest text of
+// at most 15 digits implies it.
+bool FormatShortDecimal(double x, std::string* out) {
   if (std::fabs(x) < 1e15 && x == std::trunc(x)) {  // an integer: %.0f prints it exactly
-    char out[24];
-    const std::to_chars_result r = std::to_chars(out, out + sizeof out, static_cast<long long>(x));
-    return std::string(out, r.ptr);
+    char buf[24];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(x));
+    out->append(buf, r.ptr);
+    return true;
+  }
+  // The most usual of all, a sampled real: x is the double nearest m / 10^p for an integer m of
+  // at most 15 digits (the smallest such p). No other decimal of at most 15 digits lies within
+  // half an ulp of x (two of them are at least 1e-14 |x| apart, the ulp at most 2.3e-16 |x|),
+  // so m 10^-p is x's shortest text, the one the general way below prints.
+  static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+  for (int p = 1; p <= 8; ++p) {
+    const double scaled = x * kPow10[p];
+    if (!(std::fabs(scaled) < 1e15)) break;
+    const double m = std::nearbyint(scaled);
+    if (m / kPow10[p] != x) continue;
+    char digits[24];
+    const std::to_chars_result r =
+        std::to_chars(digits, digits + sizeof digits, static_cast<long long>(std::fabs(m)));
+    const int d = static_cast<int>(r.ptr - digits);
+    if (x < 0) *out += '-';
+    if (d <= p) {
+      *out += "0.";
+      out->append(static_cast<size_t>(p - d), '0');
+      out->append(digits, static_cast<size_t>(d));
+    } else {
+      out->append(digits, static_cast<size_t>(d - p));
+      *out += '.';
+      out->append(digits + d - p, static_cast<size_t>(p));
+    }
+    return true;
   }
   int binary_exponent = 0;
-  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return std::nullopt;  // a power of two
+  if (std::fabs(std::frexp(x, &binary_exponent)) == 0.5) return false;  // a power of two
   char buf[64];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
-  const std::string_view text(buf, static_cast<size_t>(r.ptr - buf));
-  const size_t e = text.find('e');
-  std::string digits;
-  for (char c : text.substr(0, e)) {
-    if (c >= '0' && c <= '9') digits += c;
+  char digits[32];  // a shortest text has at most 17 digits
+  int d = 0;
+  const char* p = buf;
+  for (; p < r.ptr && *p != 'e'; ++p) {
+    if (*p >= '0' && *p <= '9' && d < static_cast<int>(sizeof digits)) digits[d++] = *p;
   }
-  const int d = static_cast<int>(digits.size());
-  const int exponent = std::atoi(std::string(text.substr(e + 1)).c_str());
-  if (d > 15 || exponent > d - 1) return std::nullopt;  // 16-17 digits, or a large integer
-  std::string out = x < 0 ? "-" : "";
+  if (p == r.ptr) return false;
+  ++p;  // the exponent: e[+-]dd
+  const bool negative = p < r.ptr && *p == '-';
+  if (p < r.ptr && (*p == '-' || *p == '+')) ++p;
+  int exponent = 0;
+  for (; p < r.ptr; ++p) exponent = exponent * 10 + (*p - '0');
+  if (negative) exponent = -exponent;
+  if (d > 15 || exponent > d - 1) return false;  // 16-17 digits, or a large integer
+  if (x < 0) *out += '-';
   if (exponent >= 0) {
-    out += digits.substr(0, static_cast<size_t>(exponent + 1));
-    if (exponent + 1 < d) out += "." + digits.substr(static_cast<size_t>(exponent + 1));
+    out->append(digits, static_cast<size_t>(exponent + 1));
+    if (exponent + 1 < d) {
+      *out += '.';
+      out->append(digits + exponent + 1, static_cast<size_t>(d - exponent - 1));
+    }
   } else {
-    out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
+    *out += "0.";
+    out->append(static_cast<size_t>(-exponent - 1), '0');
+    out->append(digits, static_cast<size_t>(d));
   }
-  return out;
+  return true;
 }
 }  // namespace
 
 std::string FormatNumberR(double x) {
-  if (std::isnan(x)) return "NA";
-  if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
-  if (x == 0.0) return "0";
+  std::string text;
+  AppendNumberR(x, text);
+  return text;
+}
+
+void AppendNumberR(double x, std::string& out) {
+  if (std::isnan(x)) {
+    out += "NA";
+    return;
+  }
+  if (std::isinf(x)) {
+    out += x > 0 ? "Inf" : "-Inf";
+    return;
+  }
+  if (x == 0.0) {
+    out += '0';
+    return;
+  }
+  if (FormatShortDecimal(x, &out)) return;  // the usual value, without the search
   char buf[64];
   const double target = FromChars(ToChars(buf, buf + sizeof buf, x, std::chars_format::general, 15));
   int precision = 15;
   int first = 1;  // the first precision worth trying
   if (x == target) {
-    if (std::optional<std::string> text = FormatShortDecimal(x)) return *std::move(text);
     // x has a decimal text of at most 15 digits (sampled values are rounded): no precision
     // below the digits of its shortest exact text gives x back, so the search starts there.
     const std::to_chars_result shortest =
@@ -106,7 +160,7 @@ std::string FormatNumberR(double x) {
     if (!s.empty() && s.back() == '.') s.pop_back();
   }
   if (s == "-0") s = "0";
-  return s;
+  out += s;
 }
 
 bool ParseNumber(std::string_view text, double* out) {
@@ -127,7 +181,11 @@ bool ParseNumber(std::string_view text, double* out) {
 }
 
 double RoundDecimals(double v, int digits) {
-  const double scale = std::pow(10.0, digits);
+  // 10^digits: the exact powers (what std::pow returns for them) from a table.
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const double scale = digits >= 0 && digits <= 22 ? kPowers[digits] : std::pow(10.0, digits);
   const double r = std::nearbyint(v * scale) / scale;
   return r == 0.0 ? 0.0 : r;  // no "-0"
 }

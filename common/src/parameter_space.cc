@@ -17,6 +17,7 @@
 
 namespace shepherd {
 
+using irace::AppendNumberR;
 using irace::AsNumber;
 using irace::FormatNumberR;
 using irace::ParseNumber;
@@ -44,21 +45,23 @@ int ParameterSpace::NumFreeParameters() const {
 bool ParameterSpace::IsActive(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.condition) return true;
-  const Value v = p.condition->Evaluate(parameters_, config);
-  return Truth(v) == 1;
+  const int t = p.condition->TableTruth(config);
+  return (t != Condition::kNoTableAnswer ? t : p.condition->EvaluateTruth(parameters_, config)) == 1;
 }
 
 double ParameterSpace::Lower(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.lower_expr) return p.lower;
-  const double v = AsNumber(p.lower_expr->Evaluate(parameters_, config));
+  double v;
+  if (!p.lower_expr->TableNumber(config, &v)) v = AsNumber(p.lower_expr->Evaluate(parameters_, config));
   return p.type == ParameterType::kInteger ? std::ceil(v) : v;
 }
 
 double ParameterSpace::Upper(int i, const Configuration& config) const {
   const Parameter& p = parameters_[i];
   if (!p.upper_expr) return p.upper;
-  const double v = AsNumber(p.upper_expr->Evaluate(parameters_, config));
+  double v;
+  if (!p.upper_expr->TableNumber(config, &v)) v = AsNumber(p.upper_expr->Evaluate(parameters_, config));
   return p.type == ParameterType::kInteger ? std::floor(v) : v;
 }
 
@@ -114,16 +117,25 @@ absl::Status ParameterSpace::Validate(const Configuration& config) const {
   return absl::OkStatus();
 }
 
-std::string ParameterSpace::ValueText(int i, const Configuration& config) const {
-  const Parameter& p = parameters_[i];
-  const double v = config[i];
-  if (IsInactive(v)) return "NA";
-  if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
+namespace {
+// ValueText's rule, appending to `out` (ToCommandLine builds one string, no temporaries).
+void AppendValueText(const Parameter& p, double v, std::string& out) {
+  if (IsInactive(v)) {
+    out += "NA";
+  } else if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
     const int k = static_cast<int>(v);
-    if (k < 0 || k >= static_cast<int>(p.values.size())) return "NA";
-    return p.values[k];
+    out += k < 0 || k >= static_cast<int>(p.values.size()) ? std::string_view("NA")
+                                                              : std::string_view(p.values[k]);
+  } else {
+    AppendNumberR(v, out);
   }
-  return FormatNumberR(v);
+}
+}  // namespace
+
+std::string ParameterSpace::ValueText(int i, const Configuration& config) const {
+  std::string out;
+  AppendValueText(parameters_[i], config[i], out);
+  return out;
 }
 
 std::string ParameterSpace::ToCommandLine(const Configuration& config) const {
@@ -132,7 +144,7 @@ std::string ParameterSpace::ToCommandLine(const Configuration& config) const {
     if (k >= static_cast<int>(config.size()) || IsInactive(config[k])) continue;
     if (!out.empty()) out += ' ';
     out += parameters_[k].switch_text;
-    out += ValueText(k, config);
+    AppendValueText(parameters_[k], config[k], out);
   }
   return out;
 }

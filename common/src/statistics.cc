@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
@@ -102,43 +103,85 @@ std::vector<double> AverageRanks(const std::vector<double>& row) {
   return ranks;
 }
 
-FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence) {
-  FriedmanResult result;
-  const double n = static_cast<double>(rows.size());
-  const size_t k_columns = rows.empty() ? 0 : rows[0].size();
-  const double k = static_cast<double>(k_columns);
-  result.rank_sums.assign(k_columns, 0.0);
-  double sum_squared_ranks = 0.0;  // A
-  double ties = 0.0;               // sum over rows and tie groups of (t^3 - t)
-  for (const auto& row : rows) {
-    const std::vector<double> r = AverageRanks(row);
-    for (size_t c = 0; c < k_columns; ++c) {
-      result.rank_sums[c] += r[c];
-      sum_squared_ranks += r[c] * r[c];
-    }
-    std::vector<double> sorted = r;
-    std::sort(sorted.begin(), sorted.end());
-    for (size_t i = 0; i < sorted.size();) {
+namespace {
+// AverageRanks(row) into `ranks`, with `sorted` as scratch (both reused from row to row); adds
+// the row's t^3 - t of each tie group to `ties`, in increasing order of value. Ties get one average
+// rank whatever their order, so sorting (value, index) pairs gives AverageRanks' ranks; a row
+// with a NaN (no order) goes through AverageRanks itself.
+void RankRow(const std::vector<double>& row, std::vector<std::pair<double, size_t>>& sorted,
+             std::vector<double>& ranks, double& ties) {
+  const size_t n = row.size();
+  ranks.resize(n);
+  const bool has_nan = std::any_of(row.begin(), row.end(), [](double v) { return std::isnan(v); });
+  if (has_nan) {
+    ranks = AverageRanks(row);
+    std::vector<double> by_rank = ranks;
+    std::sort(by_rank.begin(), by_rank.end());
+    for (size_t i = 0; i < by_rank.size();) {
       size_t j = i;
-      while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+      while (j < by_rank.size() && by_rank[j] == by_rank[i]) ++j;
       const double t = static_cast<double>(j - i);
       ties += t * t * t - t;
       i = j;
     }
+    return;
   }
+  sorted.resize(n);
+  for (size_t c = 0; c < n; ++c) sorted[c] = {row[c], c};
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < n;) {
+    size_t j = i;
+    while (j + 1 < n && sorted[j + 1].first == sorted[i].first) ++j;
+    const double average = 0.5 * static_cast<double>(i + j) + 1.0;
+    for (size_t m = i; m <= j; ++m) ranks[sorted[m].second] = average;
+    const double t = static_cast<double>(j - i + 1);
+    ties += t * t * t - t;
+    i = j + 1;
+  }
+}
+}  // namespace
+
+void FriedmanSums::Reset(size_t k) {
+  rows_ = 0;
+  rank_sums_.assign(k, 0.0);
+  sum_squared_ranks_ = 0.0;
+  ties_ = 0.0;
+}
+
+void FriedmanSums::AddRow(const std::vector<double>& row) {
+  RankRow(row, sorted_, ranks_, ties_);
+  for (size_t c = 0; c < rank_sums_.size(); ++c) {
+    rank_sums_[c] += ranks_[c];
+    sum_squared_ranks_ += ranks_[c] * ranks_[c];
+  }
+  ++rows_;
+}
+
+FriedmanResult FriedmanSums::Result(double confidence) const {
+  FriedmanResult result;
+  const double n = static_cast<double>(rows_);
+  const double k = static_cast<double>(rank_sums_.size());
+  result.rank_sums = rank_sums_;
   double deviation = 0.0, sum_rank_sums_squared = 0.0;
   for (double rs : result.rank_sums) {
     deviation += (rs - n * (k + 1.0) / 2.0) * (rs - n * (k + 1.0) / 2.0);
     sum_rank_sums_squared += rs * rs;
   }
-  result.statistic = 12.0 * deviation / (n * k * (k + 1.0) - ties / (k - 1.0));
+  result.statistic = 12.0 * deviation / (n * k * (k + 1.0) - ties_ / (k - 1.0));
   result.p_value = ChiSquareUpperTail(result.statistic, k - 1.0);
   const double alpha = 1.0 - confidence;
   const double df = (n - 1.0) * (k - 1.0);
   result.critical_difference =
       StudentTQuantile(1.0 - alpha / 2.0, df) *
-      std::sqrt(2.0 * (n * sum_squared_ranks - sum_rank_sums_squared) / df);
+      std::sqrt(2.0 * (n * sum_squared_ranks_ - sum_rank_sums_squared) / df);
   return result;
+}
+
+FriedmanResult FriedmanTest(const std::vector<std::vector<double>>& rows, double confidence) {
+  FriedmanSums sums;
+  sums.Reset(rows.empty() ? 0 : rows[0].size());
+  for (const auto& row : rows) sums.AddRow(row);
+  return sums.Result(confidence);
 }
 
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y) {

@@ -14,10 +14,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "google/protobuf/arena.h"
 #include "engine_internal.h"
 #include "race.h"
 #include "shepherd/common/forbidden.h"
@@ -166,7 +166,7 @@ class FRaceEngine : public Engine {
     const Candidate& c = candidates_[elites_[0] - 1];
     Design d;
     d.candidate = c.id;
-    d.controller = space_.ToCommandLine(c.config);
+    d.controller = c.controller;
     double sum = 0;
     int n = 0;
     for (double x : c.costs) {
@@ -184,7 +184,10 @@ class FRaceEngine : public Engine {
     proto::EngineState s;
     s.set_format_version(kStateFormatVersion);
     *s.mutable_config() = config_;
-    proto::FRaceState f;
+    // One message a result: built on an arena (freed at once, not message by message).
+    google::protobuf::Arena arena;
+    auto& f = *google::protobuf::Arena::CreateMessage<proto::FRaceState>(&arena);
+    f.mutable_results()->Reserve(static_cast<int>(log_.size()));
     for (const EvaluationResult& r : log_) {
       auto* out = f.add_results();
       out->set_task_id(r.task_id);
@@ -307,10 +310,7 @@ class FRaceEngine : public Engine {
     EvaluationTask out;
     out.id = t.id;
     out.candidate = c.id;
-    // A member runs on many rows: its command line is formatted once a race.
-    auto cached = controllers_.find(c.id);
-    if (cached == controllers_.end()) cached = controllers_.emplace(c.id, space_.ToCommandLine(c.config)).first;
-    out.controller = cached->second;
+    out.controller = c.controller;
     out.instance_index = row;
     out.instance_position = instances_[row].instance;
     out.instance = config_.instances(instances_[row].instance);
@@ -322,6 +322,7 @@ class FRaceEngine : public Engine {
     Candidate c;
     c.id = candidates_.size() + 1;
     c.config = std::move(config);
+    c.controller = space_.ToCommandLine(c.config);
     c.parent = parent;
     candidates_.push_back(std::move(c));
     return candidates_.back().id;
@@ -402,14 +403,14 @@ class FRaceEngine : public Engine {
       std::vector<std::pair<std::uint64_t, Configuration>> fresh = *std::move(sampled);
       // Soft restart: when sampled configurations duplicate (nearly) each other or an elite,
       // widen the models of the elites involved and sample once more.
-      std::vector<Configuration> all;
+      std::vector<const Configuration*> all;  // candidates_ and fresh stay as they are meanwhile
       std::vector<std::uint64_t> owner;  // elite whose model made it
       for (std::uint64_t e : elites_) {
-        all.push_back(Get(e).config);
+        all.push_back(&Get(e).config);
         owner.push_back(e);
       }
       for (const auto& [parent, config] : fresh) {
-        all.push_back(config);
+        all.push_back(&config);
         owner.push_back(parent);
       }
       const std::vector<int> similar = SimilarConfigurations(space_, all, options_.soft_restart_threshold);
@@ -470,7 +471,6 @@ class FRaceEngine : public Engine {
       for (int r = fresh_end; r < total; ++r) order.push_back(r);
     }
     race_ = Race(std::move(members), std::move(order), budget, seen_instances_, candidates_);
-    controllers_.clear();
     in_race_ = true;
   }
 
@@ -536,8 +536,6 @@ class FRaceEngine : public Engine {
   std::uint64_t next_task_id_ = 1;
   std::uint64_t next_unhanded_task_id_ = 1;
   std::vector<EvaluationResult> log_;
-  // The current race's members' command lines by candidate id (derived, not saved).
-  mutable std::unordered_map<std::uint64_t, std::string> controllers_;
 };
 
 absl::StatusOr<ParameterSpace> SpaceFor(const proto::EngineConfig& config) {

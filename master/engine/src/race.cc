@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -9,6 +10,25 @@
 #include "shepherd/engine/elimination.h"
 
 namespace shepherd::engine {
+namespace {
+
+// A hash of a configuration that equal configurations share (inactive values alike, 0 == -0).
+std::uint64_t ConfigurationHash(const Configuration& c) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (double v : c) {
+    std::uint64_t bits = 0;
+    if (IsInactive(v)) {
+      bits = 1;
+    } else {
+      const double x = v == 0 ? 0.0 : v;
+      std::memcpy(&bits, &x, sizeof bits);
+    }
+    h = (h ^ bits) * 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
 
 Race::Race(std::vector<std::uint64_t> members, std::vector<int> instances, std::int64_t budget,
            int old_instances, const std::vector<Candidate>& candidates)
@@ -67,10 +87,15 @@ void Race::DecrementElites(const std::vector<int>& executed) {
 
 std::vector<int> Race::AliveMembers() const {
   std::vector<int> alive;
+  AliveMembers(alive);
+  return alive;
+}
+
+void Race::AliveMembers(std::vector<int>& alive) const {
+  alive.clear();
   for (size_t m = 0; m < members_.size(); ++m) {
     if (alive_[m]) alive.push_back(static_cast<int>(m));
   }
-  return alive;
 }
 
 std::optional<std::vector<int>> Race::NextStep(const FRaceOptions& options,
@@ -80,7 +105,8 @@ std::optional<std::vector<int>> Race::NextStep(const FRaceOptions& options,
     if (task_ >= static_cast<int>(instances_.size())) return std::nullopt;
     const int current = task_ + 1;  // irace's 1-based current.task
     const int row = instances_[task_];
-    const std::vector<int> alive = AliveMembers();
+    std::vector<int>& alive = alive_scratch_;
+    AliveMembers(alive);
     std::vector<int> execute = alive;
     if (AnyElite()) {
       execute.clear();
@@ -123,14 +149,31 @@ void Race::FinishStep(std::int64_t evaluated, const FRaceOptions& options,
   used_ += evaluated;
   DecrementElites(executing_elites_);
   const int current = task_ + 1;
-  const std::vector<int> alive = AliveMembers();
+  std::vector<int>& alive = alive_scratch_;
+  AliveMembers(alive);
   std::vector<bool> survives = alive_;
-  if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
+  if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 2) {
+    // Friedman over rows 0..task_ of the alive members: a row's ranks do not change while the
+    // alive members stay the same, so only the rows since the last test are ranked (added in
+    // row order, the sums are FriedmanTest's to the bit).
+    if (alive != friedman_members_) {
+      friedman_members_ = alive;
+      friedman_.Reset(alive.size());
+    }
+    std::vector<double>& values = test_row_;
+    for (int t = static_cast<int>(friedman_.rows()); t <= task_; ++t) {
+      values.clear();
+      for (int m : alive) values.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
+      friedman_.AddRow(values);
+    }
+    const RaceTestResult test = FriedmanElimination(friedman_.Result(options.confidence), options.confidence);
+    for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];
+  } else if (current >= options.first_test && current % options.each_test == 0 && alive.size() > 1) {
     std::vector<std::vector<double>> rows;
     for (int t = 0; t <= task_; ++t) {
-      std::vector<double> values;
-      for (int m : alive) values.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
-      rows.push_back(std::move(values));
+      std::vector<double> pair;
+      for (int m : alive) pair.push_back(candidates[members_[m] - 1].Cost(instances_[t]));
+      rows.push_back(std::move(pair));
     }
     const RaceTestResult test = RaceTest(rows, options.confidence);
     for (size_t a = 0; a < alive.size(); ++a) survives[alive[a]] = test.survives[a];
@@ -173,6 +216,8 @@ std::vector<double> Race::OverallRanks(const std::vector<int>& members,
   std::sort(distinct.rbegin(), distinct.rend());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   double last = 0;
+  FriedmanSums sums;
+  std::vector<double> values;
   for (int k : distinct) {
     std::vector<size_t> group;
     for (size_t i = 0; i < members.size(); ++i) {
@@ -180,19 +225,19 @@ std::vector<double> Race::OverallRanks(const std::vector<int>& members,
     }
     std::vector<double> r(group.size(), 1.0);
     if (group.size() > 1) {
-      std::fill(r.begin(), r.end(), 0.0);
+      // The rank sums over the rows the whole group has (FriedmanSums adds AverageRanks).
+      sums.Reset(group.size());
       for (int row : rows) {
-        std::vector<double> values;
+        values.clear();
         bool complete = true;
         for (size_t g : group) {
           const double v = candidates[members_[members[g]] - 1].Cost(row);
           if (std::isnan(v)) complete = false;
           values.push_back(v);
         }
-        if (!complete) continue;
-        const std::vector<double> rr = AverageRanks(values);
-        for (size_t g = 0; g < group.size(); ++g) r[g] += rr[g];
+        if (complete) sums.AddRow(values);
       }
+      r = sums.rank_sums();
     }
     double top = 0;
     for (size_t g = 0; g < group.size(); ++g) {
@@ -210,21 +255,46 @@ std::vector<std::uint64_t> Race::Elites(const FRaceOptions& options,
   const std::vector<double> ranks = OverallRanks(alive, candidates);
   // irace's extractElites: drop duplicated configurations (keeping the oldest), then the
   // best min(alive, minimum survivors) by rank, ties by id.
-  std::vector<std::pair<std::uint64_t, double>> by_id;
-  for (size_t a = 0; a < alive.size(); ++a) by_id.push_back({members_[alive[a]], ranks[a]});
-  std::sort(by_id.begin(), by_id.end());
-  std::vector<std::pair<std::uint64_t, double>> unique;
-  for (const auto& [id, rank] : by_id) {
-    const Configuration& c = candidates[id - 1].config;
-    const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const auto& u) {
-      const Configuration& o = candidates[u.first - 1].config;
-      for (size_t i = 0; i < c.size(); ++i) {
-        if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
-      }
-      return true;
-    });
-    if (!duplicate) unique.push_back({id, rank});
+  // Two configurations are duplicates when every value is equal or both are inactive; only
+  // configurations of one ConfigurationHash can be, so each is compared with the kept ones of
+  // its hash (sorted by hash, then id: the oldest of a kind comes first).
+  const auto same = [&](std::uint64_t x, std::uint64_t y) {
+    const Configuration& c = candidates[x - 1].config;
+    const Configuration& o = candidates[y - 1].config;
+    for (size_t i = 0; i < c.size(); ++i) {
+      if (IsInactive(c[i]) != IsInactive(o[i]) || (!IsInactive(c[i]) && c[i] != o[i])) return false;
+    }
+    return true;
+  };
+  struct Entry {
+    std::uint64_t hash, id;
+    double rank;
+    bool kept;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(alive.size());
+  for (size_t a = 0; a < alive.size(); ++a) {
+    const std::uint64_t id = members_[alive[a]];
+    entries.push_back({ConfigurationHash(candidates[id - 1].config), id, ranks[a], false});
   }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.hash != b.hash ? a.hash < b.hash : a.id < b.id;
+  });
+  for (size_t s = 0; s < entries.size();) {
+    size_t e = s + 1;
+    while (e < entries.size() && entries[e].hash == entries[s].hash) ++e;
+    for (size_t k = s; k < e; ++k) {
+      bool duplicate = false;
+      for (size_t j = s; j < k && !duplicate; ++j) duplicate = entries[j].kept && same(entries[k].id, entries[j].id);
+      entries[k].kept = !duplicate;
+    }
+    s = e;
+  }
+  std::vector<std::pair<std::uint64_t, double>> unique;  // by id, as irace keeps them
+  for (const Entry& e : entries) {
+    if (e.kept) unique.push_back({e.id, e.rank});
+  }
+  std::sort(unique.begin(), unique.end());
   std::stable_sort(unique.begin(), unique.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   const size_t n_elites = std::min(unique.size(), std::min(alive.size(), static_cast<size_t>(options.min_survivors)));
   std::vector<std::uint64_t> elites;

@@ -10,9 +10,11 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "shepherd/common/parameter_space.h"
+#include "shepherd/common/statistics.h"
 
 namespace shepherd::engine {
 
@@ -38,6 +40,10 @@ struct Candidate {
   std::uint64_t id = 0;
   Configuration config;
   std::uint64_t parent = 0;  // 0: sampled uniformly
+  // Its command line (ParameterSpace::ToCommandLine of config), formatted once when it is
+  // created: every task and BestDesign hand out this text (a few hundred bytes a candidate,
+  // less than its costs and config).
+  std::string controller;
   std::vector<double> costs;  // per global instance row, NaN where not evaluated
   double Cost(int row) const {
     return row < static_cast<int>(costs.size()) ? costs[row] : kNaN;
@@ -84,6 +90,7 @@ class Race {
   bool AllEliteInstancesEvaluated(const std::vector<Candidate>& candidates) const;
   void DecrementElites(const std::vector<int>& executed);
   std::vector<int> AliveMembers() const;
+  void AliveMembers(std::vector<int>& alive) const;  // into `alive`, reusing its capacity
   std::vector<double> OverallRanks(const std::vector<int>& members,
                                    const std::vector<Candidate>& candidates) const;
 
@@ -97,6 +104,11 @@ class Race {
   int no_elimination_ = 0;
   int old_instances_ = 0;              // rows seen before this race
   std::vector<int> executing_elites_;  // members evaluated at this step that were elites
+  // FinishStep's Friedman test so far: the rows 0..friedman_.rows()-1 of friedman_members_.
+  FriedmanSums friedman_;
+  std::vector<int> friedman_members_;
+  std::vector<double> test_row_;     // scratch
+  std::vector<int> alive_scratch_;   // NextStep's and FinishStep's alive members (scratch)
 };
 
 }  // namespace shepherd::engine
