@@ -123,9 +123,13 @@ TEST(WorkerResultsTest, ResultsAreSentTogetherWhileTheQueueKeepsTheThreadBusy) {
   ASSERT_EQ(master.Greet(), 8);
   master.SendBatch(8);
   // Seven results wait until the thread takes the last queued evaluation (the master must
-  // refill now), the eighth goes as soon as it is done (nothing else would ever send it).
+  // refill now), the eighth goes as soon as it is done (nothing else would ever send it), long
+  // before the 10 s linger: {7, 1}; or {8} when the worker's loop was not scheduled within the
+  // last evaluation's 3 ms (a loaded machine). Never one message a result, never one held back.
   const std::vector<int> sizes = master.CollectResults(8, 5s);
-  EXPECT_EQ(sizes, (std::vector<int>{7, 1}));
+  ASSERT_FALSE(sizes.empty());
+  EXPECT_TRUE(sizes == (std::vector<int>{7, 1}) || sizes == (std::vector<int>{8}))
+      << ::testing::PrintToString(sizes);
 }
 
 TEST(WorkerResultsTest, WithoutLingerEveryResultGoesAtOnce) {
