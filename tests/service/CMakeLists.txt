@@ -9,7 +9,7 @@ shepherd_test(service_worker_results_test SOURCES worker_results_test.cc
               LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_ack_test SOURCES ack_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 # The master's parts on their own (private headers of master/service/src), no sockets or sleeps.
-foreach(part scheduler worker_registry message_table checkpoint_rule)
+foreach(part scheduler worker_registry message_table checkpoint_rule numeric_platform_pin)
   shepherd_test(service_${part}_test SOURCES ${part}_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
   target_include_directories(service_${part}_test PRIVATE ${PROJECT_SOURCE_DIR}/master/service)
 endforeach()

@@ -93,6 +93,38 @@ TEST(MasterTest, WorkersOfAnotherNumericPlatformAreRefused) {
   EXPECT_FALSE(unnamed.WaitForExit(0ms).has_value());
 }
 
+// A restarted master resumes an unfinished job on the platform its results came from.
+TEST(MasterTest, TheNumericPlatformPinSurvivesARestartWithAnUnfinishedJob) {
+  const proto::JobSpec spec = test::SyntheticJob(300, 23);
+  const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 5);
+  const std::string dir = test::TempDir("master");
+  auto with_platform = [](const std::string& endpoint, const std::string& platform,
+                          std::uint64_t shuffle) {
+    worker::WorkerOptions o = test::FastWorkerOptions(endpoint, 1, shuffle);
+    o.numeric_platform = platform;
+    return o;
+  };
+  std::uint64_t job = 0;
+  {
+    test::MasterThread master(test::FastMasterOptions(dir));
+    test::WorkerThread first(with_platform(master.endpoint(), "glibc 2.36, maths fma, probe 1", 1));
+    Client client(master.endpoint(), 2000);
+    job = test::Submit(client, spec);
+    while (first.evaluations_run() < 20) std::this_thread::sleep_for(1ms);
+  }  // stopped mid-job
+  test::MasterThread master(test::FastMasterOptions(dir));
+  test::WorkerThread other(with_platform(master.endpoint(), "glibc 2.36, maths sse2, probe 2", 2));
+  const std::optional<absl::Status> refused = other.WaitForExit(10s);
+  ASSERT_TRUE(refused.has_value()) << "after the restart a worker of another platform joined";
+  EXPECT_EQ(refused->code(), absl::StatusCode::kFailedPrecondition) << *refused;
+  EXPECT_EQ(other.evaluations_run(), 0);
+  test::WorkerThread same(with_platform(master.endpoint(), "glibc 2.36, maths fma, probe 1", 3));
+  Client client(master.endpoint(), 2000);
+  const proto::JobStatus s = test::WaitForJob(client, job, 30s);
+  EXPECT_EQ(s.state(), proto::JOB_DONE);
+  EXPECT_EQ(s.best().controller(), reference.best.controller);
+}
+
 // Submits `spec` and expects ERROR_INVALID_ARGUMENT with one line holding `message`.
 void ExpectRefused(Client& client, const proto::JobSpec& spec, const std::string& message) {
   proto::Envelope req;

@@ -3,12 +3,9 @@
 #include <sqlite3.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
 
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/text_format.h"
-#include "shepherd/common/evaluations_csv.h"
 #include "src/wal_frames.h"
 
 namespace shepherd::service {
@@ -57,6 +54,10 @@ CREATE TABLE IF NOT EXISTS evaluations (
 CREATE TABLE IF NOT EXISTS meta (
   key TEXT PRIMARY KEY,
   value INTEGER NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS settings (
+  key TEXT PRIMARY KEY,
+  value TEXT NOT NULL
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS checkpoints (
   job_id INTEGER PRIMARY KEY,
@@ -373,6 +374,28 @@ absl::StatusOr<std::int64_t> JobStore::BeginSession() {
   return Session();
 }
 
+absl::StatusOr<std::optional<std::string>> JobStore::LoadSetting(const std::string& key) {
+  auto p = Prepare("SELECT value FROM settings WHERE key=?");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  sqlite3_bind_text(s.s, 1, key.data(), static_cast<int>(key.size()), SQLITE_STATIC);
+  const int rc = sqlite3_step(s.s);
+  if (rc == SQLITE_DONE) return std::optional<std::string>();
+  if (rc != SQLITE_ROW) return Error("read a setting");
+  return std::optional<std::string>(Text(s.s, 0));
+}
+
+absl::Status JobStore::SaveSetting(const std::string& key, const std::optional<std::string>& value) {
+  auto p = Prepare(value ? "INSERT OR REPLACE INTO settings (key, value) VALUES (?, ?)"
+                         : "DELETE FROM settings WHERE key=?");
+  if (!p.ok()) return p.status();
+  Stmt s{*p};
+  sqlite3_bind_text(s.s, 1, key.data(), static_cast<int>(key.size()), SQLITE_STATIC);
+  if (value) sqlite3_bind_text(s.s, 2, value->data(), static_cast<int>(value->size()), SQLITE_STATIC);
+  if (sqlite3_step(s.s) != SQLITE_DONE) return Error("write a setting");
+  return absl::OkStatus();
+}
+
 absl::StatusOr<std::vector<JournalGap>> JobStore::JournalGaps() {
   auto p = Prepare(
       "SELECT j.id, j.state, j.results, "
@@ -546,30 +569,6 @@ absl::StatusOr<std::optional<std::string>> JobStore::LoadCheckpoint(std::uint64_
   if (rc != SQLITE_ROW) return Error("load checkpoint");
   const char* data = static_cast<const char*>(sqlite3_column_blob(s.s, 0));
   return std::optional<std::string>(std::string(data ? data : "", sqlite3_column_bytes(s.s, 0)));
-}
-
-absl::Status JobStore::WriteEvaluationsCsv(std::uint64_t job_id, const std::string& path) {
-  auto records = LoadEvaluations(job_id);
-  if (!records.ok()) return records.status();
-  std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", tmp));
-    out << EvaluationsCsvHeader();
-    std::string line;
-    for (const EvaluationRecord& r : *records) {
-      line.clear();
-      AppendEvaluationsCsvRow({r.job_id, r.evaluation_id, r.candidate, r.instance_index,
-                               r.instance, r.seed, r.cost, r.score, r.worker, r.wall_seconds},
-                              line);
-      out << line;
-    }
-    if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", tmp));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return absl::UnavailableError(absl::StrCat("cannot rename ", tmp, " to ", path));
-  }
-  return absl::OkStatus();
 }
 
 }  // namespace shepherd::service

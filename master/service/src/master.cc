@@ -20,6 +20,7 @@
 #include "src/access_policy.h"
 #include "src/job_lifecycle.h"
 #include "src/message_router.h"
+#include "src/numeric_platform_pin.h"
 #include "src/peer_log.h"
 #include "src/request_handlers.h"
 #include "src/scheduler.h"
@@ -86,6 +87,7 @@ class Master::Impl {
   std::unique_ptr<JobStore> store_;
   std::optional<AccessPolicy> access_;
   std::optional<JobLifecycle> jobs_;
+  std::optional<NumericPlatformPin> pin_;
   std::optional<WorkerHandlers> worker_handlers_;
   std::optional<RequestHandlers> requests_;
   std::optional<MessageRouter> router_;
@@ -101,6 +103,7 @@ Master::Impl::~Impl() {
   router_.reset();
   requests_.reset();
   worker_handlers_.reset();
+  pin_.reset();
   jobs_.reset();
   access_.reset();
   const bool opened = store_ != nullptr;
@@ -130,8 +133,9 @@ absl::Status Master::Impl::Init() {
   access_.emplace(options_, *store_, peer_log_);
   jobs_.emplace(options_, *store_, clock_, publisher_, workers_,
                 [this] { state_dir_->JobStored(); });
+  pin_.emplace(*store_);
   worker_handlers_.emplace(options_, clock_, transport_, workers_, *jobs_, scheduler_,
-                           publisher_);
+                           publisher_, *pin_);
   jobs_->OnJobStopped([this](std::uint64_t job_id, const std::vector<std::string>& holders) {
     worker_handlers_->CancelEvaluations(job_id, holders);
   });
@@ -139,7 +143,8 @@ absl::Status Master::Impl::Init() {
                     transport_);
   router_.emplace(clock_, transport_, peer_log_, *access_, workers_, *worker_handlers_,
                   *requests_);
-  return jobs_->Restore();
+  if (absl::Status st = jobs_->Restore(); !st.ok()) return st;
+  return pin_->Restore(jobs_->OpenJobs("").first);
 }
 
 absl::Status Master::Impl::Run(const std::atomic<bool>& stop) {

@@ -22,21 +22,11 @@ void WorkerHandlers::OnHello(const std::string& identity, const proto::Hello& he
                                                  kMaxNumericPlatformBytes, " bytes")));
     return;
   }
-  // Scores are bit-identical only between workers whose maths functions round alike: the
-  // first worker that names its platform fixes it for this master's lifetime.
-  if (!hello.numeric_platform().empty()) {
-    if (numeric_platform_.empty()) numeric_platform_ = hello.numeric_platform();
-    if (hello.numeric_platform() != numeric_platform_) {
-      // Not logged here (a peer could repeat it); the refused worker exits with this line.
-      transport_.Send(identity, false,
-                      wire::MakeError(proto::ERROR_INCOMPATIBLE,
-                                      absl::StrCat("numeric platform '", hello.numeric_platform(),
-                                                   "' differs from this master's workers' '",
-                                                   numeric_platform_,
-                                                   "': its scores would not be bit-identical "
-                                                   "(docs/determinism.md)")));
-      return;
-    }
+  // Scores are bit-identical only between workers whose maths functions round alike.
+  if (std::optional<std::string> refusal = pin_.Refusal(hello.numeric_platform())) {
+    // Not logged here (a peer could repeat it); the refused worker exits with this line.
+    transport_.Send(identity, false, wire::MakeError(proto::ERROR_INCOMPATIBLE, *refusal));
+    return;
   }
   // The same worker on a new connection (it reconnected): forget the old one.
   for (const std::string& id : workers_.Replaced(identity, hello.worker_id())) {

@@ -13,6 +13,7 @@
 #include "src/job_lifecycle.h"
 #include "src/scheduler.h"
 #include "src/status_publisher.h"
+#include "src/numeric_platform_pin.h"
 #include "src/transport.h"
 #include "src/worker_registry.h"
 
@@ -25,9 +26,9 @@ class WorkerHandlers final : private BatchSink {
   // Every reference must outlive the object.
   WorkerHandlers(const MasterOptions& options, const Clock& clock, Transport& transport,
                  WorkerRegistry& workers, JobLifecycle& jobs, Scheduler& scheduler,
-                 StatusPublisher& publisher)
+                 StatusPublisher& publisher, NumericPlatformPin& pin)
       : options_(options), clock_(clock), transport_(transport), workers_(workers), jobs_(jobs),
-        scheduler_(scheduler), publisher_(publisher) {}
+        scheduler_(scheduler), publisher_(publisher), pin_(pin) {}
 
   void OnHello(const std::string& identity, const proto::Hello& hello);
   void OnWorkRequest(Worker& w, const proto::WorkRequest& request);
@@ -63,7 +64,7 @@ class WorkerHandlers final : private BatchSink {
   JobLifecycle& jobs_;
   Scheduler& scheduler_;
   StatusPublisher& publisher_;
-  std::string numeric_platform_;  // the first worker's (Hello.numeric_platform); empty: none yet
+  NumericPlatformPin& pin_;  // which workers may join (Hello.numeric_platform)
 };
 
 }  // namespace shepherd::service

@@ -75,6 +75,10 @@ class JobStore {
   // committed: a session missing after an unclean stop means the store lost its latest writes.
   absl::StatusOr<std::int64_t> Session();
   absl::StatusOr<std::int64_t> BeginSession();
+  // A named setting of the master kept with its jobs (e.g. "numeric_platform"): its value,
+  // nullopt if none; SaveSetting with nullopt deletes it. Each write is its own transaction.
+  absl::StatusOr<std::optional<std::string>> LoadSetting(const std::string& key);
+  absl::Status SaveSetting(const std::string& key, const std::optional<std::string>& value);
   // The jobs whose evaluations are fewer than their recorded results, in id order.
   absl::StatusOr<std::vector<JournalGap>> JournalGaps();
   // NotFound if there is no such job.
