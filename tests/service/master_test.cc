@@ -63,15 +63,21 @@ TEST(MasterTest, ThreeWorkersGiveTheInProcessResult) { ExpectSameAsInProcess(3, 
 
 // The first worker that names its numeric platform fixes it: one of another platform is
 // refused (its Run ends with the reason), one of the same platform or naming none joins.
+// A one-thread worker that names `platform` in its Hello.
+worker::WorkerOptions PlatformWorker(const std::string& endpoint, const std::string& platform,
+                                     std::uint64_t shuffle) {
+  worker::WorkerOptions o = test::FastWorkerOptions(endpoint, 1, shuffle);
+  o.numeric_platform = platform;
+  return o;
+}
+
 TEST(MasterTest, WorkersOfAnotherNumericPlatformAreRefused) {
   const proto::JobSpec spec = test::SyntheticJob(120, 21);
   const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 4);
   const std::string dir = test::TempDir("master");
   test::MasterThread master(test::FastMasterOptions(dir));
   auto with_platform = [&](const std::string& platform, std::uint64_t shuffle) {
-    worker::WorkerOptions o = test::FastWorkerOptions(master.endpoint(), 1, shuffle);
-    o.numeric_platform = platform;
-    return o;
+    return PlatformWorker(master.endpoint(), platform, shuffle);
   };
   test::WorkerThread first(with_platform("glibc 2.36, maths fma, probe 1", 1));
   Client client(master.endpoint(), 2000);
@@ -98,27 +104,21 @@ TEST(MasterTest, TheNumericPlatformPinSurvivesARestartWithAnUnfinishedJob) {
   const proto::JobSpec spec = test::SyntheticJob(300, 23);
   const test::ReferenceRun reference = test::RunInProcess(SyntheticEngineFactory(), spec, 5);
   const std::string dir = test::TempDir("master");
-  auto with_platform = [](const std::string& endpoint, const std::string& platform,
-                          std::uint64_t shuffle) {
-    worker::WorkerOptions o = test::FastWorkerOptions(endpoint, 1, shuffle);
-    o.numeric_platform = platform;
-    return o;
-  };
   std::uint64_t job = 0;
   {
     test::MasterThread master(test::FastMasterOptions(dir));
-    test::WorkerThread first(with_platform(master.endpoint(), "glibc 2.36, maths fma, probe 1", 1));
+    test::WorkerThread first(PlatformWorker(master.endpoint(), "glibc 2.36, maths fma, probe 1", 1));
     Client client(master.endpoint(), 2000);
     job = test::Submit(client, spec);
     while (first.evaluations_run() < 20) std::this_thread::sleep_for(1ms);
   }  // stopped mid-job
   test::MasterThread master(test::FastMasterOptions(dir));
-  test::WorkerThread other(with_platform(master.endpoint(), "glibc 2.36, maths sse2, probe 2", 2));
+  test::WorkerThread other(PlatformWorker(master.endpoint(), "glibc 2.36, maths sse2, probe 2", 2));
   const std::optional<absl::Status> refused = other.WaitForExit(10s);
   ASSERT_TRUE(refused.has_value()) << "after the restart a worker of another platform joined";
   EXPECT_EQ(refused->code(), absl::StatusCode::kFailedPrecondition) << *refused;
   EXPECT_EQ(other.evaluations_run(), 0);
-  test::WorkerThread same(with_platform(master.endpoint(), "glibc 2.36, maths fma, probe 1", 3));
+  test::WorkerThread same(PlatformWorker(master.endpoint(), "glibc 2.36, maths fma, probe 1", 3));
   Client client(master.endpoint(), 2000);
   const proto::JobStatus s = test::WaitForJob(client, job, 30s);
   EXPECT_EQ(s.state(), proto::JOB_DONE);
