@@ -11,7 +11,7 @@
 
 #include "shepherd/protocol.pb.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "src/peer_log.h"
 #include "zmq.hpp"
 

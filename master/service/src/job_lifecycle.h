@@ -28,7 +28,7 @@
 #include "shepherd/engine/engine.h"
 #include "shepherd/protocol.pb.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "src/scheduler.h"
 #include "src/status_publisher.h"
 #include "src/worker_registry.h"

@@ -10,7 +10,7 @@
 #include "shepherd/common/clock.h"
 #include "shepherd/protocol.pb.h"
 #include "shepherd/service/job_store.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "src/access_policy.h"
 #include "src/job_lifecycle.h"
 #include "src/transport.h"

@@ -11,7 +11,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/common/clock.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "zmq.hpp"
 
 namespace shepherd::service {

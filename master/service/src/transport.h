@@ -14,7 +14,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/common/clock.h"
 #include "shepherd/protocol.pb.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "src/server_security.h"
 #include "zmq.hpp"
 

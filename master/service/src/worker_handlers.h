@@ -9,7 +9,7 @@
 
 #include "shepherd/common/clock.h"
 #include "shepherd/protocol.pb.h"
-#include "shepherd/service/master.h"
+#include "shepherd/service/master_options.h"
 #include "src/job_lifecycle.h"
 #include "src/scheduler.h"
 #include "src/status_publisher.h"
