@@ -1,4 +1,6 @@
-# Worker side: the simulator, the controllers, the evaluator, and the worker process.
+# Worker side: the control interface, the simulator, the controllers, the evaluator, and the
+# worker process.
+add_subdirectory(control_interface)
 add_subdirectory(sim)
 add_subdirectory(sim/testing)  # test code: shepherd_sim_testing
 add_subdirectory(control)

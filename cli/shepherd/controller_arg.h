@@ -12,7 +12,7 @@
 #include "shepherd/common/scenario.h"
 #include "shepherd/common/utf8.h"
 #include "shepherd/control/shepherd_factory.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::cli {
 

@@ -1,6 +1,7 @@
 # shepherd_control: controllers (sheep C1-C3, Pistacchio FSMs and their strings, EvoCMY
 # networks and genomes, R-Walk, manual designs) and the Pistacchio design space.
-# Uses the simulator's reading types only (robot_io.h), never its physics.
+# Implements the control interface (shepherd_control_interface: robot_io.h, geometry.h); it
+# does not link the simulator (nor Box2D).
 
 # configs/manual/*.fsm are compiled in (workers need no files at run time): each becomes a raw
 # string literal of a generated .cc. Pistacchio's space comes from shepherd_common.
@@ -25,6 +26,6 @@ set(SHEPHERD_CONTROL_SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cc)
 shepherd_library(shepherd_control
   SOURCES ${SHEPHERD_CONTROL_SOURCES}
-  PUBLIC_LIBS shepherd_sim shepherd_common absl::status absl::statusor
+  PUBLIC_LIBS shepherd_control_interface shepherd_common absl::status absl::statusor
   PRIVATE_LIBS absl::strings)
 target_include_directories(shepherd_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "shepherd/sim/geometry.h"
+#include "shepherd/control_interface/geometry.h"
 
 namespace shepherd::sim {
 

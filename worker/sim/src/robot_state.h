@@ -6,8 +6,8 @@
 #include <array>
 
 #include "shepherd/common/rng.h"
-#include "shepherd/sim/geometry.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/geometry.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sim {

@@ -10,7 +10,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/common/scenario.h"
 
 namespace shepherd::experiment {

@@ -12,7 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/scene.pb.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/sim/world.h"
 
 namespace shepherd::sense {

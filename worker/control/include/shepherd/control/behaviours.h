@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "shepherd/common/rng.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::control {
 

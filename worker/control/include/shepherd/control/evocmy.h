@@ -18,7 +18,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/common/genome_text.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::control {
 

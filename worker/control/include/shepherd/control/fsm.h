@@ -12,7 +12,7 @@
 #include "absl/status/status.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/control/behaviours.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::control {
 

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/common/scenario.h"
 
 namespace shepherd::control {

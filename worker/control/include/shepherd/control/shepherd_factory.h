@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "absl/status/statusor.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/common/scenario.h"
 
 namespace shepherd::control {

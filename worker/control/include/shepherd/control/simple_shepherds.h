@@ -8,7 +8,7 @@
 #include "absl/status/statusor.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/control/behaviours.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::control {
 

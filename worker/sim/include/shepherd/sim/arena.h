@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "shepherd/sim/geometry.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/geometry.h"
+#include "shepherd/control_interface/robot_io.h"
 #include "shepherd/common/scenario.h"
 
 namespace shepherd::sim {

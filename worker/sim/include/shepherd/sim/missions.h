@@ -5,7 +5,7 @@
 
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/geometry.h"
+#include "shepherd/control_interface/geometry.h"
 #include "shepherd/common/scenario.h"
 
 namespace shepherd::sim {

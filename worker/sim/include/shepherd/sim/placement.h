@@ -7,7 +7,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/sim/arena.h"
-#include "shepherd/sim/geometry.h"
+#include "shepherd/control_interface/geometry.h"
 
 namespace shepherd::sim {
 

@@ -17,7 +17,7 @@
 
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
-#include "shepherd/sim/robot_io.h"
+#include "shepherd/control_interface/robot_io.h"
 
 namespace shepherd::sim {
 

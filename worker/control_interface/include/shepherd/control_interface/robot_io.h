@@ -1,5 +1,8 @@
 // What a controller sees and what it sets: the RM 3.3 reference model of the e-puck
 // (SPEC section 1). Controllers never see Box2D, positions or other robots' identities.
+// The control interface (shepherd_control_interface, header-only): the simulator calls it and
+// the controllers implement it, so the controllers link neither the simulator nor Box2D. Its
+// types keep the namespace sim, in which both sides name them.
 #pragma once
 
 #include <array>
@@ -7,7 +10,7 @@
 #include <functional>
 #include <memory>
 
-#include "shepherd/sim/geometry.h"
+#include "shepherd/control_interface/geometry.h"
 
 namespace shepherd::sim {
 
