@@ -10,7 +10,7 @@ endfunction()
 
 shepherd_fuzzer(fsm_string_fuzzer shepherd_control absl::strings)
 shepherd_fuzzer(genome_fuzzer shepherd_control)
-shepherd_fuzzer(parameter_space_fuzzer shepherd_common)
+shepherd_fuzzer(parameter_space_fuzzer shepherd_irace)
 shepherd_fuzzer(job_file_fuzzer shepherd_engine shepherd_job protobuf::libprotobuf absl::strings)
 shepherd_fuzzer(master_frame_fuzzer shepherd_service shepherd_wire cppzmq spdlog::spdlog)
 

@@ -1,7 +1,6 @@
 shepherd_test(common_test
-  SOURCES rng_test.cc seeds_test.cc parameter_space_test.cc statistics_test.cc
-          genome_text_test.cc subprocess_test.cc exact_double_test.cc input_checks_test.cc
-          number_text_test.cc forbidden_test.cc
+  SOURCES rng_test.cc seeds_test.cc statistics_test.cc genome_text_test.cc subprocess_test.cc
+          exact_double_test.cc input_checks_test.cc
   LIBS shepherd_common shepherd_test_support)
 shepherd_test(common_evaluations_csv_test SOURCES evaluations_csv_test.cc LIBS shepherd_common)
 shepherd_test(common_job_test

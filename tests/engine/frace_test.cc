@@ -7,7 +7,7 @@
 #include <set>
 
 #include "engine_driver.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
 

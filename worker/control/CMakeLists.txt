@@ -26,6 +26,6 @@ set(SHEPHERD_CONTROL_SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cc)
 shepherd_library(shepherd_control
   SOURCES ${SHEPHERD_CONTROL_SOURCES}
-  PUBLIC_LIBS shepherd_control_interface shepherd_common absl::status absl::statusor
+  PUBLIC_LIBS shepherd_control_interface shepherd_irace shepherd_common absl::status absl::statusor
   PRIVATE_LIBS absl::strings)
 target_include_directories(shepherd_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -5,7 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/bounded_file.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 namespace {

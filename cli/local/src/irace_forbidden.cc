@@ -5,8 +5,8 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/bounded_file.h"
-#include "shepherd/common/forbidden.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/forbidden.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 

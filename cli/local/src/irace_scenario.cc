@@ -11,7 +11,7 @@
 #include "absl/strings/str_join.h"
 #include "irace_settings.h"
 #include "shepherd/common/bounded_file.h"
-#include "shepherd/common/expression.h"
+#include "shepherd/irace/expression.h"
 
 namespace shepherd::local {
 namespace {

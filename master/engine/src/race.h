@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 #include "shepherd/common/statistics.h"
 
 namespace shepherd::engine {

@@ -1,5 +1,5 @@
 // irace's forbiddenFile for `shepherd tune`: R logical expressions over parameter names, one a
-// line, `#` comments (the rule itself: shepherd/common/forbidden.h). The engine gets them as
+// line, `#` comments (the rule itself: shepherd/irace/forbidden.h). The engine gets them as
 // EngineConfig.forbidden and never samples a configuration that one of them forbids.
 #pragma once
 

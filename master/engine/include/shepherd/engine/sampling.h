@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "shepherd/common/forbidden.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/forbidden.h"
+#include "shepherd/irace/parameter_space.h"
 #include "shepherd/common/rng.h"
 
 namespace shepherd::engine {

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "absl/status/statusor.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 #include "shepherd/control/fsm.h"
 
 namespace shepherd::control {

@@ -11,20 +11,6 @@
 namespace shepherd {
 namespace irace {
 
-int Truth(const Value& v) {
-  switch (v.kind) {
-    case Value::Kind::kLogical: return v.logical ? 1 : 0;
-    case Value::Kind::kNumber: return v.number != 0.0 ? 1 : 0;
-    default: return -1;
-  }
-}
-
-double AsNumber(const Value& v) {
-  if (v.kind == Value::Kind::kNumber) return v.number;
-  if (v.kind == Value::Kind::kLogical) return v.logical ? 1.0 : 0.0;
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
 namespace {
 
 std::string AsString(const Value& v) {

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "shepherd/common/expression.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/expression.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd {
 

@@ -1,7 +1,7 @@
 // A conditional parameter space and its configurations (parameter_space.h). The
 // expression language of conditions and dependent domains is condition.h; the parameters
-// file is irace_format.cc.
-#include "shepherd/common/parameter_space.h"
+// file is parameters_file.cc.
+#include "shepherd/irace/parameter_space.h"
 
 #include <algorithm>
 #include <cctype>
@@ -25,9 +25,6 @@ using irace::RoundDecimals;
 using irace::Trim;
 using irace::Truth;
 using irace::Value;
-
-const double kInactive = std::numeric_limits<double>::quiet_NaN();
-bool IsInactive(ParameterValue v) { return std::isnan(v); }
 
 int ParameterSpace::IndexOf(std::string_view name) const {
   for (int k = 0; k < size(); ++k) {

@@ -16,8 +16,9 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/string_view.h"
 #include "condition.h"
+#include "condition_parser.h"
 #include "irace_text.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd {
 namespace {

@@ -4,8 +4,8 @@
 // strings (categorical values are strings in irace), NA propagates, `&` and `|` are
 // three-valued, `x %in% c(...)` is never NA.
 //
-// Private to shepherd_common (parameter_space.cc, irace_format.cc, expression.cc); other
-// modules use it through shepherd/common/expression.h.
+// Private to shepherd_irace (parameter_space.cc, parameters_file.cc, expression.cc); other
+// modules use it through shepherd/irace/expression.h. Its parser is condition_parser.h.
 #pragma once
 
 #include <algorithm>
@@ -18,54 +18,14 @@
 #include <utility>
 #include <vector>
 
-#include "absl/status/statusor.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/configuration.h"
+#include "shepherd/irace/parameter.h"
+#include "value.h"
 
 namespace shepherd {
-namespace irace {
 
-// A value of the expression language: NA, a number, a string, a logical, or (only as the
-// result of c(...)) a vector of scalars.
-struct Value {
-  enum class Kind { kNa, kNumber, kString, kLogical, kVector } kind = Kind::kNa;
-  double number = 0.0;
-  std::string text;
-  bool logical = false;
-  std::vector<Value> items;
-
-  static Value Na() { return {}; }
-  static Value Number(double x) {
-    Value v;
-    if (std::isnan(x)) return v;
-    v.kind = Kind::kNumber;
-    v.number = x;
-    return v;
-  }
-  static Value String(std::string s) {
-    Value v;
-    v.kind = Kind::kString;
-    v.text = std::move(s);
-    return v;
-  }
-  static Value Logical(bool b) {
-    Value v;
-    v.kind = Kind::kLogical;
-    v.logical = b;
-    return v;
-  }
-  bool is_na() const { return kind == Kind::kNa; }
-};
-
-// Truth value of v for & | !: numbers are true when non-zero; strings are not logical (NA).
-// Returns -1 for NA, 0 false, 1 true.
-int Truth(const Value& v);
-// Numeric view of a scalar (logicals are 0/1); NaN when not numeric.
-double AsNumber(const Value& v);
-
-}  // namespace irace
-
-// An expression node of the language. Named Condition in the public header (Parameter holds
-// its conditions and dependent bounds as trees of it): conditions are its main use.
+// An expression node of the language. Named Condition in parameter.h (Parameter holds its
+// conditions and dependent bounds as trees of it): conditions are its main use.
 class Condition {
  public:
   enum class Op {
@@ -147,12 +107,4 @@ class Condition {
   }
 };
 
-namespace irace {
-
-// Parses one expression (R's precedence, from loosest to tightest: | ||, & &&, !,
-// comparisons, + -, * /, %in% %%, unary minus, calls and atoms). Variables stay names until
-// Condition::Resolve. Errors say what is wrong, without position.
-absl::StatusOr<std::unique_ptr<Condition>> ParseCondition(std::string_view text);
-
-}  // namespace irace
 }  // namespace shepherd

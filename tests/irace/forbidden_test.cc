@@ -1,13 +1,13 @@
 // irace's forbidden configurations (forbidden.h) over the one expression language: the same
 // decisions as irace 3.5's checkForbidden on 300 configurations irace drew
-// (tests/common/forbidden_irace/decisions.R made the reference), and the file's format.
+// (tests/irace/forbidden_irace/decisions.R made the reference), and the file's format.
 #include <fstream>
 #include <sstream>
 
 #include "gtest/gtest.h"
 #include "shepherd/common/bounded_file.h"
-#include "shepherd/common/expression.h"
-#include "shepherd/common/forbidden.h"
+#include "shepherd/irace/expression.h"
+#include "shepherd/irace/forbidden.h"
 
 namespace shepherd {
 namespace {
@@ -21,12 +21,12 @@ std::string Read(const std::string& path) {  // relative to the source folder (c
 TEST(ForbiddenTest, DecidesAsIrace) {
   auto space = ParameterSpace::ParseIrace(Read("bench/synthetic/mixed8.txt"));
   ASSERT_TRUE(space.ok()) << space.status();
-  auto expressions = ForbiddenConfigurations::ReadFile(Read("tests/common/forbidden_irace/forbidden.txt"), *space);
+  auto expressions = ForbiddenConfigurations::ReadFile(Read("tests/irace/forbidden_irace/forbidden.txt"), *space);
   ASSERT_TRUE(expressions.ok()) << expressions.status();
   ASSERT_EQ(expressions->size(), 6u);
   auto rules = ForbiddenConfigurations::Parse(*expressions, *space);
   ASSERT_TRUE(rules.ok()) << rules.status();
-  std::istringstream table(Read("tests/common/forbidden_irace/decisions.txt"));
+  std::istringstream table(Read("tests/irace/forbidden_irace/decisions.txt"));
   std::string line;
   std::getline(table, line);  // algo temp pop mut tabu ls iters level decision
   const std::vector<std::string> names = {"algo", "temp", "pop", "mut", "tabu", "ls", "iters", "level"};

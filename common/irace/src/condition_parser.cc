@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "absl/status/status.h"
-#include "condition.h"
+#include "condition_parser.h"
 #include "irace_text.h"
 
 namespace shepherd::irace {

@@ -1,4 +1,4 @@
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "gmock/gmock.h"
-#include "shepherd/common/expression.h"
+#include "shepherd/irace/expression.h"
 #include "gtest/gtest.h"
 
 namespace shepherd {

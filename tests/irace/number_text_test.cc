@@ -11,7 +11,7 @@
 #include <string>
 
 #include "gtest/gtest.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd {
 namespace {

@@ -2,54 +2,19 @@
 //
 // Used by Iterated F-race (master side) to sample and race configurations, and by the
 // controllers (worker side) to map a configuration of Pistacchio's space to a state machine.
-// One parser of the irace format lives here (common/src/irace_format.cc); nothing else parses
-// it.
+// One parser of the irace format lives here (common/irace/src/parameters_file.cc); nothing else
+// parses it.
 #pragma once
 
-#include <cstdint>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/irace/configuration.h"
+#include "shepherd/irace/parameter.h"
 
 namespace shepherd {
-
-enum class ParameterType { kCategorical, kOrdinal, kInteger, kReal };
-
-// One value of a configuration: for categorical and ordinal parameters, the index of the
-// value in Parameter::values; for integer and real ones, the number itself. A parameter that
-// is inactive (its condition is false) holds kInactive (NaN).
-using ParameterValue = double;
-extern const double kInactive;
-bool IsInactive(ParameterValue v);
-
-// A configuration assigns a value (or kInactive) to every parameter, in the space's order.
-using Configuration = std::vector<ParameterValue>;
-
-class Condition;  // a parsed irace condition (R expression subset), see common/src/condition.h
-
-struct Parameter {
-  std::string name;         // e.g. "S0"
-  std::string switch_text;  // e.g. "--s0 " (printed immediately before the value)
-  ParameterType type = ParameterType::kReal;
-  std::vector<std::string> values;  // categorical / ordinal
-  double lower = 0.0, upper = 0.0;  // integer / real (inclusive); NaN when dependent
-  // Dependent domains (irace 3.5, e.g. `i (0, NumStates - 2)`): the bound's expression over
-  // earlier numeric parameters; null when the bound is a number. Use ParameterSpace::Lower /
-  // Upper to get a bound for a configuration.
-  std::string lower_text, upper_text;  // the bound as written (numbers too)
-  std::shared_ptr<const Condition> lower_expr, upper_expr;
-  bool log_scale = false;
-  // Decimal places of real values (irace's `digits`, default 4): irace rounds reals to this
-  // many decimal places when it reads the domain and when it samples.
-  int digits = 4;
-  std::string condition_text;          // as written after '|', empty if unconditional
-  std::shared_ptr<const Condition> condition;  // null if unconditional
-  bool fixed = false;  // only one possible value (not counted in N_param)
-  std::vector<int> depends;  // indexes (in the space's order) its condition and domain use
-};
 
 class ParameterSpace {
  public:

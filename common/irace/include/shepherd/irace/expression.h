@@ -1,7 +1,7 @@
 // An expression of irace's language (the R subset of conditions and dependent domains, see
 // ParameterSpace::ParseIrace) over the parameters of a space, for uses outside the parameters
 // file: irace's forbidden configurations (forbidden.h). One parser and one evaluator of the
-// language exist (common/src/condition*.cc); this is their public face.
+// language exist (common/irace/src/condition*.cc); this is their public face.
 //
 // Immutable once parsed; copies share the tree; thread-safe to evaluate.
 #pragma once
@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "absl/status/statusor.h"
-#include "shepherd/common/parameter_space.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd {
 
