@@ -323,9 +323,10 @@ TEST(GroundTest, SensorsSitAheadOfTheCentre) {
   for (double g : behind->readings(0).ground_samples) EXPECT_EQ(g, 127.0 / 255.0);
 }
 
-TEST(DriveTest, SteadyTicksMoveAlongTheLaggedStartHeading) {
-  // After a first tick the robot keeps driving: each tick goes v dt straight along its start
-  // heading minus kHeadingLag of the tick's turn, and turns w dt.
+TEST(DriveTest, ASteadyTickMovesOneSubStepAlongTheOldVelocityAndNineAlongTheNew) {
+  // After a first tick the robot keeps driving: the second tick's first sub-step (a tenth of
+  // it) still goes along the first tick's velocity (the start heading 0), the other nine along
+  // the second tick's start heading; it turns w dt.
   auto world = Scene({{Role::kShepherd, {0.0, 0.0}, 0.0}});
   const double left = 0.06, right = 0.12;
   world->SetActuators(0, Actuators{left, right, Led::kOff});
@@ -335,7 +336,7 @@ TEST(DriveTest, SteadyTicksMoveAlongTheLaggedStartHeading) {
   world->SetActuators(0, Actuators{left, right, Led::kOff});
   world->Advance();
   const double v = 0.5 * (left + right), w = (right - left) / kWheelDistance;
-  const Vec2 expected = p + 0.1 * v * Vec2::FromAngle(h - kHeadingLag * w * 0.1);
+  const Vec2 expected = p + 0.01 * v * (Vec2::FromAngle(0.0) + 9.0 * Vec2::FromAngle(h));
   EXPECT_NEAR(world->position(0).x, expected.x, 1e-6);
   EXPECT_NEAR(world->position(0).y, expected.y, 1e-6);
   EXPECT_NEAR(world->heading(0), h + w * 0.1, 1e-6);
@@ -364,7 +365,9 @@ TEST(DriveTest, OnlyATickFromRestIsShort) {
     world->Advance();
     x.push_back(world->position(0).x);
   }
-  const double short_tick = 0.012 - 0.12 * 0.12 / (2 * kWheelAcceleration);
+  // From rest the velocity grows by kWheelAcceleration x 0.01 s a sub-step, after a first
+  // sub-step at rest: 0, 0.0375, 0.075, 0.1125, then 6 x 0.12 m/s, 0.945 cm in all.
+  const double short_tick = 0.00945;
   EXPECT_NEAR(x[0], short_tick, 1e-7);
   EXPECT_NEAR(x[1] - x[0], 0.012, 1e-7);
   EXPECT_EQ(x[2], x[1]);

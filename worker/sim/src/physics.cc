@@ -6,6 +6,7 @@
 
 #include "box2d/box2d.h"
 #include "box2d_timer.h"
+#include "drive.h"
 
 namespace shepherd::sim {
 namespace {
@@ -81,7 +82,7 @@ void Physics::AddBody(Vec2 position, double heading) {
   vy_.push_back(0.0f);
   turn_rate_.push_back(0.0f);
   move_.push_back(0.0);
-  at_rest_.push_back(1);  // an episode starts from rest
+  drive_.emplace_back();  // an episode starts from rest
 }
 
 bool Physics::IsAsleep(int id) const { return !bodies_[id]->IsAwake(); }
@@ -137,9 +138,7 @@ void Physics::Advance(std::vector<RobotState>& robots, const NearLists* near) {
   for (int i = 0; i < n; ++i) {
     RobotState& r = robots[i];
     double left = r.target_left, right = r.target_right;
-    const bool from_rest = at_rest_[i] != 0;
-    at_rest_[i] = left == 0.0 && right == 0.0;
-    if (settings_.noise && !at_rest_[i]) {
+    if (settings_.noise && (left != 0.0 || right != 0.0)) {
       // Both wheels' N(0, 1) factors from one Box-Muller pair (one log, one sqrt, one
       // sincos); wheels that stand draw nothing, since noise scales the target.
       const double radius = std::sqrt(-2.0 * std::log(1.0 - r.noise.Uniform()));
@@ -147,33 +146,16 @@ void Physics::Advance(std::vector<RobotState>& robots, const NearLists* near) {
       left *= 1.0 + kWheelNoiseSd * radius * std::cos(angle);
       right *= 1.0 + kWheelNoiseSd * radius * std::sin(angle);
     }
-    const double v = 0.5 * (left + right);
-    const double w = (right - left) / kWheelDistance;
-    double speed = v, turn_rate = w;
-    if (from_rest) {
-      // The speed ramps up at kWheelAcceleration: the tick loses v^2 / (2 a) of its distance
-      // (the whole ramp if it outlasts the tick), and kFirstTickTurnLoss of its turn.
-      const double ramp = std::abs(v) / kWheelAcceleration;
-      const double distance = ramp <= period ? std::abs(v) * (period - 0.5 * ramp)
-                                             : 0.5 * kWheelAcceleration * period * period;
-      speed = std::copysign(distance / period, v);
-      turn_rate = (1.0 - kFirstTickTurnLoss) * w;
-    }
-    // The tick moves straight along its start heading turned back by kHeadingLag of the
-    // tick's turn (the reference's update, not the arc): one direction for the whole tick.
-    double dir_c = r.cos_heading, dir_s = r.sin_heading;
-    const double lag = kHeadingLag * w * period;
-    if (lag != 0.0) {
-      const double lc = std::cos(lag), ls = std::sin(lag);
-      dir_c = r.cos_heading * lc + r.sin_heading * ls;
-      dir_s = r.sin_heading * lc - r.cos_heading * ls;
-    }
-    const double units = speed * kUnitsPerMetre;
-    vx_[i] = static_cast<float>(units * dir_c);
-    vy_[i] = static_cast<float>(units * dir_s);
-    turn_rate_[i] = static_cast<float>(turn_rate);
+    // The period's motion as the reference's drive makes it (drive.h), flown by Box2D as one
+    // straight line at constant velocity, so that the body lands on the drive's pose.
+    const DriveMotion m =
+        DrivePeriod(drive_[i], left, right, r.cos_heading, r.sin_heading, period);
+    const double units = kUnitsPerMetre / period;
+    vx_[i] = static_cast<float>(m.dx * units);
+    vy_[i] = static_cast<float>(m.dy * units);
+    turn_rate_[i] = static_cast<float>(m.turn / period);
     // How far it goes this period (m), with room for the float velocity's rounding.
-    move_[i] = std::abs(speed) * period * (1.0 + 1e-6);
+    move_[i] = m.farthest * (1.0 + 1e-6);
   }
   if (substeps > 1 && settings_.substep_only_near_contact && near != nullptr &&
       ContactFree(robots, *near)) {

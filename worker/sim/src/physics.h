@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "drive.h"
 #include "robot_state.h"
 #include "shepherd/sim/arena.h"
 #include "shepherd/sim/episode.h"
@@ -36,7 +37,7 @@ class Physics {
   void AddBody(Vec2 position, double heading);
 
   // One control period: draws each robot's wheel noise once (from its own generator), works
-  // out the tick's velocity from the wheels (the reference's transient and heading lag, world.h),
+  // out the tick's motion from the wheels (the reference's drive, drive.h),
   // then settings.physics_substeps Box2D steps with that velocity set at each, or one step when
   // settings.substep_only_near_contact and `near` (the robots near each robot at the current
   // poses; null: unknown) show that no body can touch another body or a wall in this period.
@@ -59,10 +60,10 @@ class Physics {
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> bodies_;  // by robot id
   // Per robot, for the current control period: the velocity in Box2D units (fixed for the
-  // tick), and whether the robot starts the next tick from rest (its targets were both zero).
+  // tick), and the drive's velocity that carries into the next tick (drive.h).
   std::vector<float> vx_, vy_, turn_rate_;
   std::vector<double> move_;  // m, the farthest each body goes this period (if it touches nothing)
-  std::vector<char> at_rest_;
+  std::vector<DriveState> drive_;
   std::vector<Wall> walls_;  // the real walls (not Box2D's pushed-out loop)
   double apothem_ = 0.0;
   std::int64_t contact_free_periods_ = 0;

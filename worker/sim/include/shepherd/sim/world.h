@@ -39,14 +39,13 @@ inline constexpr double kCameraApertureDegrees = 73.0;
 inline constexpr int kNumLeds = 3;
 inline constexpr std::array<Vec2, kNumLeds> kLedOffsets = {
     Vec2{0.018, 0.03118}, Vec2{0.018, -0.03118}, Vec2{-0.036, 0.0}};
-// The wheels' transient, fitted to the reference's measured poses (docs/simulator.md, "Wheels"):
-// a tick that starts from rest (the previous step's targets both zero) loses v^2 / (2 a) of its
-// distance (a linear ramp of the speed at kWheelAcceleration: 2.55 mm at 0.12 m/s) and
-// kFirstTickTurnLoss of its turn; every tick moves along its start heading minus
-// kHeadingLag x (its turn rate x the control period).
-inline constexpr double kWheelAcceleration = 0.12 * 0.12 / (2.0 * 0.00255);  // m/s^2, 2.8235
-inline constexpr double kFirstTickTurnLoss = 0.10;
-inline constexpr double kHeadingLag = 0.07925;
+// The wheels' drive, the reference simulator's (docs/simulator.md, "Wheels"; the code is
+// drive.h): a control period is kDriveSubsteps equal sub-steps; in each the body first moves
+// with the velocity it has, then its velocity moves toward the wheels' (set once a period, along
+// the period's start heading) by at most kWheelAcceleration x the sub-step, and its turn rate
+// goes to the wheels' at once. From rest at 0.12 m/s the first period covers 0.945 cm.
+inline constexpr int kDriveSubsteps = 10;
+inline constexpr double kWheelAcceleration = 3.75;  // m/s^2: 0.0375 m/s a sub-step of 0.01 s
 
 // API angles of the proximity readings (rad, counter-clockwise from the heading; SPEC 1): the
 // angle a_i that P gives reading i, not the ray's direction.
