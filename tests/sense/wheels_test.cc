@@ -34,7 +34,8 @@ struct RefPose {
 
 // The reference's drive, sub-step by sub-step: poses after each tick for a sequence of wheel
 // targets (m/s) from rest at (x, y, yaw).
-std::vector<RefPose> Reference(RefPose start, const std::vector<std::pair<double, double>>& wheels) {
+std::vector<RefPose> Reference(RefPose start,
+                               const std::vector<std::pair<double, double>>& wheels) {
   constexpr int kSub = 10;
   constexpr double h = kTick / kSub;
   constexpr double kMaxChange = 0.0375;  // m/s a sub-step
