@@ -31,5 +31,5 @@ shepherd_defaults(master_bench)
 # engine_bench: the longest single engine call for one job, in-process (docs/service.md, bounded
 # work per request).
 add_executable(engine_bench engine_bench.cc)
-target_link_libraries(engine_bench PRIVATE shepherd_engine shepherd_common)
+target_link_libraries(engine_bench PRIVATE shepherd_engine shepherd_engine_testing shepherd_common)
 shepherd_defaults(engine_bench)

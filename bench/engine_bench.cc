@@ -16,6 +16,7 @@
 
 #include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
+#include "shepherd/engine/testing/task_digest.h"
 #include "shepherd/job/job_spec.h"
 
 namespace {
@@ -63,17 +64,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  proto::JobSpec spec;
-  spec.set_method(method == "evocmy" ? proto::METHOD_EVOCMY : proto::METHOD_PISTACCHIO);
-  spec.set_scenario("herding-c2");
-  spec.set_budget(budget);
-  spec.set_seed(1);
-  if (method == "evocmy" && population > 0) {
-    auto* ev = spec.mutable_engine()->mutable_evolution();
-    ev->set_population(population);
-    ev->set_elites(std::max(1, population / 5));
-    if (seeds > 0) ev->set_seeds_per_generation(seeds);
-  }
+  const proto::JobSpec spec = engine::testing::BenchJobSpec(method, budget, population, seeds);
   Timing create{"CreateEngine"}, take{"TakeReadyTasks"}, add{"AddResult"}, round{"step (take+add)"},
       save{"SaveState"}, restore{"RestoreEngine"};
   auto t0 = Clock::now();
@@ -85,22 +76,17 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<engine::Engine> e = *std::move(made);
   // A digest of every task handed out, to compare two builds' behaviour (same job, same tasks).
-  std::uint64_t digest = 1469598103934665603ull;
-  auto mix = [&](std::uint64_t v) { digest = (digest ^ v) * 1099511628211ull; };
+  engine::testing::TaskDigest digest;
   for (long step = 1; step <= steps && !e->Done(); ++step) {
     const auto round_start = Clock::now();
     t0 = Clock::now();
     std::vector<engine::EvaluationTask> tasks = e->TakeReadyTasks();
     take.Add(t0, step);
     for (const engine::EvaluationTask& t : tasks) {
-      const std::uint64_t h = std::hash<std::string>{}(t.controller);
-      const double cost = static_cast<double>(h % 1000);
-      for (std::uint64_t v : {h, t.id, t.candidate, t.seed, std::uint64_t(t.instance_index),
-                              std::uint64_t(t.instance_position)}) {
-        mix(v);
-      }
+      digest.Add(t);
+      const engine::EvaluationResult result = engine::testing::InstantResult(t);
       t0 = Clock::now();
-      if (!e->AddResult({t.id, cost, cost}).ok()) return 1;
+      if (!e->AddResult(result).ok()) return 1;
       add.Add(t0, step);
     }
     round.Add(round_start, step);
@@ -117,7 +103,8 @@ int main(int argc, char** argv) {
   const engine::Progress p = e->GetProgress();
   std::printf("method=%s budget=%lld steps=%ld iteration=%d tasks=%lld digest=%016llx\n",
               method.c_str(), static_cast<long long>(budget), steps, p.iteration,
-              static_cast<long long>(p.budget_used), static_cast<unsigned long long>(digest));
+              static_cast<long long>(p.budget_used),
+              static_cast<unsigned long long>(digest.value()));
   for (const Timing* t : {&create, &take, &add, &save, &restore, &round}) t->Print();
   return 0;
 }

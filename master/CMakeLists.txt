@@ -3,6 +3,7 @@
 # not run: local runs, experiments, the report and the replay live on the client side (cli/);
 # the synthetic engine and shepherd-master-testing live apart, in service/testing.
 add_subdirectory(engine)
+add_subdirectory(engine/testing)  # test code: shepherd_engine_testing
 add_subdirectory(service)
 add_subdirectory(service/testing)
 # shepherd_master_main: the master process's command line and lifetime, as MasterMain(engines).
