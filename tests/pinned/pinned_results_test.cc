@@ -21,6 +21,7 @@
 #include "shepherd/engine/job_config.h"
 #include "shepherd/engine/testing/task_digest.h"
 #include "shepherd/eval/evaluate.h"
+#include "shepherd/sim/numeric_platform.h"
 
 namespace shepherd {
 namespace {
@@ -42,7 +43,8 @@ std::string ReadFile(const std::string& path) {
 }
 
 // One pinned line: `episode SCENARIO SEED CONTROLLER SCORE` (CONTROLLER: rwalk, manual, or a
-// design file under tests/pinned) or `engine METHOD BUDGET STEPS DIGEST`.
+// design file under tests/pinned) or `engine METHOD BUDGET STEPS DIGEST`. A line `platform P`
+// names the numeric platform the scores were pinned on (sim::NumericPlatform()).
 struct Pin {
   std::string kind, a, b, c, value;
 };
@@ -88,9 +90,15 @@ TEST(PinnedResultsTest, ScoresAndEngineDigestsAreTheRecordedOnes) {
   const bool repin = repin_env != nullptr && std::string(repin_env) == "1";
   std::vector<std::string> lines;
   int changed = 0, episodes = 0, engines = 0;
+  std::string pinned_platform;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') {
       lines.push_back(line);
+      continue;
+    }
+    if (line.starts_with("platform ")) {
+      pinned_platform = line.substr(9);
+      lines.push_back("platform " + sim::NumericPlatform());
       continue;
     }
     Pin pin;
@@ -120,7 +128,13 @@ TEST(PinnedResultsTest, ScoresAndEngineDigestsAreTheRecordedOnes) {
                 episodes + engines);
     return;
   }
-  EXPECT_EQ(changed, 0) << changed << " pinned results changed (listed above).\n" << kHowToRecord;
+  EXPECT_EQ(changed, 0) << changed << " pinned results changed (listed above).\n"
+                        << (pinned_platform == sim::NumericPlatform()
+                                ? std::string(kHowToRecord)
+                                : "They were pinned on the numeric platform '" + pinned_platform +
+                                      "', this machine's is '" + sim::NumericPlatform() +
+                                      "': scores differ between numeric platforms "
+                                      "(docs/determinism.md); run this test on that platform.");
 }
 
 }  // namespace
