@@ -139,7 +139,7 @@ TEST(WheelsTest, TenTicksEndAtTheRecordedPoses) {
   EXPECT_LT(spin.position.Length(), 1e-9);
 }
 
-TEST(WheelsTest, EveryTickOfManyWheelPairsIsTheReferences) {
+TEST(WheelsTest, EveryTickZeroToTenOfManyWheelPairsIsTheReferences) {
   const std::vector<std::pair<double, double>> pairs = {
       {12, 12}, {12, -12}, {0, 12},  {6, 12},  {12, 6},   {-12, -12}, {-12, 12}, {12, 0},
       {-6, 12}, {3, 9},    {-12, 4}, {11, -7}, {5, 5},    {0.5, 1},   {-1, -12}, {9, 10},
@@ -148,6 +148,15 @@ TEST(WheelsTest, EveryTickOfManyWheelPairsIsTheReferences) {
     double x, y, heading_deg;
   };
   for (Start s : {Start{0, 0, 0}, Start{0.3, -0.25, 123.0}}) {
+    // Tick 0: the placed pose, as `shepherd sense` reports it before any motion.
+    auto scene = ParseScene(OneRobot(s.x, s.y, s.heading_deg), "test");
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    auto placed = SenseScene(*scene);
+    ASSERT_TRUE(placed.ok()) << placed.status();
+    EXPECT_NEAR(placed->at(0).position.x, s.x, 1e-6);
+    EXPECT_NEAR(placed->at(0).position.y, s.y, 1e-6);
+    EXPECT_NEAR(std::remainder(placed->at(0).heading - s.heading_deg * kDeg, 2 * std::numbers::pi),
+                0.0, 1e-6);
     for (auto [l, r] : pairs) {
       const std::vector<Pose> poses = Drive(l, r, 10, s.x, s.y, s.heading_deg);
       ASSERT_EQ(poses.size(), 10u);
