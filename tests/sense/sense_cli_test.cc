@@ -57,6 +57,13 @@ TEST(SenseCliTest, PrintsTheMeasuredPoseAndReadings) {
   EXPECT_NEAR(LastNumber(drive.out, "y_cm"), 3.996, 0.01);
   EXPECT_NEAR(LastNumber(drive.out, "yaw_deg"), 128.43, 0.05);
 
+  // The first tick from rest of unequal wheels: 0.7425 cm along the start heading.
+  const Outcome first =
+      Shell(kShepherd + " sense --scene " + scene + " --steps 1 --wheels 6,12 --json");
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_NEAR(LastNumber(first.out, "x_cm"), 0.7425, 1e-5);
+  EXPECT_NEAR(LastNumber(first.out, "y_cm"), 0.0, 1e-5);
+
   const std::string two =
       Scene("two.txtpb", "arena: NONE robots { x: 0 } robots { x: 0.09 heading_deg: 180 }");
   const Outcome sense = Shell(kShepherd + " sense --scene " + two + " --json");
