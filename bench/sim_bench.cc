@@ -1,5 +1,5 @@
-// Simulator benchmarks: full episodes (SPEC 9, issue 2). See docs/performance.md.
-//   build-sim/bench/sim_bench --benchmark_repetitions=5
+// Simulator benchmarks: full episodes (SPEC 9). See docs/performance.md.
+//   build/bench/sim_bench --benchmark_repetitions=5
 // Each iteration is one whole 120 s episode (placement, 1200 control steps with sensing,
 // controllers and physics, scoring) with a fresh seed.
 #include <sys/resource.h>

@@ -234,7 +234,7 @@ TEST(ClientTest, StatusWatchFollowsItsJobToTheEndAndOnlyItsJob) {
   EXPECT_FALSE(nothing->has_value()) << (*nothing)->DebugString();
 }
 
-// Issue 13: a request over the protocol's cap is refused by the client, naming the cap, instead
+// A request over the protocol's cap is refused by the client, naming the cap, instead
 // of waiting for a reply that never comes ("no reply ... is it running?").
 TEST(ClientTest, ARequestOverTheCapNamesTheCap) {
   Client client("tcp://127.0.0.1:1", 5000);

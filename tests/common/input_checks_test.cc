@@ -1,4 +1,4 @@
-// The bounded file reader, UTF-8 and endpoint checks (issue 13, cases 7 and 9).
+// The bounded file reader, UTF-8 and endpoint checks.
 #include <fstream>
 
 #include "gmock/gmock.h"

@@ -85,14 +85,14 @@ TEST(JobSpecTest, BudgetAtTheCapIsAccepted) {
 }
 
 TEST(JobSpecTest, SettingsTheSimulatorAcceptsAreAccepted) {
-  // position_iterations: 0 was refused here and accepted by the simulator (issue 12).
+  // position_iterations: 0 skips Box2D's position correction; the simulator runs it.
   auto spec = ParseJobSpec("method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
                            " simulation { position_iterations: 0 }",
                            "job");
   EXPECT_TRUE(spec.ok()) << spec.status();
 }
 
-// Issue 13: 1 000 robots passed every setting's maximum and failed at the first placement.
+// 1 000 robots pass every setting's maximum, yet cannot be placed: refused at submit.
 TEST(JobSpecTest, RobotsThatDoNotFitTheStartDiscAreRefused) {
   auto job = [](const std::string& scenario, int sheep, const std::string& more = "") {
     return ParseJobSpec("method: METHOD_EVOCMY scenario: \"" + scenario + "\" budget: 5" +
@@ -129,7 +129,7 @@ TEST(JobSpecTest, MissingFileIsNamed) {
 namespace shepherd {
 namespace {
 
-// Issue 13: a bad byte in a text field is a job rule, refused naming the field.
+// A bad byte in a text field is a job rule, refused naming the field.
 TEST(JobSpecUtf8Test, TextFieldsMustBeUtf8) {
   proto::JobSpec spec;
   spec.set_name("ok \xc3\xa9");

@@ -1,5 +1,5 @@
-// Hostile input to the command lines of shepherd, shepherd-master and shepherd-worker (issue 13,
-// cases 7 and 9): each is refused with one line and exit code 1, without a master.
+// Hostile input to the command lines of shepherd, shepherd-master and shepherd-worker: each is
+// refused with one line and exit code 1, without a master.
 #include <fstream>
 
 #include "gmock/gmock.h"

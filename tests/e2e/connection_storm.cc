@@ -1,7 +1,7 @@
 // connection_storm ENDPOINT CONNECTIONS ROUNDS: ROUNDS times, opens CONNECTIONS ZeroMQ DEALER
 // connections to a master, sends a ListJobs request on each, waits (at most 10 s) for the
 // replies and closes them all. Prints how many replies came back. Loopback load for the
-// "memory is given back" test (issue 13, case 8); bounded in every loop.
+// "memory is given back" test (memory_e2e_test.cc); bounded in every loop.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>

@@ -1,4 +1,4 @@
-// Issue 13: SIGINT stops every long-running command within about a second with a clear exit:
+// SIGINT stops every long-running command within about a second with a clear exit:
 // 130 (`shepherd run`, which also stops the master and workers it started), 1 or 3 (a command
 // that reports that it was stopped), or the default action's death by SIGINT (the shell's 130)
 // for commands that keep nothing open; shepherd-master checkpoints and exits 0. Real binaries.

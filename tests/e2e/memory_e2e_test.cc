@@ -1,4 +1,4 @@
-// Issue 13, case 8: the master gives memory back after connection storms (its RSS returns to
+// The master gives memory back after connection storms (its RSS returns to
 // within 50 MB of its idle size). Loopback, connection_storm (this folder).
 #include <fstream>
 

@@ -224,7 +224,7 @@ TEST_F(ServiceE2eTest, KilledMasterResumesOnItsStateDirectory) {
   ExpectReference(s, dir, job);
 }
 
-// Issue 13's "done when": 20 worker kills and 10 master kills (SIGKILL) at random moments
+// 20 worker kills and 10 master kills (SIGKILL) at random moments
 // (deterministic: Rng seed 13 picks the order and the delays), with the job running throughout;
 // the job then finishes with the evaluations and the design of the undisturbed in-process run.
 TEST(KillE2eTest, TwentyWorkerAndTenMasterKillsLeaveTheResultsUnchanged) {

@@ -1,4 +1,4 @@
-// The master's state directory (issue 13, cases 5 and 6): owned by one master, its loss never
+// The master's state directory: owned by one master, its loss never
 // silent, an unreadable checkpoint rebuilt from the journal, a damaged journal reported.
 // Synthetic engine, zero-cost workers, loopback.
 #include <sqlite3.h>

@@ -1,4 +1,4 @@
-// A worker busy with long simulations (issue 13, case 2 and 4): a cancel stops the job's
+// A worker busy with long simulations: a cancel stops the job's
 // running simulations so the next job's work starts within a second or two; SIGTERM and SIGINT
 // stop the worker within about a second; bad flags, a bad address and resource limits give one
 // line and exit 1. Real master, real worker, real simulator, on loopback.

@@ -1,4 +1,4 @@
-// Issue 13 case 1: building and advancing an engine is bounded whatever the budget. Iterated
+// Building and advancing an engine is bounded whatever the budget. Iterated
 // F-race plans ceil(budget / minSurv) instance rows (irace); at the budget cap that would be
 // over 10^8 rows (seconds and gigabytes before the first task), so it plans at most 2^18 at a
 // time. Below that the plan, and so every task, is irace's (frace_test.cc).

@@ -1,6 +1,6 @@
 // Every figure of SPEC section 1 (the reference simulator's measured e-puck), checked through
 // the code path of `shepherd sense` (cli/sense: a scene's text -> world -> readings or poses).
-// Tolerances: 1e-3 for readings, 0.1 mm and 0.05 degrees for poses (issue 14).
+// Tolerances: 1e-3 for readings, 0.1 mm and 0.05 degrees for poses.
 #include <cmath>
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// Issue 13 case 1: a job with the largest budget a job may have does not hold the master's
+// A job with the largest budget a job may have does not hold the master's
 // loop: another client is answered at once, and a budget above the cap is refused at submit
 // with one line naming the field.
 #include <chrono>

@@ -1,4 +1,4 @@
-// Issue 13: a job that stops, by failing as well as by a cancel, tells the workers that hold its
+// A job that stops, by failing as well as by a cancel, tells the workers that hold its
 // in-flight evaluations to stop them (CancelEvaluations), so a failed job's long simulations do
 // not keep a worker from the next job. Two workers are raw DEALER sockets speaking the protocol,
 // so the test sees exactly what the master sends to each.
