@@ -51,7 +51,7 @@ void RunEpisodes(benchmark::State& state, const Scenario& scenario, const Episod
 
 const Scenario kHerdingC2{Mission::kHerding, SheepKind::kRepulsion};
 
-// The reference episode: 5 R-Walk shepherds, 10 C2 sheep, herding arena, k = 2.
+// The reference episode: 5 R-Walk shepherds, 10 C2 sheep, herding arena, k = 2.
 void BM_HerdingEpisode(benchmark::State& state) {
   RunEpisodes(state, kHerdingC2, MissionLayout(Mission::kHerding), SimulationSettings{});
 }

@@ -2,7 +2,7 @@
 # final quality (R's default quantiles), number of seeds, the two-sided rank-sum test, the
 # Hodges-Lehmann shift (shepherd - irace; negative: shepherd better) with its 95% confidence
 # interval, and in how many disjoint blocks of 10 consecutive common seeds (1-10, 11-20, ...)
-# shepherd's median is at least as good as irace's (the issue's 10-seed criterion, repeated).
+# shepherd's median is at least as good as irace's (the 10-seed comparison, repeated).
 # Usage: Rscript bench/synthetic/summarize.R SHEPHERD.tsv[,MORE.tsv...] IRACE.tsv[,MORE.tsv...]
 args <- commandArgs(TRUE)
 if (length(args) != 2) stop("usage: summarize.R SHEPHERD.tsv[,...] IRACE.tsv[,...]")
