@@ -25,7 +25,8 @@ shepherd_defaults(sim_bench)
 add_executable(master_bench master_bench.cc)
 target_link_libraries(master_bench PRIVATE benchmark::benchmark shepherd_service shepherd_client
                       shepherd_engine shepherd_eval shepherd_common)  # eval: the overhead's direct runs
-add_dependencies(master_bench shepherd-master shepherd-master-testing shepherd-worker)
+add_dependencies(master_bench shepherd-master shepherd-master-testing shepherd-worker
+                 shepherd-worker-emulator)
 shepherd_defaults(master_bench)
 
 # engine_bench: the longest single engine call for one job, in-process (docs/service.md, bounded

@@ -4,10 +4,15 @@
 //       master throughput with zero-cost workers (shepherd-worker --zero-cost), and the master's
 //       CPU per evaluation
 //   master_bench cluster [--cores C] [--emulate-ms M] [--jobs J] [--seconds S]
-//       an emulated cluster: C worker threads (up to 256 a worker) that each sleep M ms an
-//       evaluation (shepherd-worker --emulate-ms), J paper-protocol jobs at once (Pistacchio and
-//       EvoCMY, budget 100 000 each, alternating); evaluations/s over S seconds against the
-//       ideal C x 1000 / M
+//                        [--threads-per-node T]
+//       an emulated cluster: C cores in nodes of T (default 32), one shepherd-worker-emulator
+//       process answering each evaluation after M ms with the zero-cost result, J
+//       paper-protocol jobs kept open (Pistacchio and EvoCMY alternating, budget 100 000 each;
+//       a finished one is replaced); over a window of S seconds: evaluations/s against the
+//       ideal C x 1000 / M, the master's and the emulator's CPU, the time from a node's result
+//       message to its next batch (median, p99)
+//   master_bench curve [--jobs J] [--seconds S] [--threads-per-node T]
+//       `cluster` at 16 to 4 096 cores, 8 ms and 4 ms, one Markdown row a point
 //   master_bench scaling [--budget N]
 //       real simulations: evaluations/s with K = 1 and 2 single-thread workers
 //   master_bench overhead [--budget N] [--threads T]
@@ -25,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -88,7 +94,7 @@ struct Service {
 };
 
 Service StartService(const std::string& name, bool synthetic_engine, int workers, int threads,
-                     bool zero_cost, int emulate_ms = 0) {
+                     bool zero_cost) {
   Service s;
   s.dir = (fs::temp_directory_path() / ("shepherd-bench-" + name + "-" + std::to_string(getpid())))
               .string();
@@ -112,10 +118,6 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
                                       "--master", s.listen, "--threads", std::to_string(threads),
                                       "--log-level", "warn"};
     if (zero_cost) wargs.push_back("--zero-cost");
-    if (emulate_ms > 0) {
-      wargs.push_back("--emulate-ms");
-      wargs.push_back(std::to_string(emulate_ms));
-    }
     // Extra worker flags for experiments, e.g. SHEPHERD_BENCH_WORKER_ARGS="--prefetch 2".
     if (const char* extra = std::getenv("SHEPHERD_BENCH_WORKER_ARGS")) {
       std::istringstream words(extra);
@@ -239,49 +241,146 @@ std::int64_t ResultsSoFar(client::Client& client, const std::vector<std::uint64_
   return total;
 }
 
-void Cluster(int cores, int emulate_ms, int jobs, double seconds) {
-  const int workers = (cores + 255) / 256;
-  Service s = StartService("cluster", false, workers, cores / workers, false, emulate_ms);
-  client::Client client(s.listen, 10000);
-  std::vector<std::uint64_t> ids;
-  for (int j = 0; j < jobs; ++j) {
-    proto::JobSpec spec;
-    spec.set_name("cluster");
-    spec.set_method(j % 2 == 0 ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY);
-    spec.set_scenario("herding-c2");
-    spec.set_budget(100000);
-    spec.set_seed(static_cast<std::uint64_t>(j + 1));
-    proto::Envelope submit;
-    *submit.mutable_submit_job()->mutable_spec() = spec;
-    auto reply = client.Call(submit);
-    if (!reply.ok() || !reply->has_submit_job_reply()) {
-      std::fprintf(stderr, "submit failed\n");
-      std::exit(1);
-    }
-    ids.push_back(reply->submit_job_reply().job_id());
+// A paper-protocol design run (Pistacchio and EvoCMY alternating, budget 100 000) for `cluster`.
+std::uint64_t SubmitPaperJob(client::Client& client, int k) {
+  proto::JobSpec spec;
+  spec.set_name("cluster");
+  spec.set_method(k % 2 == 0 ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY);
+  spec.set_scenario("herding-c2");
+  spec.set_budget(100000);
+  spec.set_seed(static_cast<std::uint64_t>(k + 1));
+  proto::Envelope submit;
+  *submit.mutable_submit_job()->mutable_spec() = spec;
+  auto reply = client.Call(submit);
+  if (!reply.ok() || !reply->has_submit_job_reply()) {
+    std::fprintf(stderr, "submit failed: %s\n",
+                 reply.ok() ? reply->DebugString().c_str()
+                            : std::string(reply.status().message()).c_str());
+    std::exit(1);
   }
-  // Warm-up: the first evaluations take M ms to come back; then a window of S seconds.
-  std::this_thread::sleep_for(std::chrono::milliseconds(std::max(1000, 4 * emulate_ms)));
+  return reply->submit_job_reply().job_id();
+}
+
+// The results of every job so far; a finished job is replaced by a new one (as
+// `shepherd experiment --jobs-at-once J` keeps J open).
+std::int64_t ResultsKeepingJobsOpen(client::Client& client, std::vector<std::uint64_t>& ids,
+                                    std::vector<bool>& open, int& submitted) {
+  std::int64_t total = 0;
+  const std::size_t n = ids.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    proto::Envelope req;
+    req.mutable_get_job_status()->set_job_id(ids[i]);
+    auto st = client.Call(req);
+    if (!st.ok()) continue;
+    total += st->job_status().results();
+    const proto::JobState state = st->job_status().state();
+    if (open[i] && state != proto::JOB_QUEUED && state != proto::JOB_RUNNING) {
+      open[i] = false;
+      ids.push_back(SubmitPaperJob(client, submitted++));
+      open.push_back(true);
+    }
+  }
+  return total;
+}
+
+std::string LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double one = 0, five = 0, fifteen = 0;
+  in >> one >> five >> fifteen;
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.2f %.2f %.2f", one, five, fifteen);
+  return text;
+}
+
+// One point of the curve: `cores` emulated cores (nodes of `threads_per_node`, one
+// shepherd-worker-emulator process), evaluations of `emulate_ms`, `jobs` paper-protocol jobs kept
+// open, a window of `seconds`. Prints one line (and a Markdown row when `table`).
+void Cluster(int cores, double emulate_ms, int jobs, double seconds, int threads_per_node,
+             bool table) {
+  const int threads = std::min(cores, threads_per_node);
+  const int nodes = (cores + threads - 1) / threads;
+  cores = nodes * threads;
+  Service s = StartService("cluster", false, 0, 1, false);
+  const std::string stats = s.dir + "/emulator.stats";
+  char ms_text[32];
+  std::snprintf(ms_text, sizeof(ms_text), "%g", emulate_ms);
+  s.pids.push_back(Spawn({(BuildDir() / "worker/shepherd-worker-emulator").string(), "--master",
+                          s.listen, "--nodes", std::to_string(nodes), "--threads",
+                          std::to_string(threads), "--evaluation-ms", ms_text, "--stats-file",
+                          stats},
+                         s.dir + "/emulator.log"));
+  const pid_t emulator = s.pids[1].pid();
+  client::Client client(s.listen, 10000);
+  for (int i = 0; i < 1000; ++i) {
+    proto::Envelope req;
+    req.mutable_list_workers();
+    auto reply = client.Call(req);
+    if (reply.ok() && reply->list_workers_reply().workers_size() == nodes) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::vector<std::uint64_t> ids;
+  std::vector<bool> open;
+  int submitted = 0;
+  for (int j = 0; j < jobs; ++j) {
+    ids.push_back(SubmitPaperJob(client, submitted++));
+    open.push_back(true);
+  }
+  auto poll_for = [&](double span) {
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(span);
+    std::int64_t results = 0;
+    do {
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      results = ResultsKeepingJobsOpen(client, ids, open, submitted);
+    } while (std::chrono::steady_clock::now() < until);
+    return results;
+  };
+  // Warm-up: the engines' first tasks, the nodes' queues filled.
+  poll_for(std::max(2.0, 0.004 * emulate_ms * 100));
+  const std::int64_t results0 = ResultsKeepingJobsOpen(client, ids, open, submitted);
+  kill(emulator, SIGUSR1);
   const double master0 = CpuSeconds(s.pids[0].pid());
-  double workers0 = 0;
-  for (size_t w = 1; w < s.pids.size(); ++w) workers0 += CpuSeconds(s.pids[w].pid());
-  const std::int64_t results0 = ResultsSoFar(client, ids);
+  const double emulator0 = CpuSeconds(emulator);
   const auto start = std::chrono::steady_clock::now();
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  const std::int64_t results1 = ResultsSoFar(client, ids);
+  poll_for(seconds);
+  kill(emulator, SIGUSR2);
   const double window =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double master_cpu = CpuSeconds(s.pids[0].pid()) - master0;
-  double worker_cpu = -workers0;
-  for (size_t w = 1; w < s.pids.size(); ++w) worker_cpu += CpuSeconds(s.pids[w].pid());
+  const double emulator_cpu = CpuSeconds(emulator) - emulator0;
+  const std::int64_t results1 = ResultsKeepingJobsOpen(client, ids, open, submitted);
+  std::map<std::string, double> e;
+  for (int i = 0; i < 300 && e.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream in(stats);
+    std::string key;
+    for (double v; in >> key >> v;) e[key] = v;
+  }
+  const std::string load = LoadAverage();
+  Stop(s.pids);
+  fs::remove_all(s.dir);
+  if (e.empty()) {
+    std::fprintf(stderr, "cluster: the emulator wrote no figures (%s)\n", stats.c_str());
+    std::exit(1);
+  }
   const double rate = static_cast<double>(results1 - results0) / window;
   const double ideal = cores * 1000.0 / emulate_ms;
-  std::printf("cluster cores=%d (%d workers x %d threads) emulate-ms=%d jobs=%d window=%.1fs "
-              "evaluations/s=%.0f ideal=%.0f efficiency=%.1f%% master_cpu=%.0f%% of a core "
-              "workers_cpu=%.0f%% of a core\n",
-              cores, workers, cores / workers, emulate_ms, jobs, window, rate, ideal,
-              100 * rate / ideal, 100 * master_cpu / window, 100 * worker_cpu / window);
-  Stop(s.pids);
+  const double busy = e["busy_core_seconds"] / (cores * e["window_seconds"]);
+  std::printf("cluster cores=%d (%d nodes x %d) emulate-ms=%g jobs=%d (%d submitted) window=%.1fs "
+              "evaluations/s=%.0f ideal=%.0f efficiency=%.1f%% cores_busy=%.1f%% "
+              "master_cpu=%.0f%% emulator_cpu=%.0f%% result->next_batch median=%.2fms "
+              "p99=%.2fms emulator_late p99=%.2fms messages/s in=%.0f out=%.0f load=%s\n",
+              cores, nodes, threads, emulate_ms, jobs, submitted, window, rate, ideal,
+              100 * rate / ideal, 100 * busy, 100 * master_cpu / window,
+              100 * emulator_cpu / window, e["gap_median_ms"], e["gap_p99_ms"],
+              e["late_p99_ms"], e["messages_in"] / e["window_seconds"],
+              e["messages_out"] / e["window_seconds"], load.c_str());
+  if (table) {
+    std::printf("| %d | %g ms | %.0f | %.0f | **%.0f %%** | %.0f %% | %.0f %% | %.2f / %.2f ms | %s |\n",
+                cores, emulate_ms, rate, ideal, 100 * rate / ideal, 100 * master_cpu / window,
+                100 * emulator_cpu / window, e["gap_median_ms"], e["gap_p99_ms"], load.c_str());
+  }
+  std::fflush(stdout);
 }
 
 // A job run on a one-worker service, with the CPU its master and its worker used for the job
@@ -393,7 +492,8 @@ int main(int argc, char** argv) {
   int threads = 1;  // overhead: simulation threads of its one worker
   std::int64_t budget = 0;
   std::string engine = "synthetic";
-  int cores = 16, emulate_ms = 8, jobs = 16;
+  int cores = 16, jobs = 16, threads_per_node = 32;
+  double emulate_ms = 8;
   double seconds = 20;
   for (int i = 2; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
@@ -402,7 +502,8 @@ int main(int argc, char** argv) {
     else if (flag == "--threads") threads = std::stoi(argv[i + 1]);
     else if (flag == "--engine") engine = argv[i + 1];
     else if (flag == "--cores") cores = std::stoi(argv[i + 1]);
-    else if (flag == "--emulate-ms") emulate_ms = std::stoi(argv[i + 1]);
+    else if (flag == "--emulate-ms") emulate_ms = std::stod(argv[i + 1]);
+    else if (flag == "--threads-per-node") threads_per_node = std::stoi(argv[i + 1]);
     else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
     else if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
     else {
@@ -414,7 +515,14 @@ int main(int argc, char** argv) {
   if (what == "throughput" || what == "all") {
     Throughput(workers, threads, budget > 0 ? budget : 1000000, engine);
   }
-  if (what == "cluster") Cluster(cores, emulate_ms, jobs, seconds);
+  if (what == "cluster") Cluster(cores, emulate_ms, jobs, seconds, threads_per_node, false);
+  if (what == "curve") {
+    for (double ms : {8.0, 4.0}) {
+      for (int c : {16, 64, 256, 1024, 2048, 4096}) {
+        Cluster(c, ms, jobs, seconds, threads_per_node, true);
+      }
+    }
+  }
   if (what == "scaling" || what == "all") {
     const std::int64_t b = budget > 0 ? budget : 800;
     const double one = Scaling(1, b);

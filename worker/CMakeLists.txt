@@ -6,6 +6,7 @@ add_subdirectory(sim/testing)  # test code: shepherd_sim_testing
 add_subdirectory(control)
 add_subdirectory(eval)
 add_subdirectory(process)
+add_subdirectory(process/testing)  # test code: shepherd_worker_testing, shepherd-worker-emulator
 add_executable(shepherd-worker main.cc)
 target_link_libraries(shepherd-worker PRIVATE shepherd_worker_lib shepherd_command_line)
 shepherd_defaults(shepherd-worker)

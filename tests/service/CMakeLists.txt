@@ -26,3 +26,6 @@ shepherd_test(service_huge_budget_test SOURCES huge_budget_test.cc LIBS ${SHEPHE
 shepherd_test(service_job_stop_test SOURCES job_stop_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS})
 shepherd_test(service_queued_test SOURCES queued_test.cc LIBS ${SHEPHERD_SERVICE_TEST_LIBS}
               TIMEOUT 120)
+# The emulated cluster of bench/master_bench cluster against a real master (worker/process/testing).
+shepherd_test(service_emulator_test SOURCES emulator_test.cc
+              LIBS ${SHEPHERD_SERVICE_TEST_LIBS} shepherd_worker_testing TIMEOUT 120)

@@ -1,5 +1,7 @@
 #include "evaluation_queue.h"
 
+#include "shepherd/worker/result_hold.h"
+
 namespace shepherd::worker {
 
 void EvaluationQueue::NewSession() {
@@ -88,9 +90,10 @@ std::vector<EvaluationQueue::Done> EvaluationQueue::TakeDone(bool force, std::in
   std::vector<Done> done;
   *wait_ms = -1;
   std::lock_guard<std::mutex> lock(mu_);
-  if (done_.empty()) return done;
-  const std::int64_t wait = first_done_ms_ + linger_ms - now_ms;
-  if (!force && wait > 0 && !RunningLowLocked() && done_.size() < static_cast<std::size_t>(capacity)) {
+  const std::int64_t wait = ResultsMayWaitMs(force, done_.size(), queue_.size(), threads_,
+                                             capacity, first_done_ms_, linger_ms, now_ms);
+  if (wait < 0) return done;
+  if (wait > 0) {
     *wait_ms = static_cast<int>(wait);
     return done;
   }

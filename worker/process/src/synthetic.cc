@@ -22,23 +22,29 @@ double UnitFromBits(std::uint64_t bits) {
 
 }  // namespace
 
-eval::EvaluationOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
-                                          std::uint64_t seed) {
-  const std::uint64_t text_hash = Fnv1a(instance, Fnv1a(controller));
-  const double noise = 0.05 * (UnitFromBits(MixBits(seed ^ text_hash)) - 0.5);
-  double base = 0.0;
+SyntheticCost::SyntheticCost(std::string_view controller, std::string_view instance)
+    : text_hash_(Fnv1a(instance, Fnv1a(controller))) {
   double x = 0, y = 0, z = 0;
   char tail = 0;
   std::string text(controller);
   if (std::sscanf(text.c_str(), "synthetic %lf %lf %lf%c", &x, &y, &z, &tail) == 3) {
-    base = (x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6) + (z - 0.5) * (z - 0.5);
+    base_ = (x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6) + (z - 0.5) * (z - 0.5);
   } else {
-    base = UnitFromBits(MixBits(text_hash));
+    base_ = UnitFromBits(MixBits(text_hash_));
   }
+}
+
+eval::EvaluationOutcome SyntheticCost::At(std::uint64_t seed) const {
+  const double noise = 0.05 * (UnitFromBits(MixBits(seed ^ text_hash_)) - 0.5);
   eval::EvaluationOutcome out;
-  out.cost = base + noise;
+  out.cost = base_ + noise;
   out.score = -out.cost;
   return out;
+}
+
+eval::EvaluationOutcome SyntheticEvaluate(std::string_view controller, std::string_view instance,
+                                          std::uint64_t seed) {
+  return SyntheticCost(controller, instance).At(seed);
 }
 
 }  // namespace shepherd::worker

@@ -45,6 +45,25 @@ std::string DefaultWorkerId() {
 
 }  // namespace
 
+proto::EvaluationResult ResultOf(std::uint64_t job_id, std::uint64_t evaluation_id,
+                                 std::uint64_t seed,
+                                 const absl::StatusOr<eval::EvaluationOutcome>& out,
+                                 double measured_wall_seconds) {
+  proto::EvaluationResult r;
+  r.set_job_id(job_id);
+  r.set_evaluation_id(evaluation_id);
+  r.set_seed(seed);
+  if (out.ok()) {
+    r.set_cost(out->cost);
+    r.set_score(out->score);
+    r.set_wall_seconds(out->wall_seconds > 0 ? out->wall_seconds : measured_wall_seconds);
+  } else {
+    r.set_error(std::string(out.status().message()));
+    r.set_wall_seconds(measured_wall_seconds);
+  }
+  return r;
+}
+
 EvaluateFn ZeroCostEvaluator() {
   return [](const proto::Evaluation& e,
             const proto::SimulationSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
@@ -127,10 +146,6 @@ std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id
                                                             const proto::Evaluation& ev,
                                                             const proto::SimulationSettings& sim,
                                                             const std::atomic<bool>* stop) {
-  proto::EvaluationResult r;
-  r.set_job_id(job_id);
-  r.set_evaluation_id(ev.evaluation_id());
-  r.set_seed(ev.seed());
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<eval::EvaluationOutcome> out = evaluate_(ev, sim, stop);
   if (!out.ok() && out.status().code() == absl::StatusCode::kCancelled && stop != nullptr &&
@@ -139,16 +154,8 @@ std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (out.ok()) {
-    r.set_cost(out->cost);
-    r.set_score(out->score);
-    r.set_wall_seconds(out->wall_seconds > 0 ? out->wall_seconds : wall);
-  } else {
-    r.set_error(std::string(out.status().message()));
-    r.set_wall_seconds(wall);
-  }
   owner_->evaluations_run_.fetch_add(1);
-  return r;
+  return ResultOf(job_id, ev.evaluation_id(), ev.seed(), out, wall);
 }
 
 void Worker::Impl::EvaluationThread(zmq::socket_t notify) {

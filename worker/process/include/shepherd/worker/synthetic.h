@@ -10,6 +10,18 @@
 
 namespace shepherd::worker {
 
+// The same in two steps, for many seeds of one (controller, instance): the part that reads the
+// text once, then At(seed). SyntheticCost(c, i).At(s) is SyntheticEvaluate(c, i, s), bit for bit.
+class SyntheticCost {
+ public:
+  SyntheticCost(std::string_view controller, std::string_view instance);
+  eval::EvaluationOutcome At(std::uint64_t seed) const;
+
+ private:
+  std::uint64_t text_hash_ = 0;
+  double base_ = 0;
+};
+
 // For a controller "synthetic X Y Z" (what the synthetic test engine proposes): a smooth bowl
 // with its minimum at (0.3, 0.6, 0.5) plus seed-dependent noise; for any other controller a
 // hash of the text, in [0, 1), plus the same noise. score = -cost, wall_seconds = 0 (the

@@ -39,6 +39,15 @@ EvaluateFn SimulatorEvaluator();
 // The synthetic evaluator (synthetic.h): instant, a pure function of the request.
 EvaluateFn ZeroCostEvaluator();
 
+// The result message of evaluation `evaluation_id` (its `seed` echoed) of `job_id`: its cost
+// and score, or its error; its wall time is the outcome's when set, else
+// `measured_wall_seconds`. The one form of a result, for the worker's loop and its emulator
+// (worker/process/testing).
+proto::EvaluationResult ResultOf(std::uint64_t job_id, std::uint64_t evaluation_id,
+                                 std::uint64_t seed,
+                                 const absl::StatusOr<eval::EvaluationOutcome>& out,
+                                 double measured_wall_seconds);
+
 inline constexpr int kMaxThreads = 1024;   // evaluation threads of one worker
 inline constexpr int kMaxPrefetch = 4096;  // evaluations held per thread
 
