@@ -103,12 +103,19 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
   // The synthetic engine is test code: only shepherd-master-testing has it.
   const char* master =
       synthetic_engine ? "master/shepherd-master-testing" : "master/shepherd-master";
-  std::vector<std::string> args = {(BuildDir() / master).string(),
+  // A wrapper for profiles, e.g. SHEPHERD_BENCH_MASTER_PREFIX="valgrind --tool=callgrind".
+  std::vector<std::string> args;
+  if (const char* prefix = std::getenv("SHEPHERD_BENCH_MASTER_PREFIX")) {
+    std::istringstream words(prefix);
+    for (std::string w; words >> w;) args.push_back(w);
+  }
+  const std::vector<std::string> master_args = {(BuildDir() / master).string(),
                                    "--listen", "tcp://127.0.0.1:*", "--status",
                                    "tcp://127.0.0.1:*", "--state-dir", s.dir, "--log-level",
                                    "warn"};
+  args.insert(args.end(), master_args.begin(), master_args.end());
   s.pids.push_back(Spawn(args, s.dir + "/master.log"));
-  for (int i = 0; i < 500 && s.listen.empty(); ++i) {
+  for (int i = 0; i < 3000 && s.listen.empty(); ++i) {
     std::ifstream in(s.dir + "/master.endpoints");
     in >> s.listen;
     if (s.listen.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -229,18 +236,6 @@ double Scaling(int workers, std::int64_t budget) {
   return rate;
 }
 
-// The results of every job on the service so far.
-std::int64_t ResultsSoFar(client::Client& client, const std::vector<std::uint64_t>& jobs) {
-  std::int64_t total = 0;
-  for (std::uint64_t id : jobs) {
-    proto::Envelope req;
-    req.mutable_get_job_status()->set_job_id(id);
-    auto st = client.Call(req);
-    if (st.ok()) total += st->job_status().results();
-  }
-  return total;
-}
-
 // A paper-protocol design run (Pistacchio and EvoCMY alternating, budget 100 000) for `cluster`.
 std::uint64_t SubmitPaperJob(client::Client& client, int k) {
   proto::JobSpec spec;
@@ -338,12 +333,24 @@ void Cluster(int cores, double emulate_ms, int jobs, double seconds, int threads
   // Warm-up: the engines' first tasks, the nodes' queues filled.
   poll_for(std::max(2.0, 0.004 * emulate_ms * 100));
   const std::int64_t results0 = ResultsKeepingJobsOpen(client, ids, open, submitted);
+  // A master run under `valgrind --tool=callgrind --instr-atstart=no` (see
+  // SHEPHERD_BENCH_MASTER_PREFIX) counts the window's instructions only.
+  const bool callgrind = std::getenv("SHEPHERD_BENCH_CALLGRIND_WINDOW") != nullptr;
+  const std::string callgrind_control =
+      "callgrind_control -i %s " + std::to_string(s.pids[0].pid()) + " > /dev/null";
+  auto instrument = [&](const char* on_off) {
+    char command[256];
+    std::snprintf(command, sizeof(command), callgrind_control.c_str(), on_off);
+    if (std::system(command) != 0) std::fprintf(stderr, "cluster: %s failed\n", command);
+  };
+  if (callgrind) instrument("on");
   kill(emulator, SIGUSR1);
   const double master0 = CpuSeconds(s.pids[0].pid());
   const double emulator0 = CpuSeconds(emulator);
   const auto start = std::chrono::steady_clock::now();
   poll_for(seconds);
   kill(emulator, SIGUSR2);
+  if (callgrind) instrument("off");
   const double window =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double master_cpu = CpuSeconds(s.pids[0].pid()) - master0;

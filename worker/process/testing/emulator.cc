@@ -198,16 +198,29 @@ void Emulator::Impl::QueueBatch(int index, const proto::EvaluationBatch& batch,
                                 std::int64_t now) {
   Node& n = nodes_[static_cast<std::size_t>(index)];
   if (n.cancelled_jobs.count(batch.job_id())) return;
-  // The zero-cost worker's outcome of each evaluation; the text is read once for a run of
-  // evaluations of one controller on one instance (a candidate's seeds).
+  // The zero-cost worker's outcome of each evaluation, on the controller the worker sees after
+  // wire::RestoreControllers: a left-out one is the previous evaluation's (a batch whose first
+  // evaluation leaves it out is refused by RestoreControllers and evaluated as sent). The text
+  // is read once for a run of evaluations of one controller on one instance (a candidate's
+  // seeds), without copying it into each.
+  const bool restore =
+      batch.evaluations_size() == 0 || !batch.evaluations(0).same_controller();
   std::optional<SyntheticCost> cost;
-  const proto::Evaluation* previous = nullptr;
+  const std::string* controller = nullptr;
+  const std::string* instance = nullptr;
   for (const proto::Evaluation& ev : batch.evaluations()) {
-    if (previous == nullptr || previous->controller() != ev.controller() ||
-        previous->instance() != ev.instance()) {
-      cost.emplace(ev.controller(), ev.instance());
+    const bool same_controller = restore && ev.same_controller();
+    if (!same_controller) {
+      if (controller == nullptr || *controller != ev.controller() ||
+          *instance != ev.instance()) {
+        cost.emplace(ev.controller(), ev.instance());
+      }
+      controller = &ev.controller();
+      instance = &ev.instance();
+    } else if (*instance != ev.instance()) {
+      cost.emplace(*controller, ev.instance());
+      instance = &ev.instance();
     }
-    previous = &ev;
     n.queue.push_back(
         {batch.job_id(), ev.evaluation_id(), ev.seed(), cost->At(ev.seed()), now, n.session});
   }
@@ -238,11 +251,7 @@ absl::Status Emulator::Impl::Handle(int index, std::string_view frame, std::int6
         }
       }
       n.unanswered_sends.clear();
-      proto::EvaluationBatch& batch = *e->mutable_evaluation_batch();
-      if (absl::Status st = wire::RestoreControllers(batch); !st.ok()) {
-        spdlog::warn("emulator {}: {}", n.id, std::string(st.message()));  // as the worker: left as sent
-      }
-      QueueBatch(index, batch, now);
+      QueueBatch(index, e->evaluation_batch(), now);
       return absl::OkStatus();
     }
     case proto::Envelope::kCancelEvaluations: {
