@@ -114,6 +114,11 @@ Service StartService(const std::string& name, bool synthetic_engine, int workers
                                    "tcp://127.0.0.1:*", "--state-dir", s.dir, "--log-level",
                                    "warn"};
   args.insert(args.end(), master_args.begin(), master_args.end());
+  // Extra master flags, e.g. SHEPHERD_BENCH_MASTER_ARGS="--max-open-jobs-per-client 32".
+  if (const char* extra = std::getenv("SHEPHERD_BENCH_MASTER_ARGS")) {
+    std::istringstream words(extra);
+    for (std::string w; words >> w;) args.push_back(w);
+  }
   s.pids.push_back(Spawn(args, s.dir + "/master.log"));
   for (int i = 0; i < 3000 && s.listen.empty(); ++i) {
     std::ifstream in(s.dir + "/master.endpoints");
@@ -240,7 +245,10 @@ double Scaling(int workers, std::int64_t budget) {
 std::uint64_t SubmitPaperJob(client::Client& client, int k) {
   proto::JobSpec spec;
   spec.set_name("cluster");
-  spec.set_method(k % 2 == 0 ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY);
+  // SHEPHERD_BENCH_METHOD=pistacchio or evocmy: every job of that method (profiles).
+  const char* only = std::getenv("SHEPHERD_BENCH_METHOD");
+  const bool pistacchio = only != nullptr ? std::string(only) == "pistacchio" : k % 2 == 0;
+  spec.set_method(pistacchio ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY);
   spec.set_scenario("herding-c2");
   spec.set_budget(100000);
   spec.set_seed(static_cast<std::uint64_t>(k + 1));
@@ -299,11 +307,16 @@ void Cluster(int cores, double emulate_ms, int jobs, double seconds, int threads
   const std::string stats = s.dir + "/emulator.stats";
   char ms_text[32];
   std::snprintf(ms_text, sizeof(ms_text), "%g", emulate_ms);
-  s.pids.push_back(Spawn({(BuildDir() / "worker/shepherd-worker-emulator").string(), "--master",
-                          s.listen, "--nodes", std::to_string(nodes), "--threads",
-                          std::to_string(threads), "--evaluation-ms", ms_text, "--stats-file",
-                          stats},
-                         s.dir + "/emulator.log"));
+  std::vector<std::string> eargs = {(BuildDir() / "worker/shepherd-worker-emulator").string(),
+                                    "--master", s.listen, "--nodes", std::to_string(nodes),
+                                    "--threads", std::to_string(threads), "--evaluation-ms",
+                                    ms_text, "--stats-file", stats};
+  // The worker's knobs, e.g. SHEPHERD_BENCH_WORKER_ARGS="--prefetch 2 --result-linger-ms 10".
+  if (const char* extra = std::getenv("SHEPHERD_BENCH_WORKER_ARGS")) {
+    std::istringstream words(extra);
+    for (std::string w; words >> w;) eargs.push_back(w);
+  }
+  s.pids.push_back(Spawn(eargs, s.dir + "/emulator.log"));
   const pid_t emulator = s.pids[1].pid();
   client::Client client(s.listen, 10000);
   for (int i = 0; i < 1000; ++i) {

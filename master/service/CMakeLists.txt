@@ -7,7 +7,7 @@ shepherd_library(shepherd_service
           src/transport.cc src/access_policy.cc src/worker_registry.cc src/scheduler.cc
           src/job_lifecycle.cc src/status_publisher.cc src/worker_handlers.cc
           src/request_handlers.cc src/message_router.cc
-          src/server_security.cc src/wal_frames.cc src/job_store_csv.cc
+          src/server_security.cc src/wal_frames.cc src/wal_checkpointer.cc src/job_store_csv.cc
           src/numeric_platform_pin.cc
   PUBLIC_LIBS shepherd_wire shepherd_curve shepherd_job shepherd_proto shepherd_common
               shepherd_engine cppzmq SQLite::SQLite3 absl::status absl::statusor absl::strings

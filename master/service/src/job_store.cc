@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/text_format.h"
+#include "src/wal_checkpointer.h"
 #include "src/wal_frames.h"
 
 namespace shepherd::service {
@@ -230,10 +231,14 @@ absl::StatusOr<std::unique_ptr<JobStore>> JobStore::Open(const std::string& path
   auto commit = store->Prepare("COMMIT");
   if (!commit.ok()) return commit.status();
   store->commit_ = *commit;
+  store->checkpointer_ = WalCheckpointer::Start(path, db);
   return store;
 }
 
+JobStore::JobStore(sqlite3* db) : db_(db) {}
+
 JobStore::~JobStore() {
+  checkpointer_.reset();  // before the last connection closes (it merges the log)
   sqlite3_finalize(insert_evaluation_);
   sqlite3_finalize(insert_evaluations_);
   sqlite3_finalize(insert_candidate_);

@@ -83,6 +83,51 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
   const auto threads = [](const Worker* x) {
     return std::max<std::int64_t>(1, x->info.threads());
   };
+  std::uint64_t w_last_id = 0;  // the evaluation add() handed out last
+  // Hands `next` (job's first queued evaluation) to w in the open batch of (w, job); false
+  // when that batch was sent (it reached max_batch) and a run must not go on.
+  auto add = [&](Worker& w, JobQueue& job, Outstanding& next) {
+    job.queue.pop_front();
+    Open& open = batches[{&w, &job}];
+    if (open.e == nullptr) {
+      open.e = google::protobuf::Arena::CreateMessage<proto::Envelope>(&arena);
+      *open.e = wire::NewEnvelope();
+      open.last_controller = nullptr;
+    }
+    proto::Envelope& e = *open.e;
+    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
+    if (batch->evaluations_size() == 0) {
+      batch->set_job_id(job.job_id);
+      batch->set_batch_id(next_batch_id_++);
+      *batch->mutable_simulation() = job.simulation;
+    }
+    next.worker = w.identity;
+    const engine::EvaluationTask& t = next.task;
+    proto::Evaluation* ev = batch->add_evaluations();
+    ev->set_evaluation_id(t.id);
+    ev->set_candidate(t.candidate);
+    if (w.repeated_controllers && open.last_controller != nullptr &&
+        *open.last_controller == t.controller) {
+      ev->set_same_controller(true);  // the worker copies the previous one (protocol.proto)
+    } else {
+      ev->set_controller(t.controller);
+      open.last_controller = &t.controller;
+    }
+    ev->set_instance_index(t.instance_index);
+    ev->set_instance(t.instance);
+    ev->set_seed(t.seed);
+    w.in_flight.insert({job.job_id, t.id});
+    ++job.in_flight;
+    ++job.dispatched;
+    --w.credit;
+    w_last_id = t.id;
+    if (batch->evaluations_size() >= max_batch_) {
+      send(w, job, e);
+      batches.erase({&w, &job});
+      return false;
+    }
+    return true;
+  };
   for (;;) {
     Worker* w = nullptr;
     for (Worker* c : order) {
@@ -104,42 +149,29 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
       }
     }
     if (job == nullptr) break;
-    job->queue.pop_front();
-    Open& open = batches[{w, job}];
-    if (open.e == nullptr) {
-      open.e = google::protobuf::Arena::CreateMessage<proto::Envelope>(&arena);
-      *open.e = wire::NewEnvelope();
-      open.last_controller = nullptr;
+    if (!add(*w, *job, *next) || !w->repeated_controllers) continue;
+    // The job's next tasks with the same controller (a candidate's seeds or instances) go to
+    // the same worker while it stays at most one evaluation a thread ahead of the least loaded
+    // other worker: the controller is then sent once for the run (same_controller), not once
+    // an evaluation, and the load stays balanced within one evaluation a thread.
+    const Worker* least = nullptr;
+    for (Worker* c : order) {
+      if (c == w || c->credit <= 0 || blocked.count(c)) continue;
+      if (least == nullptr || static_cast<std::int64_t>(c->in_flight.size()) * threads(least) <
+                                  static_cast<std::int64_t>(least->in_flight.size()) * threads(c)) {
+        least = c;
+      }
     }
-    proto::Envelope& e = *open.e;
-    proto::EvaluationBatch* batch = e.mutable_evaluation_batch();
-    if (batch->evaluations_size() == 0) {
-      batch->set_job_id(job->job_id);
-      batch->set_batch_id(next_batch_id_++);
-      *batch->mutable_simulation() = job->simulation;
-    }
-    next->worker = w->identity;
-    const engine::EvaluationTask& t = next->task;
-    proto::Evaluation* ev = batch->add_evaluations();
-    ev->set_evaluation_id(t.id);
-    ev->set_candidate(t.candidate);
-    if (w->repeated_controllers && open.last_controller != nullptr &&
-        *open.last_controller == t.controller) {
-      ev->set_same_controller(true);  // the worker copies the previous one (protocol.proto)
-    } else {
-      ev->set_controller(t.controller);
-      open.last_controller = &t.controller;
-    }
-    ev->set_instance_index(t.instance_index);
-    ev->set_instance(t.instance);
-    ev->set_seed(t.seed);
-    w->in_flight.insert({job->job_id, t.id});
-    ++job->in_flight;
-    ++job->dispatched;
-    --w->credit;
-    if (batch->evaluations_size() >= max_batch_) {
-      send(*w, *job, e);
-      batches.erase({w, job});
+    const std::string& controller = job->outstanding.at(w_last_id).task.controller;
+    while (w->credit > 0) {
+      Outstanding* more = job->NextQueued();
+      if (more == nullptr || more->task.controller != controller) break;
+      if (least != nullptr &&
+          (static_cast<std::int64_t>(w->in_flight.size()) + 1) * threads(least) >
+              (static_cast<std::int64_t>(least->in_flight.size()) + threads(least)) * threads(w)) {
+        break;
+      }
+      if (!add(*w, *job, *more)) break;
     }
   }
   for (auto& [key, open] : batches) send(*key.first, *key.second, *open.e);

@@ -6,8 +6,12 @@
 // fewest evaluations per thread (ties: the first in a worker order that rotates by one every
 // round), from the running job with the fewest in flight (ties: the lowest job id). Small race
 // steps are so spread over every thread instead of filling the first worker's prefetch, and
-// jobs share the workers fairly. A batch is sent when it reaches max_batch evaluations, the
-// rest when no worker has credit or no job has work left.
+// jobs share the workers fairly. The job's next evaluations with the same controller (a
+// candidate's seeds) then go to the same worker while it stays at most one evaluation a thread
+// ahead of the least loaded other worker (workers that restore a left-out controller only): the
+// controller, kilobytes for an EvoCMY genome, is sent once for the run instead of once an
+// evaluation. A batch is sent when it reaches max_batch evaluations, the rest when no worker
+// has credit or no job has work left.
 #pragma once
 
 #include <cstdint>

@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -93,6 +94,9 @@ class Emulator::Impl {
   absl::Status Handle(int index, std::string_view frame, std::int64_t now);
   void QueueBatch(int index, const proto::EvaluationBatch& batch, std::int64_t now);
   void Start(int index, std::int64_t at);
+  // The zero-cost cost of `controller` on `instance` (cached by job and candidate).
+  const SyntheticCost& CostOf(std::uint64_t job, std::uint64_t candidate,
+                              const std::string& controller, const std::string& instance);
   void FinishDue(std::int64_t now);
   // Sends what the node must send now; returns the ms its held results may still wait (-1:
   // none held).
@@ -109,6 +113,12 @@ class Emulator::Impl {
   zmq::context_t context_{1};
   std::vector<Node> nodes_;
   std::vector<Running> running_;  // a heap: EndsLater
+  struct CachedCost {
+    std::string controller, instance;
+    std::optional<SyntheticCost> cost;
+  };
+  static constexpr std::size_t kMaxCachedCosts = 16384;  // at most ~64 MB of EvoCMY genomes
+  std::map<std::pair<std::uint64_t, std::uint64_t>, CachedCost> costs_;  // by (job, candidate)
   absl::Status fatal_;
 
   // The measurement window.
@@ -194,6 +204,22 @@ void Emulator::Impl::Start(int index, std::int64_t at) {
   std::push_heap(running_.begin(), running_.end(), EndsLater);
 }
 
+const SyntheticCost& Emulator::Impl::CostOf(std::uint64_t job, std::uint64_t candidate,
+                                            const std::string& controller,
+                                            const std::string& instance) {
+  // A candidate's evaluations are spread over batches and nodes; its text is hashed once and
+  // compared (not hashed) after that: the cost is reused only for the very same text.
+  if (costs_.size() > kMaxCachedCosts) costs_.clear();
+  auto [it, added] = costs_.try_emplace({job, candidate});
+  CachedCost& c = it->second;
+  if (added || c.controller != controller || c.instance != instance) {
+    c.controller = controller;
+    c.instance = instance;
+    c.cost.emplace(controller, instance);
+  }
+  return *c.cost;
+}
+
 void Emulator::Impl::QueueBatch(int index, const proto::EvaluationBatch& batch,
                                 std::int64_t now) {
   Node& n = nodes_[static_cast<std::size_t>(index)];
@@ -205,24 +231,12 @@ void Emulator::Impl::QueueBatch(int index, const proto::EvaluationBatch& batch,
   // seeds), without copying it into each.
   const bool restore =
       batch.evaluations_size() == 0 || !batch.evaluations(0).same_controller();
-  std::optional<SyntheticCost> cost;
   const std::string* controller = nullptr;
-  const std::string* instance = nullptr;
   for (const proto::Evaluation& ev : batch.evaluations()) {
-    const bool same_controller = restore && ev.same_controller();
-    if (!same_controller) {
-      if (controller == nullptr || *controller != ev.controller() ||
-          *instance != ev.instance()) {
-        cost.emplace(ev.controller(), ev.instance());
-      }
-      controller = &ev.controller();
-      instance = &ev.instance();
-    } else if (*instance != ev.instance()) {
-      cost.emplace(*controller, ev.instance());
-      instance = &ev.instance();
-    }
+    if (!(restore && ev.same_controller()) || controller == nullptr) controller = &ev.controller();
+    const SyntheticCost& cost = CostOf(batch.job_id(), ev.candidate(), *controller, ev.instance());
     n.queue.push_back(
-        {batch.job_id(), ev.evaluation_id(), ev.seed(), cost->At(ev.seed()), now, n.session});
+        {batch.job_id(), ev.evaluation_id(), ev.seed(), cost.At(ev.seed()), now, n.session});
   }
   while (n.idle > 0 && !n.queue.empty()) Start(index, now);
 }

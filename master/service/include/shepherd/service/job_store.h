@@ -25,6 +25,8 @@ struct sqlite3_stmt;
 
 namespace shepherd::service {
 
+class WalCheckpointer;  // src/wal_checkpointer.h
+
 // One finished evaluation, as journaled.
 struct EvaluationRecord {
   std::uint64_t job_id = 0;
@@ -108,13 +110,14 @@ class JobStore {
   absl::Status WriteEvaluationsCsv(std::uint64_t job_id, const std::string& path);
 
  private:
-  explicit JobStore(sqlite3* db) : db_(db) {}
+  explicit JobStore(sqlite3* db);
   absl::Status Exec(const char* sql);
   absl::Status AddOwnerColumn();
   absl::StatusOr<sqlite3_stmt*> Prepare(const char* sql);
   absl::Status Error(absl::string_view what) const;
 
   sqlite3* db_;
+  std::unique_ptr<WalCheckpointer> checkpointer_;  // copies the log back on its own thread
   std::int64_t wal_frames_dropped_ = 0;
   sqlite3_stmt* insert_evaluation_ = nullptr;   // one row
   sqlite3_stmt* insert_evaluations_ = nullptr;  // kRowsPerInsert rows (job_store.cc)
