@@ -103,15 +103,16 @@ class FakeMaster {
   std::string identity_;
 };
 
-worker::WorkerOptions OneThreadWorker(const std::string& endpoint, int linger_ms) {
+worker::WorkerOptions OneThreadWorker(const std::string& endpoint, int linger_ms,
+                                      std::chrono::milliseconds evaluation = 3ms) {
   worker::WorkerOptions o;
   o.master_endpoint = endpoint;
   o.threads = 1;
   o.prefetch = 8;
   o.result_linger_ms = linger_ms;
-  o.evaluate = [](const proto::Evaluation& e, const proto::SimulationSettings&)
+  o.evaluate = [evaluation](const proto::Evaluation& e, const proto::SimulationSettings&)
       -> absl::StatusOr<eval::EvaluationOutcome> {
-    std::this_thread::sleep_for(3ms);  // long enough for results to pile up
+    std::this_thread::sleep_for(evaluation);  // long enough for results to pile up
     return worker::SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
   return o;
@@ -119,17 +120,22 @@ worker::WorkerOptions OneThreadWorker(const std::string& endpoint, int linger_ms
 
 TEST(WorkerResultsTest, ResultsAreSentTogetherWhileTheQueueKeepsTheThreadBusy) {
   FakeMaster master;
-  test::WorkerThread worker(OneThreadWorker(master.endpoint(), /*linger_ms=*/10000));
+  test::WorkerThread worker(OneThreadWorker(master.endpoint(), /*linger_ms=*/10000, 20ms));
   ASSERT_EQ(master.Greet(), 8);
   master.SendBatch(8);
-  // Seven results wait until the thread takes the last queued evaluation (the master must
-  // refill now), the eighth goes as soon as it is done (nothing else would ever send it), long
-  // before the 10 s linger: {7, 1}; or {8} when the worker's loop was not scheduled within the
-  // last evaluation's 3 ms (a loaded machine). Never one message a result, never one held back.
+  // 8 slots: four results wait until they hold half of them ({4, ...}: the master refills
+  // while half the slots are still queued), the next until the thread takes the last queued
+  // evaluation, the eighth goes as soon as it is done, long before the 10 s linger: {4, 3, 1}
+  // (a fifth in the first message when the worker's loop was not scheduled within 20 ms).
+  // Never one message a result, never one held back, never more than half the slots at once.
   const std::vector<int> sizes = master.CollectResults(8, 5s);
-  ASSERT_FALSE(sizes.empty());
-  EXPECT_TRUE(sizes == (std::vector<int>{7, 1}) || sizes == (std::vector<int>{8}))
-      << ::testing::PrintToString(sizes);
+  int total = 0;
+  for (int n : sizes) total += n;
+  EXPECT_EQ(total, 8);
+  ASSERT_GE(sizes.size(), 2u) << ::testing::PrintToString(sizes);
+  EXPECT_LE(sizes.size(), 4u) << ::testing::PrintToString(sizes);
+  EXPECT_GE(sizes[0], 4) << ::testing::PrintToString(sizes);
+  EXPECT_LE(sizes[0], 5) << ::testing::PrintToString(sizes);
 }
 
 TEST(WorkerResultsTest, WithoutLingerEveryResultGoesAtOnce) {

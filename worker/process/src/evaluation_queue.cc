@@ -79,7 +79,9 @@ bool EvaluationQueue::Finish(const Item& item, std::optional<proto::EvaluationRe
     return true;
   }
   if (done_.empty()) first_done_ms_ = now_ms;
-  const bool wake = done_.empty() || RunningLowLocked();  // start the linger clock, or flush now
+  // Start the linger clock, or flush now.
+  const bool wake = done_.empty() || RunningLowLocked() ||
+                    ResultsHoldHalfTheSlots(done_.size() + 1, capacity_);
   done_.push_back({item.session, std::move(*result)});
   return wake;
 }

@@ -36,8 +36,9 @@ class EvaluationQueue {
     proto::EvaluationResult result;
   };
 
-  // `threads`: evaluation threads; fewer queued items than that is "running low".
-  explicit EvaluationQueue(int threads) : threads_(threads) {}
+  // `threads`: evaluation threads; fewer queued items than that is "running low". `capacity`:
+  // the worker's slots (result_hold.h).
+  EvaluationQueue(int threads, int capacity) : threads_(threads), capacity_(capacity) {}
 
   // Starts a new session: drops the queued evaluations and forgets the freed slots.
   void NewSession();
@@ -70,6 +71,7 @@ class EvaluationQueue {
   bool RunningLowLocked() const { return queue_.size() < static_cast<std::size_t>(threads_); }
 
   const int threads_;
+  const int capacity_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<Item> queue_;

@@ -16,6 +16,7 @@
 #include "shepherd/common/clock.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/wire/wire.h"
+#include "shepherd/worker/result_hold.h"
 #include "shepherd/worker/synthetic.h"
 #include "spdlog/spdlog.h"
 #include "zmq.hpp"
@@ -74,7 +75,7 @@ EvaluateFn ZeroCostEvaluator() {
 class Worker::Impl {
  public:
   Impl(Worker* owner, const WorkerOptions& options)
-      : owner_(owner), options_(options), queue_(options.threads) {
+      : owner_(owner), options_(options), queue_(options.threads, options.threads * options.prefetch) {
     if (options_.evaluate || options_.zero_cost) {
       EvaluateFn plain = options_.evaluate ? options_.evaluate : ZeroCostEvaluator();
       evaluate_ = [plain](const proto::Evaluation& e, const proto::SimulationSettings& s,
@@ -140,6 +141,9 @@ class Worker::Impl {
   std::vector<std::thread> threads_;
 
   std::map<Key, proto::EvaluationResult> unacked_;
+  // The evaluations' mean wall time, for the linger (result_hold.h).
+  double mean_evaluation_ms_ = 0;
+  std::int64_t evaluations_timed_ = 0;
 };
 
 std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id,
@@ -311,9 +315,16 @@ void Worker::Impl::SendResults(std::vector<proto::EvaluationResult> results, int
 
 int Worker::Impl::SendFinished(bool force) {
   int wait_ms = -1;
+  const int linger_ms =
+      EffectiveLingerMs(options_.result_linger_ms, options_.threads, mean_evaluation_ms_);
   std::vector<EvaluationQueue::Done> done =
-      queue_.TakeDone(force, NowMs(), options_.result_linger_ms, capacity_, &wait_ms);
+      queue_.TakeDone(force, NowMs(), linger_ms, capacity_, &wait_ms);
   if (done.empty()) return wait_ms;
+  for (const EvaluationQueue::Done& d : done) {  // a running mean over the last ~64 results
+    evaluations_timed_ = std::min<std::int64_t>(evaluations_timed_ + 1, 64);
+    mean_evaluation_ms_ += (1000 * d.result.wall_seconds() - mean_evaluation_ms_) /
+                           static_cast<double>(evaluations_timed_);
+  }
   const std::uint64_t session = queue_.session();
   int slots = 0;
   std::vector<proto::EvaluationResult> results;

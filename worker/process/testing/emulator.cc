@@ -78,7 +78,9 @@ class Emulator::Impl {
  public:
   Impl(Emulator* owner, const EmulatorOptions& o)
       : owner_(owner), o_(o), evaluation_ns_(std::llround(o.evaluation_ms * 1e6)),
-        capacity_(o.threads * o.prefetch), interval_ms_(o.heartbeat_interval_ms),
+        capacity_(o.threads * o.prefetch),
+        linger_ms_(EffectiveLingerMs(o.result_linger_ms, o.threads, o.evaluation_ms)),
+        interval_ms_(o.heartbeat_interval_ms),
         liveness_(o.liveness) {}
 
   absl::Status Run(const std::atomic<bool>& stop);
@@ -108,6 +110,7 @@ class Emulator::Impl {
   EmulatorOptions o_;
   const std::int64_t evaluation_ns_;
   const int capacity_;
+  const int linger_ms_;  // the worker's, for evaluations of evaluation_ms
   int interval_ms_;
   int liveness_;
   zmq::context_t context_{1};
@@ -323,7 +326,7 @@ void Emulator::Impl::FinishDue(std::int64_t now) {
 std::int64_t Emulator::Impl::Flush(Node& n, std::int64_t now, bool force) {
   const std::int64_t wait =
       ResultsMayWaitMs(force, n.done.size(), n.queue.size(), o_.threads, capacity_,
-                       n.first_done_ms, o_.result_linger_ms, now / 1'000'000);
+                       n.first_done_ms, linger_ms_, now / 1'000'000);
   if (wait == 0) {
     proto::Envelope e = wire::NewEnvelope();
     proto::ResultBatch* b = e.mutable_result_batch();

@@ -57,8 +57,10 @@ struct WorkerOptions {
   int threads = 1;
   int prefetch = 8;           // evaluations held per thread (hides the round trip)
   // Finished results are held and sent together while the worker still has enough queued work
-  // to keep every thread busy, for at most this long; they go at once when a thread would
-  // otherwise run dry. Fewer, larger messages: the master's cost per evaluation drops.
+  // to keep every thread busy, for at most this long (less when its threads finish about 32
+  // results sooner) and while they hold less than half of its slots (result_hold.h); they go
+  // at once when a thread would otherwise run dry. Fewer, larger messages: the master's cost
+  // per evaluation drops.
   int result_linger_ms = 100;
   bool zero_cost = false;     // evaluate inline with ZeroCostEvaluator, no threads
   int heartbeat_interval_ms = 1000;  // until the master's Welcome says otherwise
