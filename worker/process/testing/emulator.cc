@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -188,6 +189,11 @@ absl::Status Emulator::Impl::Connect() {
       SendHello(n, now);
     }
   } catch (const zmq::error_t& e) {
+    if (e.num() == EMFILE) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "cannot open ", o_.nodes, " node connections: ", e.what(),
+          " (lower --nodes or raise the open-files limit, ulimit -n)"));
+    }
     return absl::InvalidArgumentError(absl::StrCat("cannot connect to ", o_.master_endpoint,
                                                    ": ", e.what()));
   }
