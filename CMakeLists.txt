@@ -70,3 +70,5 @@ endif()
 if(SHEPHERD_BUILD_BENCH OR SHEPHERD_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
+
+include(ShepherdPackage)

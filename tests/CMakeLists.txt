@@ -30,6 +30,6 @@ add_library(shepherd_test_support INTERFACE)
 target_include_directories(shepherd_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 foreach(dir common irace proto sim sense control eval engine local service client dashboard e2e experiment
-    deploy pinned)
+    deploy pinned package)
   add_subdirectory(${dir})
 endforeach()
