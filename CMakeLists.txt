@@ -45,9 +45,11 @@ find_package(cppzmq REQUIRED CONFIG)
 find_package(SQLite3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the statistics' special functions
 find_package(PkgConfig REQUIRED)
-# cpp-httplib (the dashboard's HTTP server) and Graphviz's library (FSM drawings as SVG).
+# cpp-httplib (the dashboard's HTTP server), Graphviz's library (FSM drawings as SVG) and cairo
+# (the report's figures as PDF and PNG).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(proto)
 add_subdirectory(common)

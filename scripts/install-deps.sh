@@ -2,7 +2,8 @@
 # Installs every Debian 12 package Shepherd needs to build, test and run (as root, or via sudo).
 # Usage: scripts/install-deps.sh [--with-extras]
 #   --with-extras  also the tools of the optional tests: irace (R), Chromium, Slurm, and
-#                  Graphviz (the README's `dot` command, run by scripts/readme_check.sh).
+#                  Graphviz (the README's `dot` command, run by scripts/readme_check.sh) and
+#                  poppler-utils (pdftoppm, pdffonts: to look inside the report's PDF figures).
 set -euo pipefail
 
 packages=(
@@ -14,10 +15,10 @@ packages=(
   libspdlog-dev libfmt-dev
   libcli11-dev
   libsqlite3-dev
-  libboost-math-dev libcpp-httplib-dev libgraphviz-dev
+  libboost-math-dev libcpp-httplib-dev libgraphviz-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium graphviz)
+extras=(r-cran-irace slurm-wlm munge clang libclang-rt-14-dev chromium graphviz poppler-utils)
 if [[ "${1:-}" == "--with-extras" ]]; then
   packages+=("${extras[@]}")
 fi

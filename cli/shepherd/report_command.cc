@@ -23,8 +23,9 @@ void RunReport(const ReportOptions& opt) {
   if (!summary.ok()) ExitWithError(summary.status());
   std::fputs(summary->c_str(), stdout);
   const bool sweep = summary->find("\nBudget sweep") != std::string::npos;
-  std::printf("\nreport: %s/report.html (boxplots.svg, friedman.svg, convergence.svg, summary.txt%s)\n",
-              out.c_str(), sweep ? "; budget sweep: sweep-SCENARIO.svg, sweep.csv" : "");
+  std::printf("\nreport: %s/report.html (figures boxplots, friedman, convergence as .svg, .pdf, .png and their "
+              "data as .csv; summary.txt%s)\n",
+              out.c_str(), sweep ? "; budget sweep: sweep-SCENARIO.{svg,pdf,png,csv}, sweep.csv" : "");
 }
 
 }  // namespace
@@ -32,7 +33,9 @@ void RunReport(const ReportOptions& opt) {
 void AddReportCommand(CLI::App& app) {
   auto opt = std::make_shared<ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "Rebuild an experiment's figures, HTML page and summary table from its CSVs");
+      "report",
+      "Rebuild an experiment's figures (SVG, PDF and PNG for print: 3.5 or 7.16 in wide, text >= 7 pt; each "
+      "with its data as CSV), HTML page and summary table from its CSVs");
   cmd->add_option("RESULTS_DIR", opt->results, "results folder of `shepherd experiment`")->required();
   cmd->add_option("--out", opt->out, "where to write the report (default RESULTS_DIR/report)");
   cmd->add_option("--confidence", opt->confidence, "of the Friedman intervals")->capture_default_str();

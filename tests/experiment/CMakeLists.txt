@@ -4,6 +4,8 @@ set(SHEPHERD_EXPERIMENT_TEST_LIBS shepherd_experiment shepherd_report shepherd_r
     shepherd_control shepherd_sim shepherd_test_support)
 shepherd_test(experiment_statistics_test SOURCES statistics_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_report_test SOURCES report_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
+shepherd_test(experiment_figure_test SOURCES figure_test.cc
+  LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS} PkgConfig::CAIRO)
 shepherd_test(experiment_replay_test SOURCES replay_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_resume_test SOURCES resume_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS})
 shepherd_test(experiment_protocol_test SOURCES protocol_test.cc LIBS ${SHEPHERD_EXPERIMENT_TEST_LIBS}

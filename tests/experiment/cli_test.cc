@@ -116,7 +116,11 @@ simulation { control_steps: 200 }
   ASSERT_EQ(report.code, 0) << report.err;
   EXPECT_NE(report.out.find("Budget sweep"), std::string::npos) << report.out;
   EXPECT_NE(report.out.find("Smallest budget at which the median beats Manual's"), std::string::npos);
-  EXPECT_NE(report.out.find("budget sweep: sweep-SCENARIO.svg, sweep.csv"), std::string::npos) << report.out;
+  EXPECT_NE(report.out.find("budget sweep: sweep-SCENARIO.{svg,pdf,png,csv}, sweep.csv"), std::string::npos)
+      << report.out;
+  for (const char* ext : {".svg", ".pdf", ".png", ".csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / (std::string("sweep-dispersion-c1") + ext))) << ext;
+  }
   const std::string html = testing::ReadFile(dir / "out" / "report" / "report.html");
   EXPECT_NE(html.find("id=\"sweep-dispersion-c1\""), std::string::npos);
   const std::string csv = testing::ReadFile(dir / "out" / "report" / "sweep.csv");

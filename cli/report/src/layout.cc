@@ -1,5 +1,7 @@
 #include "layout.h"
 
+#include <algorithm>
+
 #include "shepherd/report/method.h"
 
 namespace shepherd::experiment {
@@ -45,6 +47,27 @@ const std::vector<shepherd::SheepKind>& SheepKinds() {
   static const std::vector<shepherd::SheepKind> s = {shepherd::SheepKind::kAttraction, shepherd::SheepKind::kRepulsion,
                                                 shepherd::SheepKind::kAttractionRepulsion};
   return s;
+}
+
+std::vector<std::string> WrapText(const std::string& text, double width, double font_pt) {
+  const size_t per_line = std::max<size_t>(1, static_cast<size_t>(width / (0.55 * font_pt)));
+  std::vector<std::string> lines;
+  std::string line;
+  size_t i = 0;
+  while (i < text.size()) {
+    size_t end = text.find(' ', i);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(i, end - i);
+    if (!line.empty() && line.size() + 1 + word.size() > per_line) {
+      lines.push_back(line);
+      line.clear();
+    }
+    if (!line.empty()) line += ' ';
+    line += word;
+    i = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
 }
 
 std::string MethodColor(const std::string& method) {

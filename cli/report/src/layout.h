@@ -19,6 +19,10 @@ std::string SheepTitle(shepherd::SheepKind s);   // "C1 Attraction", ...
 // What the y axis of a mission's row shows: the score (box-plots) or the cost (convergence).
 std::string MeasureName(shepherd::Mission m, bool cost);
 
+// `text` in lines of at most `width` points at `font_pt`, broken at spaces (a word longer than
+// a line stays whole). Widths are estimated (0.55 em a character, about a sans-serif's mean).
+std::vector<std::string> WrapText(const std::string& text, double width, double font_pt);
+
 const std::vector<shepherd::Mission>& Missions();      // grid rows, top to bottom
 const std::vector<shepherd::SheepKind>& SheepKinds();  // grid columns, left to right
 

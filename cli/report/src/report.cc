@@ -83,13 +83,21 @@ Report BuildReport(const ResultsTables& all_tables, double confidence, const std
   std::vector<SweepScenario> sweep_scenarios;
   if (sweep) sweep_scenarios = BudgetSweep(all_tables);
   const std::vector<std::string> methods = MethodsOf(tables);
-  report.boxplots_svg = BoxplotsSvg(tables, methods);
+  report.figures.push_back(BoxplotsFigure(tables, methods));
+  report.boxplots_svg = report.figures.back().SvgText();
   const auto friedman = FriedmanAcrossScenarios(tables, confidence);
-  if (friedman.ok()) report.friedman_svg = FriedmanSvg(*friedman);
-  report.convergence_svg = ConvergenceSvg(ConvergenceCurves(tables));
+  if (friedman.ok()) {
+    report.figures.push_back(FriedmanFigure(*friedman));
+    report.friedman_svg = report.figures.back().SvgText();
+  }
+  report.figures.push_back(ConvergenceFigure(ConvergenceCurves(tables)));
+  report.convergence_svg = report.figures.back().SvgText();
   report.summary_text = SummaryText(tables, methods, friedman);
   if (sweep) {
-    for (const SweepScenario& s : sweep_scenarios) report.sweep_svgs.push_back({s.scenario, SweepSvg(s)});
+    for (const SweepScenario& s : sweep_scenarios) {
+      report.figures.push_back(SweepFigure(s));
+      report.sweep_svgs.push_back({s.scenario, report.figures.back().SvgText()});
+    }
     report.sweep_csv = SweepCsv(sweep_scenarios);
     absl::StrAppend(&report.summary_text, SweepText(sweep_scenarios));
   }
@@ -100,7 +108,8 @@ Report BuildReport(const ResultsTables& all_tables, double confidence, const std
                   "</title>\n<style>body{font-family:sans-serif;margin:20px;max-width:1000px;color:#202020}"
                   "h1{font-size:20px}h2{font-size:16px;margin-top:28px}pre{background:#f4f4f4;padding:10px;"
                   "font-size:12px;overflow-x:auto}table{border-collapse:collapse;font-size:12px}"
-                  "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>\n</head>\n<body>\n");
+                  "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}"
+                  "#boxplots,#convergence{width:100%;height:auto}#friedman,.sweep{width:60%;height:auto}</style>\n</head>\n<body>\n");
   absl::StrAppend(&h, "<h1>", XmlEscape(title), "</h1>\n<p>", all_tables.assessments.size(),
                   " assessments, ", all_tables.designs.size(), " designs, ", all_tables.evaluations.size(),
                   " design simulations. Everything below is computed from the folder's CSV files.</p>\n");
@@ -159,11 +168,11 @@ absl::StatusOr<std::string> WriteReport(const std::string& results_dir, const st
   const std::string title =
       absl::StrCat("Shepherd experiment report: ", std::filesystem::path(results_dir).filename().string());
   const Report report = BuildReport(*tables, confidence, title);
-  std::vector<std::pair<std::string, const std::string*>> files{
-      {"boxplots.svg", &report.boxplots_svg}, {"friedman.svg", &report.friedman_svg},
-      {"convergence.svg", &report.convergence_svg}, {"summary.txt", &report.summary_text},
-      {"report.html", &report.html}, {"sweep.csv", &report.sweep_csv}};
-  for (const auto& [scenario, svg] : report.sweep_svgs) files.push_back({"sweep-" + scenario + ".svg", &svg});
+  for (const Figure& figure : report.figures) {
+    if (absl::Status s = WriteFigureFiles(figure, out_dir); !s.ok()) return s;
+  }
+  const std::vector<std::pair<std::string, const std::string*>> files{
+      {"summary.txt", &report.summary_text}, {"report.html", &report.html}, {"sweep.csv", &report.sweep_csv}};
   for (const auto& [name, text] : files) {
     if (text->empty()) continue;
     std::ofstream out(std::filesystem::path(out_dir) / name, std::ios::binary | std::ios::trunc);

@@ -35,19 +35,23 @@ std::string Num(double value, int decimals) {
   return s;
 }
 
-Svg::Svg(double width, double height) : width_(width), height_(height) {}
+Svg::Svg(double width, double height, std::string_view unit)
+    : width_(width), height_(height), unit_(unit) {}
 
 void Svg::Rect(double x, double y, double w, double h, std::string_view style) {
+  shapes_.push_back({Shape::Kind::kRect, {{x, y}, {w, h}}, std::string(style), "", "", 0.0});
   body_ += "<rect x=\"" + Num(x) + "\" y=\"" + Num(y) + "\" width=\"" + Num(w) + "\" height=\"" +
            Num(h) + "\" " + std::string(style) + "/>\n";
 }
 
 void Svg::Line(double x1, double y1, double x2, double y2, std::string_view style) {
+  shapes_.push_back({Shape::Kind::kLine, {{x1, y1}, {x2, y2}}, std::string(style), "", "", 0.0});
   body_ += "<line x1=\"" + Num(x1) + "\" y1=\"" + Num(y1) + "\" x2=\"" + Num(x2) + "\" y2=\"" +
            Num(y2) + "\" " + std::string(style) + "/>\n";
 }
 
 void Svg::Circle(double cx, double cy, double r, std::string_view style) {
+  shapes_.push_back({Shape::Kind::kCircle, {{cx, cy}, {r, 0}}, std::string(style), "", "", 0.0});
   body_ += "<circle cx=\"" + Num(cx) + "\" cy=\"" + Num(cy) + "\" r=\"" + Num(r) + "\" " +
            std::string(style) + "/>\n";
 }
@@ -64,15 +68,19 @@ std::string PointList(const std::vector<Svg::Point>& points) {
 }  // namespace
 
 void Svg::Polyline(const std::vector<Point>& points, std::string_view style) {
+  shapes_.push_back({Shape::Kind::kPolyline, points, std::string(style), "", "", 0.0});
   body_ += "<polyline points=\"" + PointList(points) + "\" " + std::string(style) + "/>\n";
 }
 
 void Svg::Polygon(const std::vector<Point>& points, std::string_view style) {
+  shapes_.push_back({Shape::Kind::kPolygon, points, std::string(style), "", "", 0.0});
   body_ += "<polygon points=\"" + PointList(points) + "\" " + std::string(style) + "/>\n";
 }
 
 void Svg::Text(double x, double y, std::string_view text, std::string_view style,
                std::string_view anchor, double rotate) {
+  shapes_.push_back({Shape::Kind::kText, {{x, y}}, std::string(style), std::string(text), std::string(anchor),
+                     rotate});
   body_ += "<text x=\"" + Num(x) + "\" y=\"" + Num(y) + "\" text-anchor=\"" + std::string(anchor) +
            "\"";
   if (rotate != 0.0) {
@@ -93,8 +101,8 @@ void Svg::BeginGroup(std::string_view attributes) {
 void Svg::EndGroup() { body_ += "</g>\n"; }
 
 std::string Svg::Finish(std::string_view extra_root_attributes) const {
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Num(width_) +
-                    "\" height=\"" + Num(height_) + "\" viewBox=\"0 0 " + Num(width_) + " " +
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Num(width_) + unit_ +
+                    "\" height=\"" + Num(height_) + unit_ + "\" viewBox=\"0 0 " + Num(width_) + " " +
                     Num(height_) + "\" font-family=\"sans-serif\" font-size=\"12\"";
   if (!extra_root_attributes.empty()) out.append(" ").append(extra_root_attributes);
   out.append(">\n").append(body_).append("</svg>\n");

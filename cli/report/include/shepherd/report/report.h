@@ -3,6 +3,7 @@
 // each method's rank sum and 95% interval (the paper's Fig. 3), convergence curves of every
 // design run, one self-contained HTML page with all of them, and a plain-text summary; for a
 // budget sweep (sweep.h) also a figure per scenario of cost against budget and its table.
+// Every figure is laid out for print (figure.h): SVG, PDF and PNG of one drawing, and its CSV.
 #pragma once
 
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "shepherd/report/analysis.h"  // the statistics, for callers of the report
+#include "shepherd/report/figure.h"
 #include "shepherd/report/results.h"
 
 namespace shepherd::experiment {
@@ -25,12 +27,14 @@ struct Report {
   std::string sweep_csv;
   std::string summary_text;
   std::string html;
+  // Every figure above, as drawn (the SVG strings are their SvgText()), for the other formats.
+  std::vector<Figure> figures;
 };
 Report BuildReport(const ResultsTables& tables, double confidence, const std::string& title);
 
-// Reads `results_dir`'s CSVs and writes boxplots.svg, friedman.svg, convergence.svg,
-// report.html and summary.txt into `out_dir` (created), and for a budget sweep
-// sweep-<scenario>.svg and sweep.csv. Returns the summary text. The classic figures of a sweep
+// Reads `results_dir`'s CSVs and writes boxplots, friedman and convergence (each as .svg, .pdf,
+// .png and its data as .csv), report.html and summary.txt into `out_dir` (created), and for a
+// budget sweep sweep-<scenario> (the same four files) and sweep.csv. Returns the summary text. The classic figures of a sweep
 // are drawn from ClassicView (sweep.h): the largest budget, a design's assessments averaged.
 absl::StatusOr<std::string> WriteReport(const std::string& results_dir, const std::string& out_dir,
                                         double confidence = 0.95);

@@ -1,6 +1,8 @@
 // A tiny SVG writer for the report's figures and the replay's stills: numbers printed with a
 // fixed, locale-free format, text escaped, elements appended in order. Output is well-formed
-// XML (the tests parse it as such). Not thread-safe; one figure per object.
+// XML (the tests parse it as such). Every shape is also kept as a Shape, so that one drawing
+// can be rendered again elsewhere (figure.h: PDF and PNG through cairo). Not thread-safe; one
+// figure per object.
 #pragma once
 
 #include <string>
@@ -17,8 +19,10 @@ std::string Num(double value, int decimals = 2);
 
 class Svg {
  public:
-  // A figure of width x height user units (pixels), origin at the top left.
-  Svg(double width, double height);
+  // A figure of width x height user units, origin at the top left. `unit` is the physical size
+  // of a user unit in the root's width and height ("pt": a figure for print, 1/72 in); empty:
+  // pixels.
+  Svg(double width, double height, std::string_view unit = "");
 
   double width() const { return width_; }
   double height() const { return height_; }
@@ -44,9 +48,22 @@ class Svg {
   // The complete <svg> element (with xmlns), ready for a file or to inline in HTML.
   std::string Finish(std::string_view extra_root_attributes = "") const;
 
+  // The shapes drawn so far, in order (groups and Raw markup are not shapes).
+  struct Shape {
+    enum class Kind { kRect, kLine, kCircle, kPolyline, kPolygon, kText };
+    Kind kind;
+    std::vector<Point> points;  // rect: corner and (w, h); line: ends; circle: centre and (r, 0)
+    std::string style;          // the attribute text given
+    std::string text, anchor;   // text only
+    double rotate = 0.0;        // text only
+  };
+  const std::vector<Shape>& shapes() const { return shapes_; }
+
  private:
   double width_, height_;
+  std::string unit_;
   std::string body_;
+  std::vector<Shape> shapes_;
 };
 
 // Picks about `target` round tick values covering [lo, hi] (1, 2, 5 x 10^k steps).
