@@ -148,6 +148,19 @@ TEST(Figures, TheBoxPlotsSayNAndTheAxesHaveTitles) {
   EXPECT_GE(y_titles, 3);   // each row's measure (wrapped over lines)
 }
 
+// No date or other run-dependent byte in any file: a report can be rebuilt and compared.
+TEST(Figures, TheSameFolderGivesTheSameFilesByteForByte) {
+  const auto a = testing::TempFolder("figures-a"), b = testing::TempFolder("figures-b");
+  ASSERT_TRUE(WriteReport(kData, a.string()).ok());
+  ASSERT_TRUE(WriteReport(kData, b.string()).ok());
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(a)) {
+    ++files;
+    EXPECT_EQ(ReadFile(entry.path()), ReadFile(b / entry.path().filename())) << entry.path().filename();
+  }
+  EXPECT_EQ(files, 3 * 4 + 2);  // 3 figures x (svg, pdf, png, csv), report.html, summary.txt
+}
+
 TEST(Figures, AnEmptyDrawingOrAnUnwritablePathIsAnError) {
   EXPECT_FALSE(RenderFigure(Svg(0, 0, "pt"), "pdf", "/tmp/never.pdf").ok());
   Svg svg(10, 10, "pt");

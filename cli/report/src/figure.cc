@@ -154,6 +154,8 @@ absl::Status RenderFigure(const Svg& drawing, std::string_view format, const std
   double scale = 1;
   if (format == "pdf") {
     surface = cairo_pdf_surface_create(path.c_str(), drawing.width(), drawing.height());
+    // No creation date: the same results folder gives the same PDF, byte for byte.
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
   } else if (format == "png") {
     scale = kPngDpi / 72;
     surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(drawing.width() * scale)),
