@@ -52,23 +52,41 @@ bin=$root/usr/bin
 for p in shepherd shepherd-master shepherd-worker; do [[ -x "$bin/$p" ]] || fail "no $p in /usr/bin"; done
 [[ -f $root/usr/share/shepherd/configs/jobs/quick.txtpb ]] || fail "no shipped job files"
 
-# 3. Every directly linked library resolves and comes from a declared package.
+# 3. Every directly linked library resolves and comes from a declared package. One dpkg -S and
+# one dpkg-query for all of them (each call reads the whole database).
+declare -A lib_path=() lib_owner=()
 for p in shepherd shepherd-master shepherd-worker; do
   ldd "$bin/$p" > "$tmp/ldd" 2>&1 || fail "ldd $p"
   if grep -q "not found" "$tmp/ldd"; then cat "$tmp/ldd"; fail "$p: a library is missing"; fi
   for soname in $(readelf -d "$bin/$p" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
     path=$(awk -v s="$soname" '$1 == s { print $3 }' "$tmp/ldd")
     [[ -n "$path" ]] || fail "$p: $soname not resolved"
-    owner=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | head -n 1 | cut -d: -f1) ||
-      owner=$(dpkg -S "$path" 2>/dev/null | head -n 1 | cut -d: -f1) || true
-    [[ -n "$owner" ]] || fail "$p: $soname ($path) belongs to no package"
-    # A package may be named by a virtual package it provides (libspdlog1.10 provides the
-    # libspdlog1.10-fmt9 its shlibs file names).
-    names=$(printf '%s\n' "$owner"; dpkg-query -W -f='${Provides}' "$owner" | sed 's/([^)]*)//g; s/ //g' | tr ',' '\n')
-    grep -qxF -f <(grep -v '^$' <<< "$names") <<< "$declared" ||
-      fail "$p: $soname is in $owner, which Depends does not name"
+    lib_path[$soname]=$path
   done
 done
+owners() { dpkg -S "$@" 2>/dev/null | sed -n 's/^\([^:,]*\)\(:[^:]*\)\?: \(.*\)$/\1 \3/p' || true; }
+while read -r pkg path; do
+  for soname in "${!lib_path[@]}"; do [[ "${lib_path[$soname]}" == "$path" ]] && lib_owner[$soname]=$pkg; done
+done < <(owners "${lib_path[@]}")
+for soname in "${!lib_path[@]}"; do  # a path dpkg knows only as its target (merged /usr, links)
+  [[ -n "${lib_owner[$soname]:-}" ]] && continue
+  real=$(readlink -f "${lib_path[$soname]}")
+  lib_owner[$soname]=$(owners "$real" "${real/#\/usr\/lib\//\/lib\/}" | head -n 1 | cut -d' ' -f1)
+  [[ -n "${lib_owner[$soname]}" ]] || fail "$soname (${lib_path[$soname]}) belongs to no package"
+done
+# A package may be named by a virtual package it provides (libspdlog1.10 provides the
+# libspdlog1.10-fmt9 its shlibs file names).
+declare -A names_of=()
+while read -r pkg provides; do
+  names_of[$pkg]="$pkg $(sed 's/([^)]*)//g; s/ //g; s/,/ /g' <<< "$provides")"
+done < <(dpkg-query -W -f='${Package} ${Provides}\n' $(printf '%s\n' "${lib_owner[@]}" | sort -u))
+for soname in "${!lib_owner[@]}"; do
+  pkg=${lib_owner[$soname]}
+  ok=0
+  for name in ${names_of[$pkg]:-$pkg}; do grep -qxF "$name" <<< "$declared" && ok=1; done
+  [[ $ok -eq 1 ]] || fail "$soname is in $pkg, which Depends does not name"
+done
+echo "package_test: ${#lib_path[@]} libraries linked directly, all from declared packages"
 
 # 4. The installed programs run.
 "$bin/shepherd" --help > "$tmp/help" || fail "shepherd --help"
