@@ -20,6 +20,14 @@ target_compile_definitions(sim_bench PRIVATE
                            SHEPHERD_DESIGNS_DIR="${PROJECT_SOURCE_DIR}/docs/results/large/designs")
 shepherd_defaults(sim_bench)
 
+# design_bench: the designs experiments run (docs/results/large/designs), one episode each,
+# CPU by method and the scores (docs/performance.md, bench/designs_vs_box2d.py).
+add_executable(design_bench design_bench.cc)
+target_link_libraries(design_bench PRIVATE shepherd_eval shepherd_common)
+target_compile_definitions(design_bench PRIVATE
+                           SHEPHERD_DESIGNS_DIR="${PROJECT_SOURCE_DIR}/docs/results/large/designs")
+shepherd_defaults(design_bench)
+
 # master_bench: the service's overhead, scaling and throughput with real processes
 # (shepherd-master-testing for the synthetic engine).
 add_executable(master_bench master_bench.cc)
