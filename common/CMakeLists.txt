@@ -12,7 +12,7 @@ configure_file(src/pistacchio_space.cc.in ${CMAKE_CURRENT_BINARY_DIR}/pistacchio
 shepherd_library(shepherd_common
   SOURCES src/rng.cc src/scenario.cc src/seeds.cc src/log.cc src/statistics.cc
           src/evaluations_csv.cc
-          src/simulation_settings.cc src/genome_text.cc src/subprocess.cc
+          src/simulation_settings.cc src/genome_text.cc src/exact_double.cc src/subprocess.cc
           src/bounded_file.cc src/utf8.cc src/endpoint.cc src/start_disc.cc
           ${CMAKE_CURRENT_BINARY_DIR}/pistacchio_space.cc
   PUBLIC_LIBS absl::status absl::statusor absl::strings spdlog::spdlog

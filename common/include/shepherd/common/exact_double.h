@@ -19,12 +19,9 @@
 
 namespace shepherd {
 
-// Appends `value`'s shortest round-trip representation to `out`.
-inline void AppendExactDouble(double value, std::string* out) {
-  char buffer[32];  // the longest shortest form of a double is 24 characters
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out->append(buffer, result.ptr);
-}
+// Appends `value`'s shortest round-trip representation to `out`: std::to_chars's text, found
+// about twice as fast for genome weights' magnitudes (exact_double.cc).
+void AppendExactDouble(double value, std::string* out);
 
 inline std::string ExactDecimal(double value) {
   if (value == 0.0) return "0";
