@@ -189,21 +189,22 @@ char* WriteFixed(char* out, std::uint64_t c, int t) {
 
 }  // namespace
 
-void AppendExactDouble(double value, std::string* out) {
-  char buffer[32];  // the longest shortest form of a double is 24 characters
-  char* end = nullptr;
+char* WriteExactDouble(double value, char* out) {
   const double magnitude = value < 0.0 ? -value : value;
   if (magnitude >= 0.01 && magnitude < 8.0) {
     std::uint64_t c = 0;
     int t = 0;
     if (ShortestDecimal(std::bit_cast<std::uint64_t>(magnitude), c, t)) {
-      char* p = buffer;
-      if (value < 0.0) *p++ = '-';
-      end = WriteFixed(p, c, t);
+      if (value < 0.0) *out++ = '-';
+      return WriteFixed(out, c, t);
     }
   }
-  if (end == nullptr) end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
-  out->append(buffer, end);
+  return std::to_chars(out, out + 32, value).ptr;  // the longest shortest form has 24
+}
+
+void AppendExactDouble(double value, std::string* out) {
+  char buffer[32];
+  out->append(buffer, WriteExactDouble(value, buffer));
 }
 
 }  // namespace shepherd

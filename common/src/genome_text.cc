@@ -1,5 +1,6 @@
 #include "shepherd/common/genome_text.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 
@@ -23,12 +24,16 @@ absl::Status ValidateGenome(std::span<const double> genome) {
 }
 
 std::string PrintGenome(std::span<const double> genome) {
-  std::string out = "evocmy";
-  out.reserve(8 + 24 * genome.size());
+  // Written in place: room for "evocmy" and, a weight, a blank and 32 characters
+  // (WriteExactDouble's bound), then cut to the length written.
+  constexpr std::string_view kWord = "evocmy";
+  std::string out(kWord.size() + 33 * genome.size(), '\0');
+  char* end = std::copy(kWord.begin(), kWord.end(), out.data());
   for (double w : genome) {
-    out += ' ';
-    AppendExactDouble(w, &out);
+    *end++ = ' ';
+    end = WriteExactDouble(w, end);
   }
+  out.resize(static_cast<std::size_t>(end - out.data()));
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The EvoCMY genome text (common/genome_text.h), written by the engine, read by controllers.
 #include "shepherd/common/genome_text.h"
 
+#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -29,6 +30,27 @@ TEST(GenomeTextTest, GenomeTextRoundTripsBitForBit) {
     ASSERT_TRUE(back.ok()) << back.status();
     for (int i = 0; i < kEvoWeights; ++i) ASSERT_EQ((*back)[i], w[i]) << i;
     EXPECT_TRUE(ParseGenome(text + "\n").ok());
+  }
+}
+
+// The line is "evocmy" and each weight's std::to_chars text after a blank: the text the engine
+// has always written (the journal and CSVs of earlier runs hold it).
+TEST(GenomeTextTest, LineIsEachWeightsToChars) {
+  Rng rng(9);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> w(kEvoWeights);
+    for (double& x : w) x = rng.Uniform(-5.0, 5.0);
+    w[3] = 0.0;
+    w[4] = -1e-300;
+    w[5] = 0.001;
+    w[6] = 4.0;
+    std::string want = "evocmy";
+    for (double x : w) {
+      char buffer[32];
+      want += ' ';
+      want.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+    }
+    ASSERT_EQ(PrintGenome(w), want);
   }
 }
 

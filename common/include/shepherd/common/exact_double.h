@@ -22,6 +22,8 @@ namespace shepherd {
 // Appends `value`'s shortest round-trip representation to `out`: std::to_chars's text, found
 // about twice as fast for genome weights' magnitudes (exact_double.cc).
 void AppendExactDouble(double value, std::string* out);
+// The same text written at `out`, which has room for 32 characters; returns its end.
+char* WriteExactDouble(double value, char* out);
 
 inline std::string ExactDecimal(double value) {
   if (value == 0.0) return "0";
