@@ -53,11 +53,13 @@ bool SplitName(const std::string& name, std::string& method, std::string& scenar
   return true;
 }
 
+constexpr const char* kUsage =
+    "usage: design_bench [--dir DIR] [--every N] [--seed S] [--repeat R] [--scores]\n"
+    "  one episode of every N-th design (.fsm, .genome) of DIR on seed S, R times each;\n"
+    "  prints each design's CPU (and with --scores its score) and the medians by method\n";
+
 int Usage(const char* why) {
-  std::fprintf(stderr,
-               "design_bench: %s\nusage: design_bench [--dir DIR] [--every N] [--seed S] "
-               "[--repeat R] [--scores]\n",
-               why);
+  std::fprintf(stderr, "design_bench: %s\n%s", why, kUsage);
   return 2;
 }
 
@@ -76,6 +78,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
     if (arg == "--scores") {
       scores = true;
     } else if (arg == "--dir" && has_value) {
