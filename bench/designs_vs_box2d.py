@@ -22,7 +22,10 @@ import sys
 
 def run_child(argv):
     """Runs argv to completion; returns (stdout, CPU seconds of the child)."""
-    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, text=True)
+    try:
+        proc = subprocess.Popen(argv, stdout=subprocess.PIPE, text=True)
+    except OSError as e:
+        sys.exit(f"cannot run {argv[0]}: {e.strerror}")
     out = proc.stdout.read()
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
