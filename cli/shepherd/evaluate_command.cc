@@ -1,8 +1,10 @@
 // shepherd evaluate: an irace 3.x target runner.
 //
-//   shepherd evaluate [--control-steps N] CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES...
+//   shepherd evaluate [--control-steps N] CONFIG_ID INSTANCE_ID SEED INSTANCE [BOUND] SWITCHES...
 //
-// INSTANCE names the scenario ("herding-c2", or a path whose file name is one, so that
+// CONFIG_ID and INSTANCE_ID are whatever irace passes (numbers in a race, "testConfig1" under
+// `irace --check`, "1t" in its test phase) and are only echoed in errors; BOUND, a number that
+// irace passes before the switches when boundMax is set, is read and ignored. INSTANCE names the scenario ("herding-c2", or a path whose file name is one, so that
 // irace's trainInstancesDir may be used); SEED is the episode's seed; SWITCHES are the
 // configuration's irace command line, which for configs/pistacchio/parameters.txt is the
 // FSM string (an EvoCMY genome, rwalk, still or manual are accepted too). Prints the cost
@@ -64,26 +66,34 @@ absl::StatusOr<std::uint64_t> ParseIraceSeed(const std::string& text) {
   return std::strtoull(text.c_str(), nullptr, 10);
 }
 
+bool IsNumber(const std::string& text) {
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
+}
+
 void RunEvaluate(const EvaluateOptions& opt, const std::vector<std::string>& args) {
   if (args.size() < 5) {
     Fail(
         "usage: shepherd evaluate CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... (got " +
         std::to_string(args.size()) + " arguments)");
   }
-  // irace's ids are numbers (from 1).
+  // irace's ids are opaque tokens: numbers in a race, "testConfigN" under --check, "Nt" (or a
+  // name of its testInstances) in the test phase. It never sends an empty one.
   for (const auto& [index, what] : {std::pair<size_t, const char*>{0, "CONFIG_ID"},
                                     std::pair<size_t, const char*>{1, "INSTANCE_ID"}}) {
-    const std::string& id = args[index];
-    if (id.empty() || id.size() > 19 || id.find_first_not_of("0123456789") != std::string::npos) {
-      Fail(std::string(what) + " '" + id + "' is not a number (irace passes integer ids)");
-    }
+    if (args[index].empty()) Fail(std::string(what) + " is empty (irace passes a non-empty id)");
   }
   auto seed = ParseIraceSeed(args[2]);
   if (!seed.ok()) Fail(seed.status());
   auto scenario = ScenarioOfInstance(args[3]);
   if (!scenario.ok()) Fail(scenario.status());
+  // With boundMax set irace passes the bound before the switches; no controller begins with a
+  // number, so a number there is the bound (the episode's length is its own, so it is unused).
+  size_t first_switch = 4;
+  if (IsNumber(args[4]) && args.size() > 5) first_switch = 5;
   std::string controller;
-  for (size_t i = 4; i < args.size(); ++i) {
+  for (size_t i = first_switch; i < args.size(); ++i) {
     if (!controller.empty()) controller += ' ';
     controller += args[i];
   }
@@ -106,8 +116,9 @@ void AddEvaluateCommand(CLI::App& app) {
   auto opt = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "evaluate",
-      "irace target runner: CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... -> the cost on "
-      "stdout (INSTANCE names the scenario, SWITCHES are the FSM string)");
+      "irace target runner: CONFIG_ID INSTANCE_ID SEED INSTANCE [BOUND] SWITCHES... -> the cost "
+      "on stdout (the ids are irace's: 12, 3t, testConfig1; INSTANCE names the scenario; "
+      "SWITCHES are the FSM string)");
   cmd->add_option("--control-steps", opt->control_steps,
                   "episode length in control steps (default 1200 = 120 s); give it before "
                   "CONFIG_ID")

@@ -75,10 +75,18 @@ TEST(CliInputTest, InvalidUtf8InAJobNameIsOneLineNamingTheField) {
   EXPECT_THAT(r.output, Not(HasSubstr("libprotobuf")));
 }
 
-TEST(CliInputTest, EvaluateRefusesANonNumericConfigurationId) {
-  const CommandResult r = RunCli("evaluate abc 1 5 herding-c2 rwalk");
-  ExpectOneLineRefusal(r);
-  EXPECT_THAT(r.output, HasSubstr("CONFIG_ID 'abc'"));
+TEST(CliInputTest, EvaluateTakesEveryIdIraceSendsAndRefusesAnEmptyOne) {
+  // irace --check's configuration id, its test phase's instance id, a race's ids, and the
+  // bound irace passes before the switches when boundMax is set.
+  for (const std::string args : {"testConfig1 1 1234567 herding-c2 rwalk",
+                                 "3 1t 5 herding-c2 rwalk", "3 2 5 herding-c2 rwalk",
+                                 "3 2 5 herding-c2 60 rwalk"}) {
+    const CommandResult r = RunCli("evaluate --control-steps 20 " + args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.output;
+  }
+  const CommandResult empty = RunCli("evaluate '' 1 5 herding-c2 rwalk");
+  ExpectOneLineRefusal(empty);
+  EXPECT_THAT(empty.output, HasSubstr("CONFIG_ID is empty"));
 }
 
 TEST(CliInputTest, ShepherdFileMissingOrBinaryIsNamed) {

@@ -1,6 +1,7 @@
-// End to end: the real irace (Debian's r-cran-irace 3.5) tunes a Pistacchio state machine
-// for a small budget, driving Shepherd's simulator through configs/irace/target-runner and
-// `shepherd evaluate`. Needs R and irace (scripts/install-deps.sh --with-extras).
+// End to end: the real irace (Debian's r-cran-irace 3.5) on the shipped configs/irace/ scenario
+// (its test phase included, and `irace --check`) tunes a Pistacchio state machine for a small
+// budget, driving Shepherd's simulator through configs/irace/target-runner and `shepherd
+// evaluate`. Needs R and irace (scripts/install-deps.sh --with-extras).
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,60 +40,93 @@ std::vector<std::string> Lines(const std::string& text) {
   return out;
 }
 
-TEST(IraceEndToEndTest, IraceTunesAnFsmThroughShepherdEvaluate) {
-  // Found at configure time (tests/CMakeLists.txt; the test is labelled "irace").
-  const std::string irace = Env("SHEPHERD_IRACE", "");
-  ASSERT_FALSE(irace.empty()) << "irace not found at configure time: run "
-                                 "scripts/install-deps.sh --with-extras, then cmake again";
-  ASSERT_EQ(access(irace.c_str(), X_OK), 0) << irace << " is not executable";
-  const std::string source = Env("SHEPHERD_SOURCE_DIR", ".");
-  const std::string binary = Env("SHEPHERD_BINARY_DIR", "build") + "/cli/shepherd";
-  ASSERT_EQ(access(binary.c_str(), X_OK), 0) << binary << " not built";
-  char dir_template[] = "/tmp/shepherd-irace-XXXXXX";
-  ASSERT_NE(mkdtemp(dir_template), nullptr);
-  const std::string dir = dir_template;
-
-  // A wrapper that records each call, then runs the shipped target runner.
-  const std::string wrapper = dir + "/target-runner";
-  {
-    std::ofstream w(wrapper);
-    w << "#!/bin/sh\necho \"$@\" >> " << dir << "/calls.txt\nexec " << source
+// A copy of configs/irace/ (and the parameters file it names) in a fresh folder, its target
+// runner wrapped to record each call to calls.txt; the scenario's budget cut to `extra`'s.
+class IraceEndToEndTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    irace_ = Env("SHEPHERD_IRACE", "");
+    // Found at configure time (tests/CMakeLists.txt; the test is labelled "irace").
+    ASSERT_FALSE(irace_.empty()) << "irace not found at configure time: run "
+                                    "scripts/install-deps.sh --with-extras, then cmake again";
+    ASSERT_EQ(access(irace_.c_str(), X_OK), 0) << irace_ << " is not executable";
+    source_ = Env("SHEPHERD_SOURCE_DIR", ".");
+    binary_ = Env("SHEPHERD_BINARY_DIR", "build") + "/cli/shepherd";
+    ASSERT_EQ(access(binary_.c_str(), X_OK), 0) << binary_ << " not built";
+    char dir_template[] = "/tmp/shepherd-irace-XXXXXX";
+    ASSERT_NE(mkdtemp(dir_template), nullptr);
+    root_ = dir_template;
+    dir_ = root_ + "/irace";
+    ASSERT_EQ(std::system(("mkdir -p " + dir_ + " " + root_ + "/pistacchio && cp " + source_ +
+                           "/configs/irace/* " + dir_ + " && cp " + source_ +
+                           "/configs/pistacchio/parameters.txt " + root_ + "/pistacchio/")
+                              .c_str()),
+              0);
+    std::ofstream w(dir_ + "/target-runner");
+    w << "#!/bin/sh\necho \"$@\" >> " << dir_ << "/calls.txt\nexec " << source_
       << "/configs/irace/target-runner \"$@\"\n";
+    w.close();
+    chmod((dir_ + "/target-runner").c_str(), 0755);
   }
-  chmod(wrapper.c_str(), 0755);
-  {
-    std::ofstream s(dir + "/scenario.txt");
-    s << "parameterFile = \"" << source << "/configs/pistacchio/parameters.txt\"\n"
-      << "targetRunner = \"" << wrapper << "\"\n"
-      << "trainInstancesFile = \"" << source << "/configs/irace/instances.txt\"\n"
-      << "trainInstancesDir = \"\"\n"
-      << "execDir = \"" << dir << "\"\n"
-      << "logFile = \"" << dir << "/irace.Rdata\"\n"
-      // A small budget: two short iterations.
-      << "maxExperiments = 100\nnbIterations = 2\nminNbSurvival = 2\nfirstTest = 4\n"
-      << "nbConfigurations = 10\nseed = 12345\n";
+  void TearDown() override {
+    if (!root_.empty()) std::system(("rm -rf " + root_).c_str());
   }
-  const std::string command = "cd " + dir + " && SHEPHERD_BIN=" + binary + " " + irace +
-                              " --scenario scenario.txt > irace.log 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string log = ReadFile(dir + "/irace.log");
+  // Runs irace in the copy's folder with `args`, the scenario's later lines `extra` (R reads
+  // the file top to bottom: a later assignment wins). Returns its output; `status` its exit.
+  std::string RunIrace(const std::string& extra, const std::string& args, int* status) {
+    std::ofstream(dir_ + "/scenario.txt", std::ios::app) << extra;
+    const std::string command = "cd " + dir_ + " && SHEPHERD_BIN=" + binary_ + " " + irace_ +
+                                " --scenario scenario.txt " + args + " > irace.log 2>&1";
+    *status = std::system(command.c_str());
+    return ReadFile(dir_ + "/irace.log");
+  }
+  std::vector<std::string> Calls() const { return Lines(ReadFile(dir_ + "/calls.txt")); }
+
+  std::string irace_, source_, binary_, root_, dir_;
+};
+
+// Each call's words: CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES...; the switches must be a
+// machine of Pistacchio's space.
+void ExpectPistacchioCall(const std::string& call, std::string* id, std::string* instance_id) {
+  std::stringstream words(call);
+  std::string seed, instance;
+  words >> *id >> *instance_id >> seed >> instance;
+  EXPECT_EQ(instance, "herding-c1") << call;
+  std::string switches;
+  std::getline(words, switches);
+  auto config = control::PistacchioSpace().FromCommandLine(switches);
+  ASSERT_TRUE(config.ok()) << config.status() << ": " << call;
+  ASSERT_TRUE(control::FsmFromConfiguration(*config).ok()) << call;
+}
+
+TEST_F(IraceEndToEndTest, IraceRunsTheShippedScenarioWithItsTestPhaseToItsEnd) {
+  // The shipped scenario (with testInstancesFile) on a small budget: two short iterations.
+  int status = 0;
+  const std::string log = RunIrace(
+      "maxExperiments = 100\nnbIterations = 2\nminNbSurvival = 2\nfirstTest = 4\n"
+      "nbConfigurations = 10\nseed = 12345\n",
+      "", &status);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
 
-  // irace called the runner within its budget, with valid FSM strings of the design space.
-  const std::vector<std::string> calls = Lines(ReadFile(dir + "/calls.txt"));
-  EXPECT_GE(calls.size(), 40u);
-  EXPECT_LE(calls.size(), 100u);
+  // The race's calls within the budget, then the test phase: the best elite on each of the
+  // three test instances, which irace names 1t, 2t, 3t.
+  const std::vector<std::string> calls = Calls();
+  std::vector<std::string> test_ids;
+  int race_calls = 0;
   for (const std::string& call : calls) {
-    std::stringstream words(call);
-    std::string id, instance_id, seed, instance;
-    words >> id >> instance_id >> seed >> instance;
-    EXPECT_EQ(instance, "herding-c1");
-    std::string switches;
-    std::getline(words, switches);
-    auto config = control::PistacchioSpace().FromCommandLine(switches);
-    ASSERT_TRUE(config.ok()) << config.status() << ": " << call;
-    ASSERT_TRUE(control::FsmFromConfiguration(*config).ok()) << call;
+    std::string id, instance_id;
+    ExpectPistacchioCall(call, &id, &instance_id);
+    if (instance_id.back() == 't') {
+      test_ids.push_back(instance_id);
+    } else {
+      ++race_calls;
+      EXPECT_TRUE(test_ids.empty()) << "a race call after the test phase began: " << call;
+    }
   }
+  EXPECT_GE(race_calls, 40);
+  EXPECT_LE(race_calls, 100);
+  EXPECT_EQ(test_ids, (std::vector<std::string>{"1t", "2t", "3t"}));
+  EXPECT_NE(log.find("# Testing of elite configurations: 1"), std::string::npos) << log;
 
   // Its answer is a machine Shepherd can run.
   const auto lines = Lines(log);
@@ -114,7 +148,21 @@ TEST(IraceEndToEndTest, IraceTunesAnFsmThroughShepherdEvaluate) {
   ASSERT_TRUE(outcome.ok()) << outcome.status();
   EXPECT_GE(outcome->cost, 0.0);
   EXPECT_LE(outcome->cost, 10.0);
-  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_F(IraceEndToEndTest, IraceCheckPassesOnTheShippedScenario) {
+  // irace --check runs two sampled configurations, "testConfig1" and "testConfig2", once each.
+  int status = 0;
+  const std::string log = RunIrace("", "--check", &status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+  EXPECT_NE(log.find("Check successful."), std::string::npos) << log;
+  std::vector<std::string> ids;
+  for (const std::string& call : Calls()) {
+    std::string id, instance_id;
+    ExpectPistacchioCall(call, &id, &instance_id);
+    ids.push_back(id);
+  }
+  EXPECT_EQ(ids, (std::vector<std::string>{"testConfig1", "testConfig2"}));
 }
 
 }  // namespace

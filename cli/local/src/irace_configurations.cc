@@ -5,7 +5,6 @@
 
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/bounded_file.h"
-#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 namespace {
@@ -36,10 +35,7 @@ std::vector<std::string> Fields(const std::string& line) {
 }  // namespace
 
 absl::StatusOr<std::vector<std::string>> ReadIraceConfigurations(const std::string& path,
-                                                                 const std::string& parameters_text,
-                                                                 int digits) {
-  auto space = ParameterSpace::ParseIrace(parameters_text, digits);
-  if (!space.ok()) return space.status();
+                                                                 const ParameterSpace& space) {
   auto text = ReadBoundedFile(path, "configurationsFile");
   if (!text.ok()) return text.status();
   std::istringstream in(*text);
@@ -56,7 +52,7 @@ absl::StatusOr<std::vector<std::string>> ReadIraceConfigurations(const std::stri
     if (fields.empty()) continue;
     if (columns.empty()) {
       for (const std::string& name : fields) {
-        const int i = space->IndexOf(name);
+        const int i = space.IndexOf(name);
         if (i < 0) return fail(absl::StrCat("'", name, "' is not a parameter of the parameters file"));
         columns.push_back(i);
       }
@@ -65,14 +61,14 @@ absl::StatusOr<std::vector<std::string>> ReadIraceConfigurations(const std::stri
     if (fields.size() != columns.size()) {
       return fail(absl::StrCat(fields.size(), " values for ", columns.size(), " parameters"));
     }
-    Configuration config(space->size(), kInactive);
-    for (int i = 0; i < space->size(); ++i) {
-      const Parameter& p = space->parameters()[i];
+    Configuration config(space.size(), kInactive);
+    for (int i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters()[i];
       if (p.fixed && !p.values.empty()) config[i] = 0;
     }
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const int i = columns[k];
-      const Parameter& p = space->parameters()[i];
+      const Parameter& p = space.parameters()[i];
       const std::string& v = fields[k];
       if (v == "NA") continue;
       if (p.type == ParameterType::kCategorical || p.type == ParameterType::kOrdinal) {
@@ -88,11 +84,11 @@ absl::StatusOr<std::vector<std::string>> ReadIraceConfigurations(const std::stri
         if (ec != std::errc() || end != v.data() + v.size()) {
           return fail(absl::StrCat(p.name, ": '", v, "' is not a number"));
         }
-        config[i] = space->Round(i, x);
+        config[i] = space.Round(i, x);
       }
     }
-    if (absl::Status valid = space->Validate(config); !valid.ok()) return fail(std::string(valid.message()));
-    out.push_back(space->ToCommandLine(config));
+    if (absl::Status valid = space.Validate(config); !valid.ok()) return fail(std::string(valid.message()));
+    out.push_back(space.ToCommandLine(config));
   }
   if (out.empty()) return absl::InvalidArgumentError(absl::StrCat(path, ": no configuration"));
   return out;

@@ -6,18 +6,14 @@
 #include "absl/strings/str_cat.h"
 #include "shepherd/common/bounded_file.h"
 #include "shepherd/irace/forbidden.h"
-#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 
 absl::StatusOr<std::vector<std::string>> ReadIraceForbidden(const std::string& path,
-                                                            const std::string& parameters_text,
-                                                            int digits) {
-  auto space = ParameterSpace::ParseIrace(parameters_text, digits);
-  if (!space.ok()) return space.status();
+                                                            const ParameterSpace& space) {
   auto text = ReadBoundedFile(path, "forbiddenFile");
   if (!text.ok()) return text.status();
-  auto expressions = ForbiddenConfigurations::ReadFile(*text, *space);
+  auto expressions = ForbiddenConfigurations::ReadFile(*text, space);
   if (!expressions.ok()) {
     // "line N: what" (ForbiddenConfigurations::ReadFile) -> "PATH:N: what".
     std::string what(expressions.status().message());
@@ -29,16 +25,14 @@ absl::StatusOr<std::vector<std::string>> ReadIraceForbidden(const std::string& p
 
 absl::StatusOr<int> DropForbiddenConfigurations(std::vector<std::string>& configurations,
                                                 const std::vector<std::string>& forbidden,
-                                                const std::string& parameters_text, int digits) {
-  auto space = ParameterSpace::ParseIrace(parameters_text, digits);
-  if (!space.ok()) return space.status();
-  auto rules = ForbiddenConfigurations::Parse(forbidden, *space);
+                                                const ParameterSpace& space) {
+  auto rules = ForbiddenConfigurations::Parse(forbidden, space);
   if (!rules.ok()) return rules.status();
   std::vector<std::string> kept;
   for (std::string& line : configurations) {
-    auto c = space->FromCommandLine(line);
+    auto c = space.FromCommandLine(line);
     if (!c.ok()) return c.status();
-    if (!rules->Forbids(*space, *c)) kept.push_back(std::move(line));
+    if (!rules->Forbids(space, *c)) kept.push_back(std::move(line));
   }
   const int dropped = static_cast<int>(configurations.size() - kept.size());
   configurations.swap(kept);

@@ -9,7 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "irace_settings.h"
+#include "shepherd/local/irace_settings.h"
 #include "shepherd/common/bounded_file.h"
 #include "shepherd/irace/expression.h"
 
@@ -102,6 +102,7 @@ void Store(const std::string& name, const Value& v, const std::string& resolved,
   if (name == "targetRunner") s->target_runner = resolved;
   if (name == "execDir") s->exec_dir = resolved;
   if (name == "logFile") s->log_file = resolved;
+  if (name == "recoveryFile") s->recovery_file = resolved;
   if (name == "configurationsFile") s->configurations_file = resolved;
   if (name == "forbiddenFile") s->forbidden_file = resolved;
   if (name == "maxExperiments") s->max_experiments = v.integer;
@@ -115,17 +116,80 @@ void Store(const std::string& name, const Value& v, const std::string& resolved,
   if (name == "minNbSurvival") s->min_survivors = i;
   if (name == "nbIterations") s->nb_iterations = i;
   if (name == "elitistNewInstances") s->elitist_new_instances = i;
+  if (name == "elitistLimit") s->elitist_limit = i;
+  if (name == "nbConfigurations") s->nb_configurations = i;
+  if (name == "targetRunnerRetries") s->target_runner_retries = i;
   if (name == "confidence") s->confidence = v.real;
+  if (name == "softRestartThreshold") s->soft_restart_threshold = v.real;
+  if (name == "deterministic") s->deterministic = i != 0;
+  if (name == "softRestart") s->soft_restart = i != 0;
+  if (name == "sampleInstances") s->sample_instances = i != 0;
+}
+
+// Checks `raw` (R code) as the value of `setting` and stores it, paths relative to `base`.
+// Errors name the setting only (the caller says where it was given).
+absl::Status Apply(const IraceSetting& setting, const std::string& raw, const fs::path& base,
+                   IraceScenario* s) {
+  const std::string name(setting.name);
+  auto fail = [](const std::string& why) { return absl::InvalidArgumentError(why); };
+  Value v;
+  if (!ParseValue(raw, &v)) {
+    return fail(absl::StrCat(name, ": cannot read the value '", raw,
+                             "' (a quoted string, a number, TRUE or FALSE)"));
+  }
+  const bool path = setting.use == SettingUse::kPath || setting.use == SettingUse::kExecPath;
+  if (!path && v.type != Value::kInteger && v.type != Value::kReal &&
+      IsDefault(v, setting.irace_default)) {
+    return absl::OkStatus();  // NA or "": irace's default (seed = NA: drawn at random)
+  }
+  switch (setting.use) {
+    case SettingUse::kAny:
+      return absl::OkStatus();
+    case SettingUse::kDefault:
+      if (IsDefault(v, setting.irace_default)) return absl::OkStatus();
+      return fail(absl::StrCat("'", name,
+                               "' is not supported by shepherd tune, which runs irace 3.5's "
+                               "algorithm with ", name, " = ", std::string(setting.irace_default)));
+    case SettingUse::kPath:
+    case SettingUse::kExecPath:
+      if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted path"));
+      Store(name, v, setting.use == SettingUse::kPath ? Resolve(v.text, base) : v.text, s);
+      return absl::OkStatus();
+    case SettingUse::kInteger:
+      if (v.type != Value::kInteger || v.integer < setting.min || v.integer > 2147483647) {
+        return fail(absl::StrCat(name, ": must be ", setting.min > 0 ? "a positive" : "a non-negative",
+                                 " integer, not '", raw, "'"));
+      }
+      Store(name, v, "", s);
+      return absl::OkStatus();
+    case SettingUse::kBool:
+      if (v.type != Value::kInteger || (v.integer != 0 && v.integer != 1)) {
+        return fail(absl::StrCat(name, ": must be either 0 or 1 (FALSE or TRUE), not '", raw, "'"));
+      }
+      Store(name, v, "", s);
+      return absl::OkStatus();
+    case SettingUse::kReal:
+    case SettingUse::kUnit: {
+      const bool open = setting.use == SettingUse::kReal;
+      const bool number = v.type == Value::kReal || v.type == Value::kInteger;
+      if (!number || (open ? !(v.real > 0 && v.real < 1) : !(v.real >= 0 && v.real <= 1))) {
+        return fail(absl::StrCat(name, ": must be a number in ", open ? "(0, 1)" : "[0, 1]",
+                                 ", not '", raw, "'"));
+      }
+      Store(name, v, "", s);
+      return absl::OkStatus();
+    }
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace
 
-absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
+absl::Status ReadIraceScenarioFile(const std::string& path, IraceScenario* s) {
   auto text = ReadBoundedFile(path, "--scenario");
   if (!text.ok()) return text.status();
   std::istringstream in(*text);
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
-  IraceScenario s;
   std::string line;
   int number = 0;
   auto fail = [&](const std::string& why) {
@@ -151,40 +215,51 @@ absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
     if (setting == nullptr) {
       return fail(absl::StrCat("'", name, "' is not an irace 3.5 scenario setting"));
     }
-    Value v;
-    if (!ParseValue(raw, &v)) {
-      return fail(absl::StrCat(name, ": cannot read the value '", raw,
-                               "' (a quoted string, a number, TRUE or FALSE)"));
-    }
-    switch (setting->use) {
-      case SettingUse::kAny:
-        continue;
-      case SettingUse::kDefault:
-        if (IsDefault(v, setting->irace_default)) continue;
-        return fail(absl::StrCat("'", name,
-                                 "' is not supported by shepherd tune, which runs irace 3.5's "
-                                 "algorithm with ", name, " = ", std::string(setting->irace_default)));
-      case SettingUse::kPath:
-        if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted path"));
-        Store(name, v, Resolve(v.text, base), &s);
-        continue;
-      case SettingUse::kInteger:
-        if (v.type != Value::kInteger || v.integer < setting->min) {
-          return fail(absl::StrCat(name, ": must be ",
-                                   setting->min > 0 ? "a positive" : "a non-negative",
-                                   " integer, not '", raw, "'"));
-        }
-        Store(name, v, "", &s);
-        continue;
-      case SettingUse::kReal:
-        if ((v.type != Value::kReal && v.type != Value::kInteger) || !(v.real > 0 && v.real < 1)) {
-          return fail(absl::StrCat(name, ": must be a number in (0, 1), not '", raw, "'"));
-        }
-        Store(name, v, "", &s);
-        continue;
+    if (absl::Status applied = Apply(*setting, raw, base, s); !applied.ok()) {
+      return fail(std::string(applied.message()));
     }
   }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<IraceScenario> ReadIraceScenario(const std::string& path) {
+  IraceScenario s;
+  if (absl::Status read = ReadIraceScenarioFile(path, &s); !read.ok()) return read;
   return s;
+}
+
+absl::Status SetIraceSetting(const std::string& name, const std::string& value, IraceScenario* s) {
+  const IraceSetting* setting = FindIraceSetting(name);
+  if (setting == nullptr) {
+    return absl::InvalidArgumentError(absl::StrCat("'", name, "' is not an irace 3.5 setting"));
+  }
+  // The command line's text as the R value a scenario file would hold: strings quoted.
+  const bool text = setting->use == SettingUse::kPath || setting->use == SettingUse::kExecPath ||
+                    (setting->use == SettingUse::kDefault && setting->irace_default.starts_with('"'));
+  std::string raw = value;
+  if (text) {
+    raw = "\"";
+    for (char c : value) {
+      if (c == '"' || c == '\\') raw += '\\';
+      raw += c;
+    }
+    raw += '"';
+  }
+  const std::string flag = setting->flag.empty() ? name : std::string(setting->flag);
+  if (absl::Status applied = Apply(*setting, raw, fs::current_path(), s); !applied.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(flag, ": ", applied.message()));
+  }
+  return absl::OkStatus();
+}
+
+std::string IraceLogPath(const IraceScenario& s) {
+  if (s.log_file.empty()) return "";
+  std::string path = Resolve(s.log_file, fs::absolute(s.exec_dir.empty() ? "." : s.exec_dir));
+  const std::string rdata = ".Rdata";
+  if (path.size() > rdata.size() && path.ends_with(rdata)) {
+    path.replace(path.size() - rdata.size(), rdata.size(), ".csv");
+  }
+  return path;
 }
 
 namespace {

@@ -60,7 +60,8 @@ class WorkQueue {
 
 absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvaluator& evaluator,
                                          int threads, const ProgressCallback& progress,
-                                         const ResultCallback& on_result) {
+                                         const ResultCallback& on_result,
+                                         const StopRequested& stop) {
   if (threads < 1) return absl::InvalidArgumentError("threads must be at least 1");
   WorkQueue queue;
   std::vector<std::thread> workers;
@@ -77,6 +78,10 @@ absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvalu
   std::int64_t in_flight = 0;
   std::unordered_map<std::uint64_t, engine::EvaluationTask> running;  // by id, for on_result
   while (!engine.Done()) {
+    if (stop && stop()) {
+      error = absl::CancelledError("stopped before the engine was done");
+      break;
+    }
     for (engine::EvaluationTask& t : engine.TakeReadyTasks()) {
       if (on_result) running.emplace(t.id, t);
       queue.Push(std::move(t));

@@ -1,8 +1,5 @@
 #include "shepherd/local/race_record.h"
 
-#include "absl/strings/str_cat.h"
-#include "shepherd/json/json.h"
-
 namespace shepherd::local {
 namespace {
 
@@ -13,7 +10,7 @@ engine::RaceSnapshot SnapshotOf(const engine::Engine& engine) {
 
 }  // namespace
 
-RaceRecord::RaceRecord(const engine::Engine& engine, std::FILE* log)
+RaceRecord::RaceRecord(const engine::Engine& engine, RaceLog* log)
     : engine_(engine), log_(log), last_(SnapshotOf(engine)) {}
 
 void RaceRecord::OnResult(const engine::EvaluationTask& task, const engine::EvaluationResult& result) {
@@ -21,19 +18,24 @@ void RaceRecord::OnResult(const engine::EvaluationTask& task, const engine::Eval
   c.by_row[task.instance_index] = result.cost;
   if (c.switches.empty()) c.switches = task.controller;
   if (log_ != nullptr) {
-    std::fprintf(log_, "%s\n",
-                 absl::StrCat("{\"event\":\"experiment\",\"iteration\":", last_.iteration,
-                              ",\"step\":", last_.step, ",\"configuration\":", task.candidate,
-                              ",\"instance\":", task.instance_position + 1, ",\"seed\":", task.seed,
-                              ",\"cost\":", json::Number(result.cost), "}")
-                     .c_str());
+    LogExperiment e;
+    e.iteration = last_.iteration;
+    e.step = last_.step;
+    e.task = task.id;
+    e.configuration = task.candidate;
+    e.instance_id = std::to_string(task.instance_position + 1);
+    e.instance = task.instance;
+    e.seed = task.seed;
+    e.cost = result.cost;
+    e.time = result.time;
+    e.switches = task.controller;
+    log_->Experiment(e);
   }
   engine::RaceSnapshot now = SnapshotOf(engine_);
   if (now.members == last_.members && now.iteration == last_.iteration) {
     for (std::size_t i = 0; i < now.alive.size() && i < last_.alive.size(); ++i) {
       if (last_.alive[i] && !now.alive[i] && log_ != nullptr) {
-        std::fprintf(log_, "{\"event\":\"elimination\",\"iteration\":%d,\"step\":%d,\"configuration\":%s}\n",
-                     last_.iteration, last_.step, json::Number(now.members[i]).c_str());
+        log_->Eliminated(last_.iteration, last_.step, now.members[i]);
       }
     }
   } else {
@@ -44,15 +46,6 @@ void RaceRecord::OnResult(const engine::EvaluationTask& task, const engine::Eval
 
 void RaceRecord::Finish() {
   if (logged_iteration_ < last_.iteration) LogElites(last_.iteration);
-}
-
-void RaceRecord::OnTest(const engine::EvaluationTask& task, double cost) {
-  if (log_ == nullptr) return;
-  std::fprintf(log_, "%s\n",
-               absl::StrCat("{\"event\":\"test\",\"configuration\":", task.candidate,
-                            ",\"instance\":", task.instance_position + 1, ",\"seed\":", task.seed,
-                            ",\"cost\":", json::Number(cost), "}")
-                   .c_str());
 }
 
 std::vector<EliteSummary> RaceRecord::Elites() const {
@@ -76,14 +69,10 @@ std::vector<EliteSummary> RaceRecord::Elites() const {
 void RaceRecord::LogElites(int iteration) {
   logged_iteration_ = iteration;
   if (log_ == nullptr) return;
-  std::string line = absl::StrCat("{\"event\":\"elites\",\"iteration\":", iteration, ",\"elites\":[");
-  bool first = true;
+  int rank = 0;
   for (const EliteSummary& e : Elites()) {
-    absl::StrAppend(&line, first ? "" : ",", "{\"configuration\":", e.configuration,
-                    ",\"mean_cost\":", json::Number(e.mean_cost), ",\"instances\":", e.instances, "}");
-    first = false;
+    log_->Elite(iteration, ++rank, e.configuration, e.mean_cost, e.instances, e.switches);
   }
-  std::fprintf(log_, "%s]}\n", line.c_str());
 }
 
 }  // namespace shepherd::local

@@ -12,74 +12,97 @@
 namespace shepherd::local {
 namespace {
 
-// Runs the target runner (found on PATH like irace's system2) in `working_dir`, its stdout
-// captured; exit_status as a shell reports it (128 + signal for a killed process).
-struct ProcessOutput {
-  int exit_status = 0;
-  std::string out;
-};
+// The number `token` is, if it is one entirely.
+bool ReadNumber(const std::string& token, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(token.c_str(), &end);
+  return !token.empty() && end == token.c_str() + token.size();
+}
 
-absl::StatusOr<ProcessOutput> RunProcess(const std::vector<std::string>& args,
-                                         const std::string& working_dir) {
+// One try: runs the target runner (found on PATH like irace's system2) in its folder, its
+// stdout captured, and reads its last line.
+absl::StatusOr<TargetRunnerOutput> CallOnce(const TargetRunner& runner, const TargetRunnerCall& call) {
+  std::vector<std::string> args = absl::StrSplit(runner.command, ' ', absl::SkipEmpty());
+  if (args.empty()) return absl::InvalidArgumentError("target runner: empty command");
+  args.push_back(call.configuration_id);
+  args.push_back(call.instance_id);
+  args.push_back(std::to_string(call.seed));
+  args.push_back(call.instance);
+  for (absl::string_view part : absl::StrSplit(call.switches, ' ', absl::SkipEmpty())) {
+    args.emplace_back(part);
+  }
   SpawnOptions options;
   options.argv = args;
   options.search_path = true;
-  options.working_dir = working_dir;
+  options.working_dir = runner.working_dir;
   auto run = RunCapturingStdout(options);
   if (!run.ok()) {
     return absl::FailedPreconditionError(absl::StrCat("target runner ", run.status().message()));
   }
-  return ProcessOutput{run->exit.signal != 0 ? 128 + run->exit.signal : run->exit.code,
-                       std::move(run->out)};
+  // The exit status as a shell reports it (128 + signal for a killed process).
+  const int status = run->exit.signal != 0 ? 128 + run->exit.signal : run->exit.code;
+  const std::string& out = run->out;
+  if (status != 0) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "target runner '", runner.command, "' exited with status ", status, " for configuration ",
+        call.configuration_id, "; its output: ", out.substr(0, 300)));
+  }
+  // The last non-empty line; its first whitespace-separated token must be a number.
+  std::vector<std::string> lines = absl::StrSplit(out, '\n', absl::SkipWhitespace());
+  if (lines.empty()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "target runner '", runner.command, "' printed nothing for configuration ", call.configuration_id));
+  }
+  std::istringstream last(lines.back());
+  std::string cost, time;
+  last >> cost >> time;
+  TargetRunnerOutput result;
+  if (!ReadNumber(cost, &result.cost)) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "target runner '", runner.command, "': the last line of its output is not a cost: '",
+        lines.back(), "'"));
+  }
+  double seconds = 0;
+  if (ReadNumber(time, &seconds) && seconds >= 0) result.time = seconds;
+  return result;
 }
 
 }  // namespace
 
-TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir) {
-  return [command = std::move(command), working_dir = std::move(working_dir)](
-             const engine::EvaluationTask& task)
-             -> absl::StatusOr<engine::EvaluationResult> {
-    std::vector<std::string> args = absl::StrSplit(command, ' ', absl::SkipEmpty());
-    if (args.empty()) return absl::InvalidArgumentError("target runner: empty command");
-    args.push_back(std::to_string(task.candidate));
+absl::StatusOr<TargetRunnerOutput> CallTargetRunner(const TargetRunner& runner,
+                                                    const TargetRunnerCall& call) {
+  // irace's exec.target.runner: `retries` tries that may fail, then the last one decides.
+  for (int left = runner.retries; left > 0; --left) {
+    auto output = CallOnce(runner, call);
+    if (output.ok()) return output;
+  }
+  return CallOnce(runner, call);
+}
+
+TaskEvaluator TargetRunnerEvaluator(TargetRunner runner, std::string instance_id_suffix) {
+  return [runner = std::move(runner), suffix = std::move(instance_id_suffix)](
+             const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
+    TargetRunnerCall call;
+    call.configuration_id = std::to_string(task.candidate);
     // irace's instance id: the instance's 1-based position in the instances list (not the
     // race's row, which irace keeps to itself).
-    args.push_back(std::to_string(task.instance_position + 1));
-    args.push_back(std::to_string(task.seed));
-    args.push_back(task.instance);
-    for (absl::string_view part : absl::StrSplit(task.controller, ' ', absl::SkipEmpty())) {
-      args.emplace_back(part);
-    }
-    auto output = RunProcess(args, working_dir);
+    call.instance_id = std::to_string(task.instance_position + 1) + suffix;
+    call.seed = task.seed;
+    call.instance = task.instance;
+    call.switches = task.controller;
+    auto output = CallTargetRunner(runner, call);
     if (!output.ok()) return output.status();
-    const std::string shown = output->out.substr(0, 300);
-    if (output->exit_status != 0) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "target runner '", command, "' exited with status ", output->exit_status,
-          " for configuration ", task.candidate, "; its output: ", shown));
-    }
-    // The last non-empty line; its first whitespace-separated token must be a number.
-    std::vector<std::string> lines = absl::StrSplit(output->out, '\n', absl::SkipWhitespace());
-    if (lines.empty()) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "target runner '", command, "' printed nothing for configuration ", task.candidate));
-    }
-    std::istringstream last(lines.back());
-    std::string token;
-    last >> token;
-    char* end = nullptr;
-    const double cost = std::strtod(token.c_str(), &end);
-    if (token.empty() || end != token.c_str() + token.size()) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "target runner '", command, "': the last line of its output is not a cost: '",
-          lines.back(), "'"));
-    }
     engine::EvaluationResult r;
     r.task_id = task.id;
-    r.cost = cost;
-    r.score = -cost;
+    r.cost = output->cost;
+    r.score = -output->cost;
+    r.time = output->time;
     return r;
   };
+}
+
+TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir) {
+  return TargetRunnerEvaluator(TargetRunner{std::move(command), std::move(working_dir), 0});
 }
 
 }  // namespace shepherd::local

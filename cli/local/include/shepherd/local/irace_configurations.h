@@ -8,16 +8,15 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 
 // The configurations of `path` as target-runner command lines (what
-// EngineConfig.initial_configurations holds), checked against the space of `parameters_text`
-// (an irace parameters file) with `digits` decimal places. Errors: InvalidArgument naming the
+// EngineConfig.initial_configurations holds), checked against `space`. Errors: InvalidArgument naming the
 // file, line and parameter (an unknown name, a value out of its domain, an active parameter
 // left NA, an inactive one given a value).
 absl::StatusOr<std::vector<std::string>> ReadIraceConfigurations(const std::string& path,
-                                                                 const std::string& parameters_text,
-                                                                 int digits);
+                                                                 const ParameterSpace& space);
 
 }  // namespace shepherd::local

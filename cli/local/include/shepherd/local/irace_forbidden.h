@@ -7,15 +7,14 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/irace/parameter_space.h"
 
 namespace shepherd::local {
 
-// The expressions of the file at `path`, each checked against the space of `parameters_text`
-// (an irace parameters file) with `digits` decimal places. Errors: InvalidArgument "PATH:LINE:
+// The expressions of the file at `path`, each checked against `space`. Errors: InvalidArgument "PATH:LINE:
 // what" (a syntax error, a name that is not a parameter), or the file cannot be read.
 absl::StatusOr<std::vector<std::string>> ReadIraceForbidden(const std::string& path,
-                                                            const std::string& parameters_text,
-                                                            int digits);
+                                                            const ParameterSpace& space);
 
 // Drops from `configurations` (target-runner command lines of that space, as
 // ReadIraceConfigurations gives them) those that `forbidden` forbids, as irace 3.5 discards
@@ -23,6 +22,6 @@ absl::StatusOr<std::vector<std::string>> ReadIraceForbidden(const std::string& p
 // configuration that does not fit the space.
 absl::StatusOr<int> DropForbiddenConfigurations(std::vector<std::string>& configurations,
                                                 const std::vector<std::string>& forbidden,
-                                                const std::string& parameters_text, int digits);
+                                                const ParameterSpace& space);
 
 }  // namespace shepherd::local

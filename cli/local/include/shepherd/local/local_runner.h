@@ -6,6 +6,7 @@
 // evaluators are called from the worker threads and must be thread-safe.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -27,17 +28,50 @@ using ProgressCallback = std::function<void(const engine::Progress&)>;
 using ResultCallback =
     std::function<void(const engine::EvaluationTask&, const engine::EvaluationResult&)>;
 
+// True when the run is to stop (read on the driving thread after each result).
+using StopRequested = std::function<bool()>;
+
 // Runs `engine` until Done(), `threads` evaluations at a time (>= 1). Returns the engine's
 // final design, or the first evaluation error (the engine is left as it was at that point).
+// When `stop` says so, no further task is started, the running ones are waited for (their
+// results are not given to the engine) and Cancelled is returned.
 absl::StatusOr<engine::Design> RunEngine(engine::Engine& engine, const TaskEvaluator& evaluator,
                                          int threads, const ProgressCallback& progress = nullptr,
-                                         const ResultCallback& on_result = nullptr);
+                                         const ResultCallback& on_result = nullptr,
+                                         const StopRequested& stop = nullptr);
 
-// irace 3.x target runner: runs `command CONFIG_ID INSTANCE_ID SEED INSTANCE switches...`
-// (INSTANCE_ID 1-based, the switches split at spaces) and reads the cost as the first number
-// of the last non-empty line of its standard output. A non-zero exit status or no number is
-// an error quoting the command's output. Score = -cost. `working_dir` (empty: this process's)
-// is the folder the command runs in (irace's execDir).
+// An irace 3.x target runner.
+struct TargetRunner {
+  std::string command;      // split at spaces: the program and its first arguments
+  std::string working_dir;  // the folder it runs in (irace's execDir); empty: this process's
+  int retries = 0;          // irace's targetRunnerRetries: calls again after a failure, this many times
+};
+
+// One call: `command CONFIG_ID INSTANCE_ID SEED INSTANCE switches...` (the switches split at
+// spaces). irace's ids are text: "12" and "3" in a race, "testConfig1" under --check, "2t" in
+// its test phase.
+struct TargetRunnerCall {
+  std::string configuration_id, instance_id;
+  std::uint64_t seed = 0;
+  std::string instance, switches;
+};
+
+struct TargetRunnerOutput {
+  double cost = 0.0;
+  double time = -1.0;  // < 0: the runner printed no time
+};
+
+// Runs the call and reads the cost as the first number of the last non-empty line of its
+// standard output, and the time as the second, if it is a number (irace's "cost [time]"). A
+// non-zero exit status or no number is an error quoting the command's output, after
+// `runner.retries` more tries.
+absl::StatusOr<TargetRunnerOutput> CallTargetRunner(const TargetRunner& runner,
+                                                    const TargetRunnerCall& call);
+
+// The engine's tasks through `runner`: CONFIG_ID the task's candidate, INSTANCE_ID its
+// instance's 1-based position in the list followed by `instance_id_suffix` (irace's "t" of
+// test instances). Score = -cost; time the runner's.
+TaskEvaluator TargetRunnerEvaluator(TargetRunner runner, std::string instance_id_suffix = "");
 TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir = "");
 
 // The simulator: eval::Evaluate(controller, ParseScenario(instance), seed, settings).

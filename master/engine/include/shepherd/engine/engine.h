@@ -46,6 +46,7 @@ struct EvaluationResult {
   std::uint64_t task_id = 0;
   double cost = 0.0;   // what the engine minimizes
   double score = 0.0;  // the mission's score, recorded and reported, not optimized
+  double time = -1.0;  // seconds the evaluation reported (irace's time), < 0: none; not used
 };
 
 struct Design {
