@@ -16,6 +16,9 @@ add_dependencies(e2e_curve_test shepherd-master shepherd-master-testing shepherd
 shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
               TIMEOUT 120)
 add_dependencies(e2e_tune_cli_test shepherd synthetic_target)  # bench/, built with the tests
+shepherd_test(e2e_tune_recovery_test SOURCES tune_recovery_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 300)
+add_dependencies(e2e_tune_recovery_test shepherd synthetic_target)
 shepherd_test(e2e_cli_input_test SOURCES cli_input_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 120)
 add_dependencies(e2e_cli_input_test shepherd shepherd-master shepherd-worker)

@@ -2,6 +2,7 @@
 // gives exactly the run its flags give, flags override it, and what it cannot honour is one
 // line naming the setting.
 #include <fstream>
+#include <sstream>
 
 #include "gtest/gtest.h"
 #include "process.h"
@@ -50,7 +51,7 @@ TEST_F(TuneCliTest, AScenarioFileRunsWhatItsFlagsRun) {
   CommandResult from_flags =
       RunCli("tune --parameters " + (dir_ / "parameters.txt").string() + " --target-runner " +
              target_ + " --instances " + (dir_ / "instances.txt").string() +
-             " --budget 300 --seed 6");
+             " --budget 300 --seed 6 --log ''");
   ASSERT_EQ(from_flags.exit_code, 0) << from_flags.output;
   const std::string controller = Line(from_file.output, "controller: ");
   EXPECT_FALSE(controller.empty()) << from_file.output;
@@ -73,13 +74,13 @@ TEST_F(TuneCliTest, WhatTheScenarioCannotHaveIsOneLine) {
   // No seed (irace's seed = NA): one is drawn and printed, and repeats the run.
   CommandResult no_seed = RunCli("tune --parameters " + (dir_ / "parameters.txt").string() +
                                  " --target-runner " + target_ + " --instances " +
-                                 (dir_ / "instances.txt").string() + " --budget 300");
+                                 (dir_ / "instances.txt").string() + " --budget 300 --log ''");
   ASSERT_EQ(no_seed.exit_code, 0) << no_seed.output;
   const std::string seed = Line(no_seed.output, "--seed ");
   ASSERT_FALSE(seed.empty()) << no_seed.output;
   CommandResult again = RunCli("tune --parameters " + (dir_ / "parameters.txt").string() +
                                " --target-runner " + target_ + " --instances " +
-                               (dir_ / "instances.txt").string() + " --budget 300 " +
+                               (dir_ / "instances.txt").string() + " --budget 300 --log '' " +
                                seed.substr(0, seed.find(" repeats")));
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(Line(again.output, "controller: "), Line(no_seed.output, "controller: "));
@@ -89,6 +90,21 @@ int CountLines(const std::filesystem::path& path, const std::string& with = "") 
   std::ifstream in(path);
   int n = 0;
   for (std::string line; std::getline(in, line);) n += line.find(with) != std::string::npos;
+  return n;
+}
+
+// Rows of the tune log (CSV) whose event is `event`; with `rank`, only those of that rank
+// (the 11th column).
+int CountRows(const std::filesystem::path& path, const std::string& event, const std::string& rank = "") {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.starts_with(event + ",")) continue;
+    std::stringstream fields(line);
+    std::string field;
+    for (int i = 0; i < 11 && std::getline(fields, field, ',');) ++i;
+    n += rank.empty() || field == rank;
+  }
   return n;
 }
 
@@ -116,15 +132,17 @@ TEST_F(TuneCliTest, ATestPhaseAndARaceLogAccountForEveryTargetRunnerCall) {
   EXPECT_NE(run.output.find("\n3t "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("test runs: 6 "), std::string::npos) << run.output;
   // Every call is in the log: the race's experiments are the budget used, then the tests.
-  const auto log = dir_ / "race.jsonl";  // irace's .Rdata name, as JSON lines
+  // irace's .Rdata name relative to execDir, as CSV.
+  const auto log = dir_ / "work" / "race.csv";
   ASSERT_TRUE(std::filesystem::exists(log)) << run.output;
   EXPECT_EQ(CountLines(dir_ / "calls.txt"), used + 6);
-  EXPECT_EQ(CountLines(log, "\"event\":\"experiment\""), used);
-  EXPECT_EQ(CountLines(log, "\"event\":\"test\""), 6);
-  EXPECT_GT(CountLines(log, "\"event\":\"elimination\""), 0);
+  EXPECT_EQ(CountRows(log, "experiment"), used);
+  EXPECT_EQ(CountRows(log, "test"), 6);
+  EXPECT_EQ(CountRows(log, "test_elite"), 2);
+  EXPECT_GT(CountRows(log, "eliminated"), 0);
   const std::string iterations = Line(run.output, "# Iterations: ");
   ASSERT_FALSE(iterations.empty());
-  EXPECT_EQ(CountLines(log, "\"event\":\"elites\""), std::stoi(iterations.substr(14)));
+  EXPECT_EQ(CountRows(log, "elite", "1"), std::stoi(iterations.substr(14)));
   // The same run as JSON: numbers as numbers.
   CommandResult json = RunCli("tune --json --scenario " + scenario + " --target-runner " + target_ +
                               " 2>/dev/null");

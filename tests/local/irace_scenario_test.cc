@@ -119,7 +119,9 @@ TEST(IraceScenarioTest, EveryIraceSettingIsAcceptedAtItsDefault) {
   EXPECT_EQ(s->first_test, 5);
   EXPECT_EQ(s->each_test, 1);
   EXPECT_EQ(s->confidence, 0.95);
-  EXPECT_EQ(s->log_file, (dir / "irace.Rdata").string());
+  // irace's logFile is relative to execDir, not to the scenario file; written as CSV.
+  EXPECT_EQ(s->log_file, "./irace.Rdata");
+  EXPECT_EQ(IraceLogPath(*s), (fs::current_path() / "irace.csv").string());
   EXPECT_EQ(s->test_instances_file, (dir / "test.txt").string());
   // The project's own scenario file.
   auto project = ReadIraceScenario(SourceDir() + "/configs/irace/scenario.txt");
@@ -130,8 +132,8 @@ TEST(IraceScenarioTest, EveryIraceSettingIsAcceptedAtItsDefault) {
 TEST(IraceScenarioTest, NonDefaultsThatChangeTheAlgorithmAreRefusedNamingIracesDefault) {
   const fs::path dir = TempDir("non-default");
   const std::string path = (dir / "scenario.txt").string();
-  for (const std::string line : {"elitist = 0", "deterministic = TRUE", "maxTime = 3600",
-                                  "softRestart = 0", "testIterationElites = 1", "nbConfigurations = 20"}) {
+  for (const std::string line : {"elitist = 0", "maxTime = 3600", "capping = TRUE",
+                                  "testIterationElites = 1", "targetEvaluator = \"./eval\""}) {
     Write(path, line + "\n");
     auto s = ReadIraceScenario(path);
     ASSERT_FALSE(s.ok()) << line;
@@ -155,6 +157,51 @@ TEST(IraceScenarioTest, NonDefaultsThatChangeTheAlgorithmAreRefusedNamingIracesD
   Write(path, "noSuchSetting = 1\n");
   EXPECT_THAT(std::string(ReadIraceScenario(path).status().message()),
               HasSubstr(":1: 'noSuchSetting' is not an irace 3.5 scenario setting"));
+}
+
+TEST(IraceScenarioTest, TheEngineAndRunnerOptionsBeyondTheDefaultsAreRead) {
+  const fs::path dir = TempDir("options");
+  const std::string path = (dir / "scenario.txt").string();
+  Write(path, "deterministic = TRUE\nsoftRestart = 0\nsoftRestartThreshold = 0.01\n"
+              "elitistLimit = 0\nnbConfigurations = 20\ntargetRunnerRetries = 3\n"
+              "sampleInstances = FALSE\nrecoveryFile = \"old.csv\"\nexecDir = \"run\"\n"
+              "logFile = \"log.Rdata\"\n");
+  auto s = ReadIraceScenario(path);
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_TRUE(s->deterministic);
+  EXPECT_FALSE(s->soft_restart);
+  EXPECT_EQ(s->soft_restart_threshold, 0.01);
+  EXPECT_EQ(s->elitist_limit, 0);
+  EXPECT_EQ(s->nb_configurations, 20);
+  EXPECT_EQ(s->target_runner_retries, 3);
+  EXPECT_FALSE(s->sample_instances);
+  EXPECT_EQ(s->recovery_file, (dir / "old.csv").string());
+  EXPECT_EQ(IraceLogPath(*s), (dir / "run" / "log.csv").string());
+  for (const std::string line : {"deterministic = 2", "softRestart = \"yes\"",
+                                  "softRestartThreshold = 1.5", "elitistLimit = -1"}) {
+    Write(path, line + "\n");
+    EXPECT_FALSE(ReadIraceScenario(path).ok()) << line;
+  }
+}
+
+TEST(IraceScenarioTest, CommandLineFlagsHaveTheScenarioFilesMeaning) {
+  IraceScenario s;
+  ASSERT_TRUE(SetIraceSetting("maxExperiments", "1100", &s).ok());
+  EXPECT_EQ(s.max_experiments, 1100);
+  ASSERT_TRUE(SetIraceSetting("parameterFile", "p.txt", &s).ok());
+  // A path on the command line is relative to the current folder, not to any scenario file.
+  EXPECT_EQ(s.parameter_file, (fs::current_path() / "p.txt").string());
+  ASSERT_TRUE(SetIraceSetting("deterministic", "1", &s).ok());
+  EXPECT_TRUE(s.deterministic);
+  ASSERT_TRUE(SetIraceSetting("debugLevel", "3", &s).ok());  // no effect, accepted
+  ASSERT_TRUE(SetIraceSetting("cappingType", "median", &s).ok());  // irace's default
+  EXPECT_THAT(std::string(SetIraceSetting("maxExperiments", "lots", &s).message()),
+              HasSubstr("--max-experiments: maxExperiments: cannot read the value 'lots'"));
+  EXPECT_THAT(std::string(SetIraceSetting("maxExperiments", "-5", &s).message()),
+              HasSubstr("--max-experiments: maxExperiments: must be a positive integer"));
+  const absl::Status refused = SetIraceSetting("capping", "1", &s);
+  EXPECT_THAT(std::string(refused.message()), HasSubstr("--capping: 'capping' is not supported"));
+  EXPECT_THAT(std::string(SetIraceSetting("elitist", "0", &s).message()), HasSubstr("--elitist: 'elitist'"));
 }
 
 TEST(IraceScenarioTest, TestInstancesComeFromTheirOwnSettings) {

@@ -76,7 +76,7 @@ absl::StatusOr<Recovery> ReadRecoveryFile(const std::string& path) {
     const std::vector<std::string> f = CsvFields(line);
     if (number == 1) {
       for (std::size_t i = 0; i < f.size(); ++i) column.emplace(f[i], static_cast<int>(i));
-      for (const char* name : {"event", "task", "configuration", "instance_id", "seed", "cost", "time"}) {
+      for (const char* name : {"event", "task", "configuration", "instance_id", "instance", "seed", "cost", "time"}) {
         if (!column.count(name)) return fail(absl::StrCat("not a shepherd tune log (no column '", name, "')"));
       }
       continue;
@@ -98,6 +98,7 @@ absl::StatusOr<Recovery> ReadRecoveryFile(const std::string& path) {
       return fail("an experiment's configuration, task, seed, cost or time is not a number");
     }
     e.instance_id = at("instance_id");
+    e.instance = at("instance");
     if (event == "experiment") {
       r.race[task] = e;
     } else {
@@ -115,11 +116,12 @@ TaskEvaluator ResumingEvaluator(const Recovery& recovery, TaskEvaluator evaluato
     if (it == recovery.race.end()) return evaluator(task);
     const RecordedExperiment& e = it->second;
     if (e.configuration != task.candidate || e.seed != task.seed ||
-        e.instance_id != std::to_string(task.instance_position + 1)) {
+        e.instance_id != std::to_string(task.instance_position + 1) || e.instance != task.instance) {
       return absl::FailedPreconditionError(absl::StrCat(
           "recoveryFile: ", recovery.path, ": experiment ", task.id, " was configuration ",
-          e.configuration, " on instance ", e.instance_id, " with seed ", e.seed, ", this run's is ",
-          task.candidate, " on ", task.instance_position + 1, " with seed ", task.seed,
+          e.configuration, " on instance ", e.instance_id, " (", e.instance, ") with seed ", e.seed,
+          ", this run's is ", task.candidate, " on ", task.instance_position + 1, " (", task.instance,
+          ") with seed ", task.seed,
           ": not the run of this scenario"));
     }
     engine::EvaluationResult r;

@@ -49,7 +49,10 @@ absl::StatusOr<std::vector<TestResult>> RunTestPhase(
       const RecordedExperiment* recorded = nullptr;
       if (setup.recovery) {
         auto it = setup.recovery->test.find({id, call.instance_id});
-        if (it != setup.recovery->test.end() && it->second.seed == call.seed) recorded = &it->second;
+        if (it != setup.recovery->test.end() && it->second.seed == call.seed &&
+            it->second.instance == call.instance) {
+          recorded = &it->second;
+        }
       }
       if (recorded != nullptr) {
         out.cost = recorded->cost;

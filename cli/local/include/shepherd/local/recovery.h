@@ -18,7 +18,7 @@ namespace shepherd::local {
 
 struct RecordedExperiment {
   std::uint64_t configuration = 0;
-  std::string instance_id;
+  std::string instance_id, instance;
   std::uint64_t seed = 0;
   double cost = 0.0;
   double time = -1.0;  // < 0: none
@@ -36,7 +36,8 @@ struct Recovery {
 absl::StatusOr<Recovery> ReadRecoveryFile(const std::string& path);
 
 // Answers the tasks `recovery.race` holds from it and runs the others with `evaluator`; a task
-// whose recorded configuration or seed differs is FailedPrecondition (another scenario).
+// whose recorded configuration, instance or seed differs is FailedPrecondition (the log of
+// another scenario).
 TaskEvaluator ResumingEvaluator(const Recovery& recovery, TaskEvaluator evaluator);
 
 }  // namespace shepherd::local
