@@ -31,6 +31,19 @@ int ExperimentsUsed(const std::string& output) {
   return used;
 }
 
+// `command` through the shell, stdout and stderr captured.
+CommandResult Shell(const std::string& command) {
+  CommandResult r;
+  SpawnOptions options;
+  options.argv = {"/bin/sh", "-c", command};
+  options.stderr_to_stdout = true;
+  auto run = RunCapturingStdout(options);
+  if (!run.ok()) return r;
+  r.output = run->out;
+  r.exit_code = run->exit.code;
+  return r;
+}
+
 TEST(TuneIraceTest, BudgetUseIsCountedAsIraceCountsIt) {
   const char* irace = std::getenv("SHEPHERD_IRACE");
   ASSERT_NE(irace, nullptr) << "irace not found at configure time (scripts/install-deps.sh --with-extras)";
@@ -49,7 +62,7 @@ TEST(TuneIraceTest, BudgetUseIsCountedAsIraceCountsIt) {
       << "trainInstancesDir = \"\"\ntestInstancesFile = \"test.txt\"\ntestInstancesDir = \"\"\n"
       << "testNbElites = 2\ntargetRunner = \"./runner\"\nexecDir = \"work\"\n"
       << "maxExperiments = " << budget << "\nseed = 6\ndigits = 4\nfirstTest = 5\neachTest = 1\n"
-      << "logFile = \"irace.Rdata\"\n";  // irace tests only with a log; ours: irace.jsonl
+      << "logFile = \"irace.Rdata\"\n";  // irace tests only with a log; ours: work/irace.csv
   const std::string scenario = (dir / "scenario.txt").string();
 
   CommandResult ours = RunCli("tune --scenario " + scenario);
@@ -58,16 +71,7 @@ TEST(TuneIraceTest, BudgetUseIsCountedAsIraceCountsIt) {
   const int our_calls = CountLines(dir / "calls.txt");
   fs::remove(dir / "calls.txt");
 
-  CommandResult theirs;
-  {
-    SpawnOptions options;
-    options.argv = {"/bin/sh", "-c", std::string(irace) + " --scenario " + scenario};
-    options.stderr_to_stdout = true;
-    auto run = RunCapturingStdout(options);
-    ASSERT_TRUE(run.ok()) << run.status();
-    theirs.output = run->out;
-    theirs.exit_code = run->exit.code;
-  }
+  CommandResult theirs = Shell(std::string(irace) + " --scenario " + scenario);
   ASSERT_EQ(theirs.exit_code, 0) << theirs.output;
   const int irace_used = ExperimentsUsed(theirs.output);
   const int irace_calls = CountLines(dir / "calls.txt");
@@ -90,6 +94,17 @@ TEST(TuneIraceTest, BudgetUseIsCountedAsIraceCountsIt) {
     EXPECT_NE(theirs.output.find(heading), std::string::npos) << heading;
     EXPECT_NE(ours.output.find(heading), std::string::npos) << heading;
   }
+  // Our log (irace's logFile relative to execDir, as CSV) loads in R in one call, and the
+  // shipped script draws irace's two most used plots from it (R comes with irace).
+  const fs::path log = dir / "work" / "irace.csv";
+  ASSERT_TRUE(fs::exists(log)) << ours.output;
+  CommandResult plots = Shell("Rscript " + SourceDir() + "/configs/irace/plot-tune-log.R " +
+                              log.string() + " " + (dir / "plots.pdf").string());
+  EXPECT_EQ(plots.exit_code, 0) << plots.output;
+  EXPECT_GT(fs::file_size(dir / "plots.pdf"), 1000u) << plots.output;
+  CommandResult rows = Shell("Rscript -e 'log <- read.csv(\"" + log.string() +
+                             "\"); cat(sum(log$event == \"experiment\"), sum(log$event == \"test\"))'");
+  EXPECT_EQ(rows.output, std::to_string(our_used) + " " + std::to_string(test_runs)) << rows.output;
   std::printf("budget %d: shepherd tune used %d, irace %d\n", budget, our_used, irace_used);
   fs::remove_all(dir);
 }
