@@ -35,6 +35,13 @@ void SetRaceOptions(const IraceScenario& s, proto::IteratedFRaceOptions& f) {
   if (s.nb_iterations) f.set_iterations(*s.nb_iterations);
   if (s.elitist_new_instances) f.set_elitist_new_instances(*s.elitist_new_instances);
   if (s.confidence) f.set_confidence(*s.confidence);
+  if (s.elitist_limit) f.set_elitist_limit(*s.elitist_limit);
+  if (s.nb_configurations) f.set_nb_configurations(*s.nb_configurations);
+  if (s.soft_restart_threshold) f.set_soft_restart_threshold(*s.soft_restart_threshold);
+  // Set only away from irace's defaults, so that a default run is the job it always was.
+  if (!s.soft_restart) f.set_soft_restart(false);
+  if (!s.sample_instances) f.set_sample_instances(false);
+  if (s.deterministic) f.set_deterministic(true);
 }
 
 }  // namespace

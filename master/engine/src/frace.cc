@@ -19,6 +19,7 @@
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/arena.h"
 #include "engine_internal.h"
+#include "frace_plan.h"
 #include "race.h"
 #include "shepherd/irace/forbidden.h"
 #include "shepherd/irace/parameter_space.h"
@@ -30,11 +31,6 @@
 namespace shepherd::engine {
 
 namespace {
-
-struct InstanceRow {
-  int instance = 0;        // index into EngineConfig.instances
-  std::uint32_t seed = 0;  // in [1, 2^31 - 1]
-};
 
 struct PendingTask {
   std::uint64_t id = 0;
@@ -53,9 +49,10 @@ class FRaceEngine : public Engine {
     if (f.iterations() < 0 || f.min_survivors() < 0 || f.first_test() < 0 || f.mu() < 0 ||
         f.elitist_new_instances() < 0 || f.max_configurations() < 0 || f.each_test() < 0 ||
         f.digits() < 0 || f.digits() > 15 || f.confidence() < 0 ||
-        f.confidence() >= 1) {
+        f.confidence() >= 1 || f.elitist_limit() < 0 || f.nb_configurations() < 0 ||
+        !(f.soft_restart_threshold() >= 0 && f.soft_restart_threshold() <= 1)) {
       return absl::InvalidArgumentError(
-          "frace: options must be >= 0, digits <= 15 and confidence < 1");
+          "frace: options must be >= 0, digits <= 15, confidence < 1 and soft_restart_threshold <= 1");
     }
     if (config_.instances_size() == 0) return absl::InvalidArgumentError("instances: none given");
     n_param_ = space_.NumFreeParameters();
@@ -73,7 +70,18 @@ class FRaceEngine : public Engine {
     for (const Parameter& p : space_.parameters()) {
       if (p.type == ParameterType::kReal) digits = p.digits;
     }
-    options_.soft_restart_threshold = std::pow(10.0, -digits);
+    options_.soft_restart_threshold =
+        f.has_soft_restart_threshold() ? f.soft_restart_threshold() : std::pow(10.0, -digits);
+    if (f.has_elitist_limit()) options_.elitist_limit = f.elitist_limit();
+    if (f.has_soft_restart()) options_.soft_restart = f.soft_restart();
+    if (f.has_sample_instances()) options_.sample_instances = f.sample_instances();
+    options_.nb_configurations = f.nb_configurations();
+    options_.deterministic = f.deterministic();
+    if (options_.deterministic && config_.instances_size() < options_.first_test) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "deterministic: the number of instances (", config_.instances_size(),
+          ") cannot be smaller than first_test (", options_.first_test, "), as in irace"));
+    }
     for (int i = 0; i < config_.initial_configurations_size(); ++i) {
       auto c = space_.FromCommandLine(config_.initial_configurations(i));
       absl::Status valid = c.ok() ? space_.Validate(*c) : c.status();
@@ -95,7 +103,7 @@ class FRaceEngine : public Engine {
     }
     nb_iterations_ = f.iterations() > 0 ? f.iterations() : static_cast<int>(derived);
     remaining_budget_ = config_.budget();
-    const std::int64_t minimum = MinimumBudget();
+    const std::int64_t minimum = MinimumBudget(options_, nb_iterations_);
     if (config_.budget() < minimum) {
       return absl::InvalidArgumentError(absl::StrCat(
           "budget: ", config_.budget(), " is too small for Iterated F-race over ", n_param_,
@@ -256,8 +264,6 @@ class FRaceEngine : public Engine {
   }
 
  private:
-  static std::int64_t CeilDiv(std::int64_t a, std::int64_t b) { return (a + b - 1) / b; }
-
   // irace plans ceil(budget / minSurv) instance rows; at most this many are planned at once
   // (a race that reaches the end of them ends there), and rows are added again when fewer
   // than half of them are left unseen. Below 2^17 planned rows (every budget up to
@@ -265,43 +271,11 @@ class FRaceEngine : public Engine {
   // building and advancing the engine whatever the budget.
   static constexpr std::int64_t kRowsAtOnce = std::int64_t{1} << 18;
 
-  // irace's computeMinimumBudget (elitist); saturates at INT64_MAX (options near 2^31).
-  std::int64_t MinimumBudget() const {
-    const auto mul = [](std::int64_t a, std::int64_t b) {
-      std::int64_t out;
-      return __builtin_mul_overflow(a, b, &out) ? std::numeric_limits<std::int64_t>::max() : out;
-    };
-    const auto add = [](std::int64_t a, std::int64_t b) {
-      std::int64_t out;
-      return __builtin_add_overflow(a, b, &out) ? std::numeric_limits<std::int64_t>::max() : out;
-    };
-    const std::int64_t mu = std::max(options_.mu, options_.first_test);
-    const std::int64_t each = options_.each_test, fresh = options_.elitist_new_instances;
-    const std::int64_t iters = nb_iterations_;
-    std::int64_t minimum = mul(std::int64_t{options_.min_survivors} + 1, iters);
-    if (iters > 5) {
-      minimum = mul(minimum, add(add(mu + each, mul(iters - 5, fresh)), mul(5, std::max(each, fresh))));
-    } else {
-      minimum = mul(minimum, add(mu + each, mul(iters - 1, std::max(each, fresh))));
-    }
-    return minimum;
-  }
-
-  // irace's generateInstances: blocks of a random permutation of the instances, each entry
-  // with its own seed, until n more rows exist.
+  // irace's generateInstances (frace_plan.h); deterministic: the instances once, never more.
   void AddInstances(std::int64_t n) {
-    const int k = config_.instances_size();
-    const std::int64_t blocks = CeilDiv(n, k);
-    instances_.reserve(instances_.size() + static_cast<size_t>(blocks * k));
-    std::vector<int> perm(k);
-    for (std::int64_t b = 0; b < blocks; ++b) {
-      std::iota(perm.begin(), perm.end(), 0);
-      for (int i = k - 1; i > 0; --i) std::swap(perm[i], perm[rng_.UniformInt(0, i)]);
-      for (int i : perm) instances_.push_back({i, 0});
-    }
-    for (size_t r = instances_.size() - static_cast<size_t>(blocks * k); r < instances_.size(); ++r) {
-      instances_[r].seed = static_cast<std::uint32_t>(rng_.UniformInt(1, 2147483647));
-    }
+    if (options_.deterministic && !instances_.empty()) return;
+    AddInstanceRows(config_.instances_size(), n, options_.sample_instances, options_.deterministic,
+                    rng_, instances_);
   }
 
   EvaluationTask MakeTask(const PendingTask& t) const {
@@ -345,29 +319,30 @@ class FRaceEngine : public Engine {
     }
   }
 
-  std::int64_t NbConfigurations(std::int64_t budget, int iteration, std::int64_t n_elites,
-                                std::int64_t n_old, std::int64_t n_new) const {
-    const std::int64_t mu = std::max(options_.mu, options_.first_test);
-    const std::int64_t each = options_.each_test;
-    const std::int64_t n = std::max<std::int64_t>(mu + each * std::min(5, iteration),
-                                                  CeilDiv(n_old + n_new, each) * each);
-    return std::min<std::int64_t>((budget + n_elites * n_old) / n, options_.max_configurations);
-  }
-
   // Plans and samples the next iteration; false when Iterated F-race stops.
   bool StartIteration() {
-    ++iteration_;
-    if (remaining_budget_ <= 0) return false;
-    if (iteration_ > nb_iterations_) {
-      if (options_.iterations != 0) return false;
-      nb_iterations_ = iteration_;
-    }
-    const std::int64_t budget = remaining_budget_ / (nb_iterations_ - iteration_ + 1);
     const std::int64_t n_elites = static_cast<std::int64_t>(elites_.size());
-    const std::int64_t n_conf =
-        first_race_ ? NbConfigurations(budget, iteration_, 0, 0, 0)
-                    : NbConfigurations(budget, iteration_, n_elites, seen_instances_,
-                                       options_.elitist_new_instances);
+    std::int64_t budget = 0, n_conf = 0;
+    for (;;) {
+      ++iteration_;
+      if (remaining_budget_ <= 0) return false;
+      if (iteration_ > nb_iterations_) {
+        if (options_.iterations != 0) return false;
+        nb_iterations_ = iteration_;
+      }
+      budget = remaining_budget_ / (nb_iterations_ - iteration_ + 1);
+      n_conf = first_race_ ? NbConfigurations(options_, budget, iteration_, 0, 0, 0)
+                           : NbConfigurations(options_, budget, iteration_, n_elites, seen_instances_,
+                                              options_.elitist_new_instances);
+      if (options_.nb_configurations <= 0) break;
+      // irace's nbConfigurations: that many when the budget allows it; else the iteration is
+      // skipped (its budget goes to the next ones), or, in the last one, the run stops.
+      if (options_.nb_configurations <= n_conf) {
+        n_conf = options_.nb_configurations;
+        break;
+      }
+      if (budget >= remaining_budget_) return false;
+    }
     if (n_conf <= options_.min_survivors) return false;
     if (!first_race_ && n_conf <= n_elites) return false;
     const std::int64_t mu = std::max(options_.mu, options_.first_test);
@@ -413,7 +388,9 @@ class FRaceEngine : public Engine {
         all.push_back(&config);
         owner.push_back(parent);
       }
-      const std::vector<int> similar = SimilarConfigurations(space_, all, options_.soft_restart_threshold);
+      const std::vector<int> similar = options_.soft_restart
+                                           ? SimilarConfigurations(space_, all, options_.soft_restart_threshold)
+                                           : std::vector<int>{};
       if (!similar.empty()) {
         std::vector<std::uint64_t> restart;
         for (int i : similar) restart.push_back(owner[i]);
@@ -466,7 +443,9 @@ class FRaceEngine : public Engine {
       for (int r = seen_instances_; r < fresh_end; ++r) order.push_back(r);
       std::vector<int> old(seen_instances_);
       std::iota(old.begin(), old.end(), 0);
-      for (int i = seen_instances_ - 1; i > 0; --i) std::swap(old[i], old[rng_.UniformInt(0, i)]);
+      if (options_.sample_instances) {
+        for (int i = seen_instances_ - 1; i > 0; --i) std::swap(old[i], old[rng_.UniformInt(0, i)]);
+      }
       order.insert(order.end(), old.begin(), old.end());
       for (int r = fresh_end; r < total; ++r) order.push_back(r);
     }

@@ -29,9 +29,13 @@ struct FRaceOptions {
   int mu = 5;
   double confidence = 0.95;
   int elitist_new_instances = 1;
-  int elitist_limit = 2;
+  int elitist_limit = 2;  // 0: no limit
   int max_configurations = 1024;
   double soft_restart_threshold = 1e-4;  // 10^-digits
+  bool soft_restart = true;
+  int nb_configurations = 0;  // 0: derived from each iteration's budget (irace's nbConfigurations)
+  bool deterministic = false;  // each instance once, with one seed
+  bool sample_instances = true;  // instances in a random order (irace's sampleInstances)
 };
 
 // A configuration of the run and its results. Ids are 1, 2, ... in order of creation, so a
