@@ -4,3 +4,4 @@ shepherd_test(engine_sampling_test SOURCES sampling_test.cc LIBS shepherd_engine
 shepherd_test(engine_frace_test SOURCES frace_test.cc LIBS shepherd_engine)
 shepherd_test(engine_job_config_test SOURCES job_config_test.cc LIBS shepherd_engine)
 shepherd_test(engine_budget_bound_test SOURCES budget_bound_test.cc LIBS shepherd_engine)
+shepherd_test(engine_frace_options_test SOURCES frace_options_test.cc LIBS shepherd_engine)
