@@ -14,7 +14,7 @@ shepherd_test(e2e_curve_test SOURCES curve_e2e_test.cc LIBS shepherd_common LABE
               TIMEOUT 120)
 add_dependencies(e2e_curve_test shepherd-master shepherd-master-testing shepherd-worker shepherd)
 shepherd_test(e2e_tune_cli_test SOURCES tune_cli_test.cc LIBS shepherd_common LABELS "e2e;slow"
-              TIMEOUT 120)
+              TIMEOUT 300)
 add_dependencies(e2e_tune_cli_test shepherd synthetic_target)  # bench/, built with the tests
 shepherd_test(e2e_tune_recovery_test SOURCES tune_recovery_test.cc LIBS shepherd_common
               LABELS "e2e;slow" TIMEOUT 300)

@@ -2,6 +2,7 @@
 // gives exactly the run its flags give, flags override it, and what it cannot honour is one
 // line naming the setting.
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "gtest/gtest.h"
@@ -197,10 +198,75 @@ TEST_F(TuneCliTest, AForbiddenConfigurationIsNeverRun) {
   EXPECT_NE(bad.output.find("bad.txt:1: "), std::string::npos) << bad.output;
 }
 
+// irace's own command line runs: its long and short flags with irace's meaning (the same run as
+// shepherd's names), and the ids irace passes: "Nt" in the test phase, "testConfigN" under
+// --check; --only-test runs a configurations file on the test instances; --version.
+TEST_F(TuneCliTest, IracesFlagsAndIdsWorkAsInIrace) {
+  const auto wrapper = dir_ / "counting-runner";
+  std::ofstream(wrapper) << "#!/bin/sh\necho \"$@\" >> " << (dir_ / "calls.txt").string()
+                         << "\nexec " << target_ << " \"$@\"\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  std::ofstream(dir_ / "test.txt") << "sphere3/100\nsphere3/101\n";
+  const std::string scenario = WriteScenario("testInstancesFile = \"test.txt\"\ntestInstancesDir = \"\"\n");
+  const std::string exec = " --exec-dir " + (dir_ / "work").string();
+  CommandResult irace_style = RunCli("tune -s " + scenario + " --max-experiments 250 -p " +
+                                     (dir_ / "parameters.txt").string() + " -l irace-flags.Rdata" +
+                                     " --target-runner " + wrapper.string() + " --test-num-elites 2" + exec);
+  ASSERT_EQ(irace_style.exit_code, 0) << irace_style.output;
+  CommandResult own_names = RunCli("tune --scenario " + scenario + " --budget 250 --parameters " +
+                                   (dir_ / "parameters.txt").string() + " --log own.Rdata --test-elites 2" + exec);
+  ASSERT_EQ(own_names.exit_code, 0) << own_names.output;
+  EXPECT_EQ(Line(irace_style.output, "controller: "), Line(own_names.output, "controller: "));
+  EXPECT_NE(irace_style.output.find("runs used: "), std::string::npos);
+  EXPECT_NE(Line(irace_style.output, "runs used: ").find("of 250"), std::string::npos) << irace_style.output;
+  // The log by default name given: relative to execDir, as CSV.
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "work" / "irace-flags.csv"));
+  // The test phase's instance ids, as irace passes them.
+  std::set<std::string> test_ids;
+  {
+    std::ifstream in(dir_ / "calls.txt");
+    for (std::string line; std::getline(in, line);) {
+      std::stringstream words(line);
+      std::string id, instance_id;
+      words >> id >> instance_id;
+      if (instance_id.back() == 't') test_ids.insert(instance_id);
+    }
+  }
+  EXPECT_EQ(test_ids, (std::set<std::string>{"1t", "2t"}));
+  std::filesystem::remove(dir_ / "calls.txt");
+
+  CommandResult check = RunCli("tune -s " + scenario + " --check --target-runner " + wrapper.string() + exec);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("Check successful."), std::string::npos) << check.output;
+  EXPECT_EQ(ReadAll((dir_ / "calls.txt").string()).substr(0, 12), "testConfig1 ");
+  std::ofstream(dir_ / "failing") << "#!/bin/sh\nexit 3\n";
+  std::filesystem::permissions(dir_ / "failing", std::filesystem::perms::owner_all);
+  CommandResult failed = RunCli("tune -s " + scenario + " -c --target-runner " + (dir_ / "failing").string() + exec);
+  EXPECT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_NE(failed.output.find("Check unsuccessful."), std::string::npos) << failed.output;
+
+  std::ofstream(dir_ / "configurations.txt") << "x y z\n1 2 3\n0 0 0\n";
+  CommandResult only = RunCli("tune -s " + scenario + " --only-test " + (dir_ / "configurations.txt").string() + exec);
+  ASSERT_EQ(only.exit_code, 0) << only.output;
+  EXPECT_NE(only.output.find("# Testing of elite configurations: 2"), std::string::npos) << only.output;
+  EXPECT_NE(only.output.find("\n2t "), std::string::npos) << only.output;
+  EXPECT_EQ(only.output.find("# Best configurations"), std::string::npos) << "no race: " << only.output;
+
+  CommandResult version = RunCli("tune --version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.output.find("irace 3.5"), std::string::npos) << version.output;
+  CommandResult unknown = RunCli("tune -s " + scenario + " --no-such-flag 1");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_EQ(std::count(unknown.output.begin(), unknown.output.end(), '\n'), 1) << unknown.output;
+  CommandResult refused = RunCli("tune -s " + scenario + " --capping 1");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find("--capping: 'capping' is not supported"), std::string::npos) << refused.output;
+}
+
 // The project's own scenario file (digits = 4, irace's defaults) is read: what stops this run
 // is the budget given on the command line, not a setting.
 TEST_F(TuneCliTest, TheProjectsScenarioFileIsAccepted) {
-  CommandResult run = RunCli("tune --scenario " + SourceDir() + "/configs/irace/scenario.txt --budget 10");
+  CommandResult run = RunCli("tune --scenario " + SourceDir() + "/configs/irace/scenario.txt --budget 10 --log-file ''");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("budget: 10 is too small for Iterated F-race"), std::string::npos) << run.output;
 }
