@@ -121,5 +121,33 @@ TEST_F(TargetRunnerTest, FailuresAreErrors) {
   EXPECT_FALSE(missing.ok());
 }
 
+TEST_F(TargetRunnerTest, TimeRetriesAndTestInstanceIds) {
+  // "cost time": the second number is the time; none: no time.
+  auto timed = TargetRunnerEvaluator(Script("timed.sh", "echo 2.5 0.125\n"))(Task());
+  ASSERT_TRUE(timed.ok()) << timed.status();
+  EXPECT_EQ(timed->cost, 2.5);
+  EXPECT_EQ(timed->time, 0.125);
+  auto untimed = TargetRunnerEvaluator(Script("untimed.sh", "echo 2.5\n"))(Task());
+  ASSERT_TRUE(untimed.ok());
+  EXPECT_LT(untimed->time, 0);
+  // Fails on its first call only (a file marks the first call).
+  const std::string flaky = Script("flaky.sh", "if [ -e \"$0.ran\" ]; then echo 4; else touch \"$0.ran\"; exit 1; fi\n");
+  EXPECT_FALSE(TargetRunnerEvaluator(TargetRunner{flaky, "", 0})(Task()).ok());
+  std::filesystem::remove(flaky + ".ran");
+  auto retried = TargetRunnerEvaluator(TargetRunner{flaky, "", 1})(Task());
+  ASSERT_TRUE(retried.ok()) << retried.status();
+  EXPECT_EQ(retried->cost, 4.0);
+  // The test phase's ids: "5t"; --check's: any text.
+  const std::string echo_id = Script("id.sh", "[ \"$2\" = 5t ] && echo 1 || echo 0\n");
+  auto test = TargetRunnerEvaluator(TargetRunner{echo_id, "", 0}, "t")(Task());
+  ASSERT_TRUE(test.ok());
+  EXPECT_EQ(test->cost, 1.0);
+  const std::string config_id = Script("config.sh", "[ \"$1\" = testConfig1 ] && echo 1 || echo 0\n");
+  auto check = CallTargetRunner(TargetRunner{config_id, "", 0},
+                                TargetRunnerCall{"testConfig1", "1", 1234567, "inst-a", "--x 1"});
+  ASSERT_TRUE(check.ok());
+  EXPECT_EQ(check->cost, 1.0);
+}
+
 }  // namespace
 }  // namespace shepherd::local
