@@ -55,8 +55,9 @@ bool ReadReal(const std::string& text, double* out) {
 }  // namespace
 
 absl::StatusOr<Recovery> ReadRecoveryFile(const std::string& path) {
-  // A long tune's log is large: the bound is the log's, not an input file's 1 MiB.
-  auto text = ReadBoundedFile(path, "recoveryFile", std::size_t{1} << 32);
+  // A long tune's log is large (about 60 MB for the paper's 100 000 runs of Pistacchio's
+  // space): the bound is a log's, 256 MiB, not an input file's 1 MiB.
+  auto text = ReadBoundedFile(path, "recoveryFile", std::size_t{1} << 28);
   if (!text.ok()) return text.status();
   Recovery r;
   r.path = path;

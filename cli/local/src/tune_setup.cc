@@ -14,6 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Target runners at a time: one thread each.
+constexpr int kMaxParallel = 1024;
+
 // A path with a folder part made absolute (the target runner may run in another folder); a bare
 // command name is left for PATH.
 std::string Absolute(const std::string& path) {
@@ -58,6 +61,12 @@ absl::StatusOr<TuneSetup> BuildTune(IraceScenario s) {
     return Invalid("execDir (--exec-dir)", absl::StrCat("'", s.exec_dir, "' is not a folder"));
   }
   t.parallel = std::max(1, s.parallel.value_or(1));
+  if (t.parallel > kMaxParallel) {
+    return Invalid("parallel (--parallel)", absl::StrCat("at most ", kMaxParallel, " target runners at a time"));
+  }
+  if (s.digits && (*s.digits < 1 || *s.digits > 15)) {
+    return Invalid("digits (--digits)", "must be within [1, 15], as in irace");
+  }
   t.test_elites = s.test_nb_elites.value_or(1);
   t.log_path = IraceLogPath(s);
   if (!s.recovery_file.empty()) {
