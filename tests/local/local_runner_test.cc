@@ -121,6 +121,13 @@ TEST_F(TargetRunnerTest, FailuresAreErrors) {
   EXPECT_FALSE(missing.ok());
 }
 
+TargetRunner Runner(const std::string& command, int retries) {
+  TargetRunner r;
+  r.command = command;
+  r.retries = retries;
+  return r;
+}
+
 TEST_F(TargetRunnerTest, TimeRetriesAndTestInstanceIds) {
   // "cost time": the second number is the time; none: no time.
   auto timed = TargetRunnerEvaluator(Script("timed.sh", "echo 2.5 0.125\n"))(Task());
@@ -132,21 +139,27 @@ TEST_F(TargetRunnerTest, TimeRetriesAndTestInstanceIds) {
   EXPECT_LT(untimed->time, 0);
   // Fails on its first call only (a file marks the first call).
   const std::string flaky = Script("flaky.sh", "if [ -e \"$0.ran\" ]; then echo 4; else touch \"$0.ran\"; exit 1; fi\n");
-  EXPECT_FALSE(TargetRunnerEvaluator(TargetRunner{flaky, "", 0})(Task()).ok());
+  EXPECT_FALSE(TargetRunnerEvaluator(Runner(flaky, 0))(Task()).ok());
   std::filesystem::remove(flaky + ".ran");
-  auto retried = TargetRunnerEvaluator(TargetRunner{flaky, "", 1})(Task());
+  auto retried = TargetRunnerEvaluator(Runner(flaky, 1))(Task());
   ASSERT_TRUE(retried.ok()) << retried.status();
   EXPECT_EQ(retried->cost, 4.0);
   // The test phase's ids: "5t"; --check's: any text.
   const std::string echo_id = Script("id.sh", "[ \"$2\" = 5t ] && echo 1 || echo 0\n");
-  auto test = TargetRunnerEvaluator(TargetRunner{echo_id, "", 0}, "t")(Task());
+  auto test = TargetRunnerEvaluator(Runner(echo_id, 0), "t")(Task());
   ASSERT_TRUE(test.ok());
   EXPECT_EQ(test->cost, 1.0);
   const std::string config_id = Script("config.sh", "[ \"$1\" = testConfig1 ] && echo 1 || echo 0\n");
-  auto check = CallTargetRunner(TargetRunner{config_id, "", 0},
+  auto check = CallTargetRunner(Runner(config_id, 0),
                                 TargetRunnerCall{"testConfig1", "1", 1234567, "inst-a", "--x 1"});
   ASSERT_TRUE(check.ok());
   EXPECT_EQ(check->cost, 1.0);
+  // irace's targetRunnerLauncher: the launcher runs, with the runner and its arguments.
+  const std::string launcher = Script("launcher.sh", "[ \"$1 $2 $4 $5\" = \"-x runner 5 12345\" ] && echo 7 || echo \"0 $*\"\n");
+  TargetRunner launched{"runner", "", 0, launcher, "-x {targetRunner} {targetRunnerArgs}"};
+  auto through = TargetRunnerEvaluator(launched)(Task());
+  ASSERT_TRUE(through.ok()) << through.status();
+  EXPECT_EQ(through->cost, 7.0);
 }
 
 }  // namespace

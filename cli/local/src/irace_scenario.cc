@@ -100,6 +100,8 @@ void Store(const std::string& name, const Value& v, const std::string& resolved,
   if (name == "testInstancesFile") s->test_instances_file = resolved;
   if (name == "testInstancesDir") s->test_instances_dir = resolved;
   if (name == "targetRunner") s->target_runner = resolved;
+  if (name == "targetRunnerLauncher") s->target_runner_launcher = resolved;
+  if (name == "targetRunnerLauncherArgs") s->target_runner_launcher_args = v.text;
   if (name == "execDir") s->exec_dir = resolved;
   if (name == "logFile") s->log_file = resolved;
   if (name == "recoveryFile") s->recovery_file = resolved;
@@ -137,7 +139,8 @@ absl::Status Apply(const IraceSetting& setting, const std::string& raw, const fs
     return fail(absl::StrCat(name, ": cannot read the value '", raw,
                              "' (a quoted string, a number, TRUE or FALSE)"));
   }
-  const bool path = setting.use == SettingUse::kPath || setting.use == SettingUse::kExecPath;
+  const bool path = setting.use == SettingUse::kPath || setting.use == SettingUse::kExecPath ||
+                    setting.use == SettingUse::kText;
   if (!path && v.type != Value::kInteger && v.type != Value::kReal &&
       IsDefault(v, setting.irace_default)) {
     return absl::OkStatus();  // NA or "": irace's default (seed = NA: drawn at random)
@@ -150,6 +153,10 @@ absl::Status Apply(const IraceSetting& setting, const std::string& raw, const fs
       return fail(absl::StrCat("'", name,
                                "' is not supported by shepherd tune, which runs irace 3.5's "
                                "algorithm with ", name, " = ", std::string(setting.irace_default)));
+    case SettingUse::kText:
+      if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted string"));
+      Store(name, v, "", s);
+      return absl::OkStatus();
     case SettingUse::kPath:
     case SettingUse::kExecPath:
       if (v.type != Value::kString) return fail(absl::StrCat(name, ": must be a quoted path"));
@@ -235,6 +242,7 @@ absl::Status SetIraceSetting(const std::string& name, const std::string& value, 
   }
   // The command line's text as the R value a scenario file would hold: strings quoted.
   const bool text = setting->use == SettingUse::kPath || setting->use == SettingUse::kExecPath ||
+                    setting->use == SettingUse::kText ||
                     (setting->use == SettingUse::kDefault && setting->irace_default.starts_with('"'));
   std::string raw = value;
   if (text) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_replace.h"
 #include "absl/strings/str_split.h"
 #include "shepherd/common/subprocess.h"
 #include "shepherd/local/local_runner.h"
@@ -24,12 +25,22 @@ bool ReadNumber(const std::string& token, double* out) {
 absl::StatusOr<TargetRunnerOutput> CallOnce(const TargetRunner& runner, const TargetRunnerCall& call) {
   std::vector<std::string> args = absl::StrSplit(runner.command, ' ', absl::SkipEmpty());
   if (args.empty()) return absl::InvalidArgumentError("target runner: empty command");
-  args.push_back(call.configuration_id);
-  args.push_back(call.instance_id);
-  args.push_back(std::to_string(call.seed));
-  args.push_back(call.instance);
-  for (absl::string_view part : absl::StrSplit(call.switches, ' ', absl::SkipEmpty())) {
-    args.emplace_back(part);
+  const std::string call_args = absl::StrCat(call.configuration_id, " ", call.instance_id, " ",
+                                             call.seed, " ", call.instance, " ", call.switches);
+  if (!runner.launcher.empty()) {
+    // irace's process_launcher_args: the launcher's arguments with the runner and its call.
+    std::string text = absl::StrReplaceAll(runner.launcher_args, {{"{targetRunner}", runner.command}});
+    text = absl::StrReplaceAll(text, {{"{targetRunnerArgs}", call_args}});
+    args = absl::StrSplit(text, ' ', absl::SkipEmpty());
+    args.insert(args.begin(), runner.launcher);
+  } else {
+    args.push_back(call.configuration_id);
+    args.push_back(call.instance_id);
+    args.push_back(std::to_string(call.seed));
+    args.push_back(call.instance);
+    for (absl::string_view part : absl::StrSplit(call.switches, ' ', absl::SkipEmpty())) {
+      args.emplace_back(part);
+    }
   }
   SpawnOptions options;
   options.argv = args;
@@ -102,7 +113,10 @@ TaskEvaluator TargetRunnerEvaluator(TargetRunner runner, std::string instance_id
 }
 
 TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir) {
-  return TargetRunnerEvaluator(TargetRunner{std::move(command), std::move(working_dir), 0});
+  TargetRunner runner;
+  runner.command = std::move(command);
+  runner.working_dir = std::move(working_dir);
+  return TargetRunnerEvaluator(std::move(runner));
 }
 
 }  // namespace shepherd::local

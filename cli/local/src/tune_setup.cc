@@ -121,7 +121,17 @@ absl::StatusOr<TuneSetup> BuildTune(IraceScenario s) {
   if (!tests.ok()) return tests.status();
   t.test_instances = *std::move(tests);
   const std::string runner = s.exec_dir.empty() ? s.target_runner : Absolute(s.target_runner);
-  t.runner = TargetRunner{runner, s.exec_dir, s.target_runner_retries};
+  t.runner = TargetRunner{runner, s.exec_dir, s.target_runner_retries, "", s.target_runner_launcher_args};
+  if (!s.target_runner_launcher.empty()) {
+    // irace's check_launcher_args.
+    for (const char* field : {"{targetRunner}", "{targetRunnerArgs}"}) {
+      if (s.target_runner_launcher_args.find(field) == std::string::npos) {
+        return Invalid("targetRunnerLauncherArgs (--target-runner-args)",
+                       absl::StrCat("'", s.target_runner_launcher_args, "' must contain '", field, "'"));
+      }
+    }
+    t.runner.launcher = Absolute(s.target_runner_launcher);
+  }
   t.job.set_budget(*s.max_experiments);
   t.job.set_seed(t.seed);
   t.scenario = std::move(s);

@@ -25,6 +25,8 @@ struct IraceScenario {
   std::string test_instances_file;   // empty (and no test_instances_dir): no test phase
   std::string test_instances_dir;
   std::string target_runner = "./target-runner";
+  std::string target_runner_launcher;  // empty: the target runner is run itself
+  std::string target_runner_launcher_args = "{targetRunner} {targetRunnerArgs}";
   std::string exec_dir;  // empty: the current folder
   // Relative to exec_dir (irace's logFile); empty: no log. IraceLogPath gives the file written.
   std::string log_file = "./irace.Rdata";

@@ -14,6 +14,7 @@ enum class SettingUse {
   kReal,      // a number in (0, 1), read
   kUnit,      // a number in [0, 1], read
   kBool,      // 0 or 1 (TRUE or FALSE in a scenario file), read
+  kText,      // a quoted string, read
   kAny,       // no bearing on the algorithm or on what is run here: any value, ignored
   kDefault,   // would change the algorithm: only irace's default is accepted
 };

@@ -45,6 +45,10 @@ struct TargetRunner {
   std::string command;      // split at spaces: the program and its first arguments
   std::string working_dir;  // the folder it runs in (irace's execDir); empty: this process's
   int retries = 0;          // irace's targetRunnerRetries: calls again after a failure, this many times
+  // irace's targetRunnerLauncher: when set, it is run instead, with launcher_args in which
+  // {targetRunner} is the command and {targetRunnerArgs} the call's arguments (split at spaces).
+  std::string launcher;
+  std::string launcher_args = "{targetRunner} {targetRunnerArgs}";
 };
 
 // One call: `command CONFIG_ID INSTANCE_ID SEED INSTANCE switches...` (the switches split at
