@@ -49,7 +49,7 @@ struct Timing {
 
 int main(int argc, char** argv) {
   std::string method = "pistacchio";
-  std::int64_t budget = kMaxJobBudget;
+  std::int64_t budget = engine::kMaxBudget;
   long steps = 40;
   int population = 0, seeds = 0;
   for (int i = 1; i + 1 < argc; i += 2) {

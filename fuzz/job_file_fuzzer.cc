@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const auto tasks = (*engine)->TakeReadyTasks();
   const shepherd::engine::Progress progress = (*engine)->GetProgress();
-  FUZZ_CHECK(progress.budget <= ss::kMaxJobBudget, "budget %lld", static_cast<long long>(progress.budget));
+  FUZZ_CHECK(progress.budget <= ss::engine::kMaxBudget, "budget %lld", static_cast<long long>(progress.budget));
   FUZZ_CHECK(progress.budget_used <= progress.budget, "first batch %lld over budget %lld",
              static_cast<long long>(progress.budget_used), static_cast<long long>(progress.budget));
   FUZZ_CHECK(static_cast<std::int64_t>(tasks.size()) <= progress.budget, "batch over budget");

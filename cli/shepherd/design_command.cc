@@ -40,13 +40,13 @@ void RunDesign(const DesignOptions& o) {
   }
   auto scenario = shepherd::ParseScenario(o.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
-  if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
+  if (absl::Status b = engine::CheckBudget(o.budget, "--budget"); !b.ok()) ExitWithError(b);
   if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   job.set_scenario(shepherd::ScenarioName(*scenario));
   job.set_budget(o.budget);
   job.set_seed(o.seed);
-  auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
+  auto engine = engine::CreateEngineForJob(job);
   if (!engine.ok()) ExitWithError(engine.status());
   int last_iteration = -1;
   std::int64_t last_reported = 0;

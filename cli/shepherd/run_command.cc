@@ -22,7 +22,6 @@
 #include "commands.h"
 #include "service_cli.h"
 #include "shepherd/common/subprocess.h"
-#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 namespace {
@@ -151,8 +150,7 @@ void AddRunCommand(CLI::App& app) {
                   "shepherd-master-testing, whose jobs run the synthetic engine)")
       ->group("");
   cmd->callback([o] {
-    auto spec = shepherd::LoadJobSpecFile(o->job_file);
-    if (!spec.ok()) ExitWithError(spec.status());
+    const proto::JobSpec spec = LoadJobOrExit(o->job_file);
     const std::string master_bin =
         o->master_binary.empty() ? FindBinary("shepherd-master", "master") : o->master_binary;
     const std::string worker_bin = FindBinary("shepherd-worker", "worker");
@@ -205,7 +203,7 @@ void AddRunCommand(CLI::App& app) {
     proto::JobResult result;
     try {
       client::Client client(listen, 5000);
-      const std::uint64_t job = ValueOrExit(client.Submit(*spec)).job_id();
+      const std::uint64_t job = ValueOrExit(client.Submit(spec)).job_id();
       WatchJob(client, job, false);
       result = ValueOrExit(client.Result(job));
     } catch (...) {

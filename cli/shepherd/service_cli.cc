@@ -15,6 +15,8 @@
 #include "shepherd/json/json.h"
 #include "shepherd/client/status_watch.h"
 #include "shepherd/common/exact_double.h"
+#include "shepherd/engine/job_config.h"
+#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 
@@ -27,6 +29,15 @@ void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
       ->capture_default_str()
       ->check(command_line::PositiveInteger());
   AddCurveOptions(command, &options->curve_master_key, &options->curve_key);
+}
+
+proto::JobSpec LoadJobOrExit(const std::string& path) {
+  auto spec = shepherd::LoadJobSpecFile(path);
+  if (!spec.ok()) ExitWithError(spec.status());
+  if (absl::Status budget = engine::CheckJobBudget(*spec); !budget.ok()) {
+    ExitWithError(absl::StrCat(path, ": ", budget.message()));
+  }
+  return *std::move(spec);
 }
 
 void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::string* curve_key) {

@@ -33,6 +33,11 @@ shepherd::CurveClientKeys CurveKeysOrExit(const std::string& curve_master_key,
                                          const std::string& curve_key);
 shepherd::CurveClientKeys CurveKeysOrExit(const ServiceOptions& options);
 
+// The job file at `path` (LoadJobSpecFile: the job's rules) with a budget the engines accept
+// (engine::CheckJobBudget), for `submit` and `run`; otherwise one line naming the file and the
+// field, exit 1.
+proto::JobSpec LoadJobOrExit(const std::string& path);
+
 // The message as one line of JSON (proto field names, defaults included).
 std::string ToJson(const google::protobuf::Message& message);
 

@@ -5,7 +5,6 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "service_cli.h"
-#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 
@@ -16,10 +15,9 @@ void AddSubmitCommand(CLI::App& app) {
   cmd->add_option("JOBFILE", *file, "job file, protobuf text format (configs/jobs/)")->required();
   AddServiceOptions(cmd, options.get());
   cmd->callback([options, file] {
-    auto spec = shepherd::LoadJobSpecFile(*file);
-    if (!spec.ok()) ExitWithError(spec.status());
+    const proto::JobSpec spec = LoadJobOrExit(*file);
     client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    const proto::SubmitJobReply reply = ValueOrExit(client.Submit(*spec));
+    const proto::SubmitJobReply reply = ValueOrExit(client.Submit(spec));
     if (options->json) {
       std::cout << ToJson(reply) << std::endl;
     } else {

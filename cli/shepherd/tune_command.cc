@@ -175,7 +175,7 @@ void RunTune(TuneOptions o) {
   }
   job.set_budget(o.budget);
   job.set_seed(*o.seed);
-  auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
+  auto engine = engine::CreateEngineForJob(job, engine::CreateEngine, EvaluatedBy::kTargetRunner);
   if (!engine.ok()) ExitWithError(engine.status());
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> log(nullptr, &std::fclose);
   if (!o.log.empty()) {

@@ -49,20 +49,11 @@ TEST(JobSpecTest, ValidationNamesTheField) {
       {"scenario: \"herding-c2\" budget: 5", "method"},
       {"method: METHOD_EVOCMY budget: 5", "scenario"},
       {"method: METHOD_EVOCMY scenario: \"herding-c9\" budget: 5", "scenario"},
-      {"method: METHOD_EVOCMY scenario: \"herding-c2\"", "budget"},
       {"method: METHOD_EVOCMY engine { instances: \"nope-c7\" } budget: 5",
        "engine.instances[0]"},
       {"method: METHOD_EVOCMY scenario: \"herding-c2\" engine { method: METHOD_PISTACCHIO }"
        " budget: 5",
        "engine.method"},
-      // Budgets are bounded (kMaxJobBudget), in the job and in its engine block.
-      {"method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 9223372036854775807",
-       "job: budget: must be at most 1000000000, got 9223372036854775807"},
-      {"method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 1000000001",
-       "job: budget: must be at most 1000000000, got 1000000001"},
-      {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
-       " engine { budget: 1000000001 }",
-       "job: engine.budget: must be at most 1000000000, got 1000000001"},
       // The settings' bounds are covered once, in simulation_settings_test.cc: here only that
       // a job uses that validator, with one line naming the field.
       {"method: METHOD_EVOCMY scenario: \"herding-c2\" budget: 5"
@@ -77,11 +68,32 @@ TEST(JobSpecTest, ValidationNamesTheField) {
   }
 }
 
-TEST(JobSpecTest, BudgetAtTheCapIsAccepted) {
-  auto spec = ParseJobSpec("method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 1000000000",
+TEST(JobSpecTest, TheBudgetIsTheEnginesRule) {
+  // The budget rule is the engine's (engine::CheckBudget, through engine::ValidateJob): the job
+  // file's rules leave it alone.
+  auto spec = ParseJobSpec("method: METHOD_PISTACCHIO scenario: \"herding-c2\" budget: 1000000001",
                            "job");
   ASSERT_TRUE(spec.ok()) << spec.status();
-  EXPECT_EQ(spec->budget(), kMaxJobBudget);
+  EXPECT_EQ(spec->budget(), 1000000001);
+}
+
+TEST(JobSpecTest, TargetRunnerJobsKeepTheirInstanceLines) {
+  proto::JobSpec spec;
+  spec.set_method(proto::METHOD_IRACE);
+  spec.set_budget(100);
+  spec.mutable_engine()->add_instances("instances/a.txt --size 3");
+  spec.mutable_engine()->add_instances("\xe9t\xe9");  // Latin-1, as an irace user's file may be
+  EXPECT_TRUE(ValidateJobSpec(spec, EvaluatedBy::kTargetRunner).ok());
+  // The same job for the simulator: its instances must be scenarios, its texts UTF-8.
+  const absl::Status simulated = ValidateJobSpec(spec);
+  EXPECT_NE(simulated.message().find("engine.instances[1]: not valid UTF-8"), std::string_view::npos)
+      << simulated;
+  spec.mutable_engine()->mutable_instances()->RemoveLast();
+  EXPECT_NE(ValidateJobSpec(spec).message().find("engine.instances[0]"), std::string_view::npos);
+  // The job's own rules still hold.
+  spec.mutable_engine()->set_method(proto::METHOD_EVOCMY);
+  EXPECT_NE(ValidateJobSpec(spec, EvaluatedBy::kTargetRunner).message().find("engine.method"),
+            std::string_view::npos);
 }
 
 TEST(JobSpecTest, SettingsTheSimulatorAcceptsAreAccepted) {

@@ -75,6 +75,24 @@ TEST(CliInputTest, InvalidUtf8InAJobNameIsOneLineNamingTheField) {
   EXPECT_THAT(r.output, Not(HasSubstr("libprotobuf")));
 }
 
+TEST(CliInputTest, ABudgetTheEnginesRefuseIsRefusedBeforeAnyMaster) {
+  const std::string dir = TempDir("budget");
+  for (const std::string budget : {"budget: 0", "budget: 1000000001",
+                                    "budget: 5 engine { budget: 1000000001 }"}) {
+    const std::string job = WriteFile(
+        dir + "/budget.txtpb", "method: METHOD_EVOCMY\nscenario: \"herding-c2\"\n" + budget + "\n");
+    for (const std::string& command : {"submit " + job + " --timeout-ms 200", "run " + job}) {
+      const CommandResult r = RunCli(command);
+      ExpectOneLineRefusal(r);
+      EXPECT_THAT(r.output, HasSubstr(dir + "/budget.txtpb: "));
+      EXPECT_THAT(r.output, HasSubstr(budget == "budget: 0" ? "budget: must be > 0, got 0"
+                                                            : "must be at most 1000000000"))
+          << command << budget;
+      EXPECT_THAT(r.output, Not(HasSubstr("is it running")));
+    }
+  }
+}
+
 TEST(CliInputTest, EvaluateRefusesANonNumericConfigurationId) {
   const CommandResult r = RunCli("evaluate abc 1 5 herding-c2 rwalk");
   ExpectOneLineRefusal(r);

@@ -40,19 +40,19 @@ void Advance(Engine& engine, int batches) {
 
 TEST(BudgetBoundTest, AnEngineAtTheBudgetCapPlansABoundedNumberOfRows) {
   for (int min_survivors : {0, 1}) {  // 0: derived; 1: the most rows per budget
-    auto engine = CreateEngineForJob(Pistacchio(kMaxJobBudget, min_survivors));
+    auto engine = CreateEngineForJob(Pistacchio(kMaxBudget, min_survivors));
     ASSERT_TRUE(engine.ok()) << engine.status();
     auto race = InspectRace(**engine);
     ASSERT_TRUE(race.has_value());
     EXPECT_LE(race->planned_rows, kRowsAtOnce) << "min_survivors " << min_survivors;
     // The first batch is the first race's N_1 (at most 1024 configurations, SPEC 6).
     EXPECT_EQ((*engine)->TakeReadyTasks().size(), 1024u);
-    EXPECT_EQ((*engine)->GetProgress().budget, kMaxJobBudget);
+    EXPECT_EQ((*engine)->GetProgress().budget, kMaxBudget);
   }
 }
 
 TEST(BudgetBoundTest, AdvancingAtTheCapKeepsThePlanBounded) {
-  auto engine = CreateEngineForJob(Pistacchio(kMaxJobBudget, 0));
+  auto engine = CreateEngineForJob(Pistacchio(kMaxBudget, 0));
   ASSERT_TRUE(engine.ok()) << engine.status();
   Advance(**engine, 5);
   auto race = InspectRace(**engine);
@@ -92,7 +92,7 @@ TEST(BudgetBoundTest, EnginesRefuseABudgetAboveTheCap) {
 }
 
 TEST(BudgetBoundTest, ExtremeFRaceOptionsAreRefusedWithoutOverflow) {
-  proto::JobSpec spec = Pistacchio(kMaxJobBudget, 0);
+  proto::JobSpec spec = Pistacchio(kMaxBudget, 0);
   auto* f = spec.mutable_engine()->mutable_frace();
   f->set_iterations(2147483647);
   f->set_min_survivors(2147483647);
@@ -104,7 +104,7 @@ TEST(BudgetBoundTest, ExtremeFRaceOptionsAreRefusedWithoutOverflow) {
 }
 
 TEST(BudgetBoundTest, AnEvoCMYGenerationIsBounded) {
-  proto::JobSpec spec = Pistacchio(kMaxJobBudget, 0);
+  proto::JobSpec spec = Pistacchio(kMaxBudget, 0);
   spec.set_method(proto::METHOD_EVOCMY);
   spec.mutable_engine()->clear_frace();
   auto* ev = spec.mutable_engine()->mutable_evolution();

@@ -46,9 +46,9 @@ TEST(SweepSpec, BadBudgetsAndAssessmentsAreNamedInOneLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"budgets: [16, 8]", "s.txtpb: budgets must be strictly increasing: 8 follows 16"},
       {"budgets: [8, 8]", "s.txtpb: budgets must be strictly increasing: 8 follows 8"},
-      {"budgets: [0, 8]", "s.txtpb: budgets: 0 is not in 1..1000000000"},
-      {"budgets: [-3]", "s.txtpb: budgets: -3 is not in 1..1000000000"},
-      {"budgets: [1000000001]", "s.txtpb: budgets: 1000000001 is not in 1..1000000000"},
+      {"budgets: [0, 8]", "s.txtpb: budgets: must be > 0, got 0"},
+      {"budgets: [-3]", "s.txtpb: budgets: must be > 0, got -3"},
+      {"budgets: [1000000001]", "s.txtpb: budgets: must be at most 1000000000, got 1000000001"},
       {"budget: 8 budgets: [16]", "s.txtpb: set budget or budgets, not both"},
       {"budgets: [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17]", "s.txtpb: budgets: at most 16 budgets, got 17"},
       {"assessments_per_design: -1", "s.txtpb: assessments_per_design must be in 1..100"},
@@ -138,7 +138,7 @@ TEST(SweepRun, ABudgetAnEngineRefusesStopsTheExperimentBeforeAnyWork) {
   const auto dir = testing::TempFolder("sweep-refused") / "out";
   auto run = RunExperiment(*e, dir.string(), RunOptions{});
   ASSERT_FALSE(run.ok());
-  EXPECT_EQ(std::string(run.status().message()).rfind("pistacchio at budget 30: budget: 30 is too small", 0), 0u)
+  EXPECT_EQ(std::string(run.status().message()).rfind("pistacchio at budget 30: engine: budget: 30 is too small", 0), 0u)
       << run.status();
   EXPECT_FALSE(std::filesystem::exists(dir));
 }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gtest/gtest.h"
+#include "shepherd/engine/engine.h"
 #include "shepherd/job/job_spec.h"
 #include "test_util.h"
 
@@ -32,7 +33,7 @@ TEST(HugeBudgetTest, AJobAtTheBudgetCapLeavesOtherClientsServed) {
   // The submit builds the engine on the master's loop; it runs on its own client and thread.
   auto submitted = std::async(std::launch::async, [&] {
     Client submitter(master.endpoint(), 30000);
-    return submitter.Submit(PistacchioJob(kMaxJobBudget));
+    return submitter.Submit(PistacchioJob(engine::kMaxBudget));
   });
   std::this_thread::sleep_for(100ms);  // the submit reaches the master first
   Client other(master.endpoint(), 10000);
@@ -49,7 +50,7 @@ TEST(HugeBudgetTest, AJobAtTheBudgetCapLeavesOtherClientsServed) {
   auto status = other.Status(reply->job_id());
   ASSERT_TRUE(status.ok()) << status.status();
   EXPECT_EQ(status->state(), proto::JOB_QUEUED);  // open, and no worker has taken it
-  EXPECT_EQ(status->budget(), kMaxJobBudget);
+  EXPECT_EQ(status->budget(), engine::kMaxBudget);
 
   // Above the cap: refused with one line naming the field; the master keeps serving.
   Client third(master.endpoint(), 10000);

@@ -19,6 +19,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/engine/job_config.h"
 #include "shepherd/eval/evaluate.h"
 #include "shepherd/experiment/master_client.h"
 #include "shepherd/report/results.h"
@@ -246,8 +247,8 @@ absl::StatusOr<std::vector<AssessmentRow>> Runner::Assess(const PlannedRun& run,
 
 absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
                                    std::vector<EvaluationRow>& rows) {
-  const proto::EngineConfig config = EngineConfigFor(e_, run);
-  auto engine = engine::CreateEngine(config);
+  const proto::JobSpec job = JobSpecFor(e_, run);
+  auto engine = engine::CreateEngineForJob(job);
   if (!engine.ok()) return engine.status();
   std::mutex mu;
   std::map<std::uint64_t, EvaluationRow> recorded;  // by task id: the table is in task order
@@ -284,7 +285,7 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   for (auto& [id, row] : recorded) rows.push_back(std::move(row));
   summary_.simulations += static_cast<std::int64_t>(rows.size());
   design.seed = run.run_seed;
-  design.engine_seed = config.seed();
+  design.engine_seed = engine::EngineConfigForJob(job).seed();
   design.budget = run.budget;
   design.evaluations = static_cast<std::int64_t>(rows.size());
   design.estimated_cost = best->estimated_cost;
@@ -337,7 +338,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
   std::set<std::pair<Method, std::int64_t>> checked;
   for (const PlannedRun& run : plan) {
     if (!IsAutomatic(run.method) || !checked.insert({run.method, run.budget}).second) continue;
-    auto engine = engine::CreateEngine(EngineConfigFor(e_, run));
+    auto engine = engine::CreateEngineForJob(JobSpecFor(e_, run));
     if (!engine.ok()) {
       return absl::InvalidArgumentError(absl::StrCat(MethodName(run.method), " at budget ", run.budget,
                                                      ": ", engine.status().message()));

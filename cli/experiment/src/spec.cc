@@ -9,6 +9,7 @@
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
+#include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/job/job_spec.h"
 #include "shepherd/job/settings_proto.h"
@@ -65,8 +66,8 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
     }
     for (int i = 0; i < spec.budgets_size(); ++i) {
       const std::int64_t b = spec.budgets(i);
-      if (b < 1 || b > kMaxJobBudget) {
-        return bad(absl::StrCat("budgets: ", b, " is not in 1..", kMaxJobBudget));
+      if (absl::Status valid = engine::CheckBudget(b, "budgets"); !valid.ok()) {
+        return bad(std::string(valid.message()));
       }
       if (i > 0 && b <= spec.budgets(i - 1)) {
         return bad(absl::StrCat("budgets must be strictly increasing: ", b, " follows ", spec.budgets(i - 1)));

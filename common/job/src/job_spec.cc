@@ -30,8 +30,11 @@ absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path) {
   return ParseJobSpec(*text, path);
 }
 
-absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
-  if (absl::Status utf8 = ValidateUtf8Fields(spec); !utf8.ok()) return utf8;
+absl::Status ValidateJobSpec(const proto::JobSpec& spec, EvaluatedBy evaluated_by) {
+  const bool simulated = evaluated_by == EvaluatedBy::kSimulator;
+  if (simulated) {
+    if (absl::Status utf8 = ValidateUtf8Fields(spec); !utf8.ok()) return utf8;
+  }
   if (spec.method() == proto::METHOD_UNSPECIFIED) {
     return absl::InvalidArgumentError(
         "method: missing (METHOD_PISTACCHIO, METHOD_EVOCMY or METHOD_IRACE)");
@@ -51,28 +54,18 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
       return absl::InvalidArgumentError(absl::StrCat("scenario: ", scenario.status().message()));
     }
   }
-  for (int i = 0; i < engine.instances_size(); ++i) {
+  for (int i = 0; simulated && i < engine.instances_size(); ++i) {
     auto scenario = shepherd::ParseScenario(engine.instances(i));
     if (!scenario.ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("engine.instances[", i, "]: ", scenario.status().message()));
     }
   }
-  if (spec.budget() <= 0 && engine.budget() <= 0) {
-    return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
-  }
-  if (spec.budget() > kMaxJobBudget) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", spec.budget()));
-  }
-  if (engine.budget() > kMaxJobBudget) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("engine.budget: must be at most ", kMaxJobBudget, ", got ", engine.budget()));
-  }
   const SimulationSettings settings = SimulationSettingsFromProto(spec.simulation());
   if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
   // The robots must fit the start disc of every scenario the job evaluates on.
-  std::vector<std::string> scenarios(engine.instances().begin(), engine.instances().end());
+  std::vector<std::string> scenarios;
+  if (simulated) scenarios.assign(engine.instances().begin(), engine.instances().end());
   if (!spec.scenario().empty()) scenarios.insert(scenarios.begin(), spec.scenario());
   for (const std::string& name : scenarios) {
     const Mission mission = ParseScenario(name)->mission;  // parsed above

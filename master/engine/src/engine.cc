@@ -1,28 +1,35 @@
-// CreateEngine / ValidateEngineConfig / RestoreEngine: dispatch on the method.
+// CreateEngine / ValidateEngineConfig / RestoreEngine / EvaluationsPerStep: dispatch on the
+// method; CheckBudget, the one budget rule.
 #include "shepherd/engine/engine.h"
+
+#include <algorithm>
 
 #include "absl/strings/str_cat.h"
 #include "engine_internal.h"
-#include "shepherd/job/job_spec.h"
 
 namespace shepherd::engine {
 
-namespace {
-
-// The one budget bound (kMaxJobBudget, common/job): what keeps an engine's size bounded.
-absl::Status CheckBudgetBound(const proto::EngineConfig& config) {
-  if (config.budget() > kMaxJobBudget) {
+absl::Status CheckBudget(std::int64_t budget, std::string_view field_name) {
+  const absl::string_view field(field_name.data(), field_name.size());
+  if (budget <= 0) {
+    return absl::InvalidArgumentError(absl::StrCat(field, ": must be > 0, got ", budget));
+  }
+  if (budget > kMaxBudget) {
     return absl::InvalidArgumentError(
-        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", config.budget()));
+        absl::StrCat(field, ": must be at most ", kMaxBudget, ", got ", budget));
   }
   return absl::OkStatus();
 }
 
-}  // namespace
+std::int64_t EvaluationsPerStep(const proto::EngineConfig& config) {
+  const std::int64_t step = config.method() == proto::METHOD_EVOCMY
+                                ? EvolutionEvaluationsPerStep(config)
+                                : FRaceEvaluationsPerStep(config);
+  return std::min<std::int64_t>(step, std::max<std::int64_t>(config.budget(), 0));
+}
 
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& config) {
-  if (config.budget() <= 0) return absl::InvalidArgumentError("budget must be positive");
-  if (absl::Status s = CheckBudgetBound(config); !s.ok()) return s;
+  if (absl::Status s = CheckBudget(config.budget()); !s.ok()) return s;
   switch (config.method()) {
     case proto::METHOD_EVOCMY:
       return CreateEvolutionEngine(config);
@@ -44,7 +51,9 @@ absl::StatusOr<std::unique_ptr<Engine>> RestoreEngine(const proto::EngineState& 
         absl::StrCat("engine state: format_version ", state.format_version(), ", expected ",
                      kStateFormatVersion));
   }
-  if (absl::Status s = CheckBudgetBound(state.config()); !s.ok()) return s;
+  if (absl::Status s = CheckBudget(state.config().budget(), "engine state: budget"); !s.ok()) {
+    return s;
+  }
   switch (state.config().method()) {
     case proto::METHOD_EVOCMY:
       return RestoreEvolutionEngine(state);

@@ -18,6 +18,10 @@
 namespace shepherd::engine {
 namespace {
 
+// The defaults of a job that leaves them unset (SPEC: the paper's EvoCMY).
+constexpr int kDefaultPopulation = 100;
+constexpr int kDefaultElites = 20;
+constexpr int kDefaultSeedsPerGeneration = 10;
 constexpr int kMaxPopulation = 2000;  // breeding a generation stays well under 50 ms (docs/service.md)
 constexpr int kMaxSeedsPerGeneration = 1000;
 constexpr std::int64_t kMaxGenerationTasks = 100000;
@@ -28,6 +32,13 @@ constexpr double kWeightLimit = kEvoWeightBound;
 // The mutation treats the last 20% of the genome differently; 20% of 192 is 38.4 weights,
 // we take the last 38 (indexes 154..191).
 constexpr int kTailStart = kGenomeSize - kGenomeSize / 5;
+
+int PopulationOf(const proto::EvolutionOptions& ev) {
+  return ev.population() > 0 ? ev.population() : kDefaultPopulation;
+}
+int SeedsPerGenerationOf(const proto::EvolutionOptions& ev) {
+  return ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : kDefaultSeedsPerGeneration;
+}
 
 // The genome line of a stored individual (common/genome_text.h).
 std::string GenomeLine(const google::protobuf::RepeatedField<double>& weights) {
@@ -40,9 +51,9 @@ class EvolutionEngine : public Engine {
 
   absl::Status Init() {
     const auto& ev = config_.evolution();
-    population_size_ = ev.population() > 0 ? ev.population() : 100;
-    elites_ = ev.elites() > 0 ? ev.elites() : 20;
-    seeds_per_generation_ = ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : 10;
+    population_size_ = PopulationOf(ev);
+    elites_ = ev.elites() > 0 ? ev.elites() : kDefaultElites;
+    seeds_per_generation_ = SeedsPerGenerationOf(ev);
     if (ev.population() < 0 || ev.elites() < 0 || ev.seeds_per_generation() < 0) {
       return absl::InvalidArgumentError("evolution: population, elites and seeds_per_generation must be >= 0");
     }
@@ -303,7 +314,8 @@ class EvolutionEngine : public Engine {
   }
 
   proto::EngineConfig config_;
-  int population_size_ = 100, elites_ = 20, seeds_per_generation_ = 10;
+  int population_size_ = kDefaultPopulation, elites_ = kDefaultElites,
+      seeds_per_generation_ = kDefaultSeedsPerGeneration;
   proto::EvolutionState state_;
   // Genome lines of the current population by individual id; derived from state_, not saved.
   mutable std::unordered_map<std::uint64_t, std::string> genome_cache_;
@@ -314,6 +326,10 @@ class EvolutionEngine : public Engine {
 };
 
 }  // namespace
+
+std::int64_t EvolutionEvaluationsPerStep(const proto::EngineConfig& config) {
+  return std::int64_t{PopulationOf(config.evolution())} * SeedsPerGenerationOf(config.evolution());
+}
 
 absl::StatusOr<std::unique_ptr<Engine>> CreateEvolutionEngine(const proto::EngineConfig& config) {
   auto engine = std::make_unique<EvolutionEngine>(config);

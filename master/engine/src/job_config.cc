@@ -19,9 +19,18 @@ proto::EngineConfig EngineConfigForJob(const proto::JobSpec& spec) {
   return config;
 }
 
+absl::Status CheckJobBudget(const proto::JobSpec& spec) {
+  if (spec.engine().budget() <= 0) return CheckBudget(spec.budget(), "budget");
+  if (absl::Status s = CheckBudget(spec.engine().budget(), "engine.budget"); !s.ok()) return s;
+  if (spec.budget() > kMaxBudget) return CheckBudget(spec.budget(), "budget");
+  return absl::OkStatus();
+}
+
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngineForJob(const proto::JobSpec& spec,
-                                                           const EngineCreator& create) {
-  if (absl::Status s = ValidateJobSpec(spec); !s.ok()) return s;
+                                                           const EngineCreator& create,
+                                                           EvaluatedBy evaluated_by) {
+  if (absl::Status s = ValidateJobSpec(spec, evaluated_by); !s.ok()) return s;
+  if (absl::Status s = CheckJobBudget(spec); !s.ok()) return s;
   auto engine = create(EngineConfigForJob(spec));
   if (!engine.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("engine: ", engine.status().message()));

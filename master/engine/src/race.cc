@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "engine_internal.h"
 #include "shepherd/common/statistics.h"
 #include "shepherd/engine/elimination.h"
 
@@ -315,6 +316,15 @@ int Race::RowsWithResults(const std::vector<Candidate>& candidates) const {
     }
   }
   return rows;
+}
+
+// The first race's first test: max_configurations candidates on first_test instances, the
+// options' defaults (FRaceOptions) for the fields left unset.
+std::int64_t FRaceEvaluationsPerStep(const proto::EngineConfig& config) {
+  const FRaceOptions defaults;
+  const auto& f = config.frace();
+  return std::int64_t{f.max_configurations() > 0 ? f.max_configurations() : defaults.max_configurations} *
+         (f.first_test() > 0 ? f.first_test() : defaults.first_test);
 }
 
 }  // namespace shepherd::engine

@@ -4,6 +4,7 @@
 
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
+#include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/wire/wire.h"
 #include "spdlog/spdlog.h"
@@ -34,20 +35,6 @@ std::string PeerName(const zmq::message_t& frame, const std::string& routing_id)
 
 std::string PeerRoleOf(const zmq::message_t& frame) {
   return MessageProperty(frame, kRoleProperty);
-}
-
-std::int64_t EvaluationsPerStep(const proto::EngineConfig& config) {
-  std::int64_t step = 0;
-  if (config.method() == proto::METHOD_EVOCMY) {
-    const auto& ev = config.evolution();
-    step = std::int64_t{ev.population() > 0 ? ev.population() : 100} *
-           (ev.seeds_per_generation() > 0 ? ev.seeds_per_generation() : 10);
-  } else {
-    const auto& f = config.frace();
-    step = std::int64_t{f.max_configurations() > 0 ? f.max_configurations() : 1024} *
-           (f.first_test() > 0 ? f.first_test() : 5);
-  }
-  return std::min<std::int64_t>(step, std::max<std::int64_t>(config.budget(), 0));
 }
 
 std::optional<proto::Envelope> AccessPolicy::RoleRefusal(const std::string& role,
@@ -101,7 +88,7 @@ std::optional<proto::Envelope> AccessPolicy::JobLimitRefusal(const proto::JobSpe
     why = absl::StrCat("the master has ", open, " open jobs, its limit (--max-open-jobs ",
                        options_.max_open_jobs, "); try again when one has finished");
   } else if (options_.max_evaluations_per_job > 0) {
-    const std::int64_t step = EvaluationsPerStep(engine::EngineConfigForJob(spec));
+    const std::int64_t step = engine::EvaluationsPerStep(engine::EngineConfigForJob(spec));
     if (step > options_.max_evaluations_per_job) {
       why = absl::StrCat("one step of this job's engine holds up to ", step,
                          " evaluations, more than a job may hold in the master "

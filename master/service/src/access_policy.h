@@ -27,10 +27,6 @@ std::string PeerName(const zmq::message_t& frame, const std::string& routing_id)
 // "" without CURVE.
 std::string PeerRoleOf(const zmq::message_t& frame);
 
-// The most evaluations one step of the job's engine can hand out at once, as far as its
-// configuration tells (EvoCMY: a generation; F-race: the first race step at most), capped by
-// the budget.
-std::int64_t EvaluationsPerStep(const proto::EngineConfig& config);
 
 class AccessPolicy {
  public:

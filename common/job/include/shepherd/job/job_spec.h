@@ -13,12 +13,8 @@
 
 namespace shepherd {
 
-// The largest budget a job (spec.budget or engine.budget) may ask for: 10^9 evaluations, four
-// orders of magnitude above the paper's 10^5 a run. Above it a job is refused at submit; the
-// engines refuse it too (engine::CreateEngine), so no budget makes one grow without bound.
-inline constexpr std::int64_t kMaxJobBudget = 1'000'000'000;
-
-// Parses job-file text and validates it (ValidateJobSpec). Errors name `source_name`, the line
+// Parses job-file text and validates it (ValidateJobSpec: the job's rules; the engine's, the
+// budget among them, are engine::ValidateJob's). Errors name `source_name`, the line
 // and the column ("quick.txtpb:3:5: Message type ... has no field named ..."), or the invalid
 // field.
 absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_view source_name);
@@ -26,12 +22,13 @@ absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_v
 // missing, unreadable or too long file (named), or as ParseJobSpec.
 absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path);
 
-// Checks what the simulator and the job's meaning need: text fields in UTF-8; a method; a scenario or
-// engine.instances, each a valid scenario name (the simulator runs nothing else); engine.method
-// unset or equal to method; budget in [1, kMaxJobBudget] (here or in engine); simulation settings within
-// ValidateSimulationSettings' bounds (common/simulation_settings.h). It does not run the
-// engine's own checks (engine::ValidateJob does both). Error: InvalidArgument, one line
-// naming the field ("simulation.physics_substeps must be in [1, 100], got 1000").
-absl::Status ValidateJobSpec(const proto::JobSpec& spec);
+// What evaluates a job's tasks: the simulator (a master's job, `shepherd design`, `run`,
+// experiments), so its scenario and engine.instances are scenarios; or a target runner
+// (`shepherd tune`), so its instances are lines of an irace instances file and its texts the
+// user's files as they are (such a job never goes on the wire), which no rule here checks.
+enum class EvaluatedBy { kSimulator, kTargetRunner };
+
+absl::Status ValidateJobSpec(const proto::JobSpec& spec,
+                             EvaluatedBy evaluated_by = EvaluatedBy::kSimulator);
 
 }  // namespace shepherd

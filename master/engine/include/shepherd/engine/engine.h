@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -77,6 +78,22 @@ class Engine {
   virtual std::optional<Design> BestDesign() const = 0;
   virtual proto::EngineState SaveState() const = 0;
 };
+
+// The largest budget an engine accepts: 10^9 evaluations, four orders of magnitude above the
+// paper's 10^5 a run, so that no budget makes an engine grow without bound.
+inline constexpr std::int64_t kMaxBudget = 1'000'000'000;
+
+// The one budget rule, for every way of asking for a budget (a job's budget and engine.budget,
+// `shepherd design --budget`, `shepherd tune --budget`, an experiment's budgets, a saved
+// state): OK when `budget` is in [1, kMaxBudget], else InvalidArgument naming `field`
+// ("budget: must be > 0, got 0", "budget: must be at most 1000000000, got 1000000001").
+absl::Status CheckBudget(std::int64_t budget, std::string_view field = "budget");
+
+// The most evaluations one step of the engine of `config` asks for at once, from the engines'
+// own defaults for the fields left unset: a generation (EvoCMY: population x
+// seeds_per_generation, 100 x 10 by default), or the first race's first test (F-race:
+// max_configurations x first_test, 1024 x 5 by default); never more than the budget.
+std::int64_t EvaluationsPerStep(const proto::EngineConfig& config);
 
 // A new engine for `config` (see engine.proto). Error: an invalid configuration, named.
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngine(const proto::EngineConfig& config);
