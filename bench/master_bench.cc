@@ -485,10 +485,10 @@ void Store() {
   for (int batch : {1, 16, 256}) {
     const int n = 4096;
     const auto start = std::chrono::steady_clock::now();
-    std::vector<service::EvaluationRecord> records(batch);
+    std::vector<shepherd::EvaluationRecord> records(batch);
     for (int i = 0; i < n; i += batch) {
       for (int k = 0; k < batch; ++k) {
-        service::EvaluationRecord& r = records[k];
+        shepherd::EvaluationRecord& r = records[k];
         r.job_id = static_cast<std::uint64_t>(batch);
         r.evaluation_id = static_cast<std::uint64_t>(i + k);
         r.candidate = r.evaluation_id / 10;

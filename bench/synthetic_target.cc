@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 
+#include "shepherd/common/fnv1a.h"
 #include "shepherd/common/rng.h"
 #include "shepherd/common/seeds.h"
 
@@ -128,8 +129,7 @@ int main(int argc, char** argv) {
   // that grows with its cost, so that ranks on one instance are noisy and racing matters.
   std::string text;
   for (int i = 5; i < argc; ++i) text += std::string(argv[i]) + " ";
-  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a of the switches
-  for (unsigned char ch : text) hash = (hash ^ ch) * 0x100000001b3ULL;
+  const std::uint64_t hash = shepherd::Fnv1a(text);  // of the switches
   shepherd::Rng shared(shepherd::DeriveSeed(seed, "synthetic", static_cast<std::uint64_t>(k)));
   shepherd::Rng own(shepherd::DeriveSeed(seed, "configuration", hash));
   const double cost = q * (1.0 + 0.2 * k) + k + shared.Normal(0.0, 1.0) + own.Normal(0.0, 0.5 + 0.2 * q);

@@ -12,9 +12,11 @@
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/experiment/spec.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/local/local_runner.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/report/method.h"
 
 namespace shepherd::cli {
 namespace {
@@ -29,15 +31,19 @@ struct DesignOptions {
   std::string svg_path;  // --svg: the FSM drawn (Graphviz in-process)
 };
 
-void RunDesign(const DesignOptions& o) {
-  proto::JobSpec job;  // the run as a job, so that `shepherd submit` of it runs the same engine
-  if (o.method == "pistacchio") {
-    job.set_method(proto::METHOD_PISTACCHIO);
-  } else if (o.method == "evocmy") {
-    job.set_method(proto::METHOD_EVOCMY);
-  } else {
-    ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
+// --method, by the one parser of method names (experiment::ParseMethod): an automatic one.
+experiment::Method DesignMethodOrExit(const std::string& name) {
+  auto method = experiment::ParseMethod(name);
+  if (!method.ok() || !experiment::IsAutomatic(*method)) {
+    ExitWithError("--method: '" + name + "' is not pistacchio or evocmy");
   }
+  return *method;
+}
+
+void RunDesign(const DesignOptions& o) {
+  const experiment::Method method = DesignMethodOrExit(o.method);
+  proto::JobSpec job;  // the run as a job, so that `shepherd submit` of it runs the same engine
+  job.set_method(experiment::JobMethod(method));
   auto scenario = shepherd::ParseScenario(o.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (absl::Status b = engine::CheckBudget(o.budget, "--budget"); !b.ok()) ExitWithError(b);
@@ -55,7 +61,7 @@ void RunDesign(const DesignOptions& o) {
     last_iteration = p.iteration;
     last_reported = p.results;
     std::fprintf(stderr, "design: %s %d, %" PRId64 "/%" PRId64 " simulations",
-                 o.method == "evocmy" ? "generation" : "iteration", p.iteration, p.results, p.budget);
+                 method == experiment::Method::kEvoCmy ? "generation" : "iteration", p.iteration, p.results, p.budget);
     if (p.best) std::fprintf(stderr, ", best mean cost %.6g", p.best->estimated_cost);
     std::fprintf(stderr, "\n");
   };
@@ -103,10 +109,11 @@ void AddDesignCommand(CLI::App& app) {
                   "also draw a Pistacchio design as a state machine in SVG to FILE ('-': stdout; "
                   "Graphviz's library, no `dot` needed)");
   cmd->callback([options] {
-    if (!options->dot_path.empty() && options->method != "pistacchio") {
+    const bool fsm = DesignMethodOrExit(options->method) == experiment::Method::kPistacchio;
+    if (!options->dot_path.empty() && !fsm) {
       ExitWithError("--dot: only a Pistacchio design is a finite-state machine");
     }
-    if (!options->svg_path.empty() && options->method != "pistacchio") {
+    if (!options->svg_path.empty() && !fsm) {
       ExitWithError("--svg: only a Pistacchio design is a finite-state machine");
     }
     RunDesign(*options);

@@ -10,16 +10,12 @@
 namespace shepherd::cli {
 
 void AddJobsCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("jobs", "List the master's jobs");
-  auto options = std::make_shared<ServiceOptions>();
   auto last = std::make_shared<int>(0);
-  cmd->add_option("--last", *last, "only the N most recent jobs (default: all)")
-      ->check(command_line::NonNegativeInteger());
-  AddServiceOptions(cmd, options.get());
-  cmd->callback([options, last] {
-    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    const proto::ListJobsReply jobs = ValueOrExit(client.Jobs(static_cast<std::size_t>(*last)));
-    if (options->json) {
+  CLI::App* cmd = AddClientCommand(app, "jobs", "List the master's jobs", JobArgument::kNone, "",
+                                   [last](const ClientCall& call) {
+    const proto::ListJobsReply jobs =
+        ValueOrExit(call.client.Jobs(static_cast<std::size_t>(*last)));
+    if (call.options.json) {
       std::cout << ToJson(jobs) << std::endl;
       return;
     }
@@ -33,6 +29,8 @@ void AddJobsCommand(CLI::App& app) {
           j.owner().empty() ? "-" : j.owner());
     }
   });
+  cmd->add_option("--last", *last, "only the N most recent jobs (default: all)")
+      ->check(command_line::NonNegativeInteger());
 }
 
 }  // namespace shepherd::cli

@@ -31,6 +31,24 @@ void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
   AddCurveOptions(command, &options->curve_master_key, &options->curve_key);
 }
 
+CLI::App* AddClientCommand(CLI::App& app, const std::string& name, const std::string& description,
+                           JobArgument job, const std::string& job_help,
+                           std::function<void(const ClientCall&)> action) {
+  CLI::App* cmd = app.add_subcommand(name, description);
+  auto options = std::make_shared<ServiceOptions>();
+  auto job_id = std::make_shared<std::uint64_t>(0);
+  if (job != JobArgument::kNone) {
+    CLI::Option* argument = AddJobArgument(cmd, job_id.get(), job_help);
+    if (job == JobArgument::kRequired) argument->required();
+  }
+  AddServiceOptions(cmd, options.get());
+  cmd->callback([options, job_id, action = std::move(action)] {
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    action(ClientCall{client, *options, *job_id});
+  });
+  return cmd;
+}
+
 proto::JobSpec LoadJobOrExit(const std::string& path) {
   auto spec = shepherd::LoadJobSpecFile(path);
   if (!spec.ok()) ExitWithError(spec.status());

@@ -1,9 +1,10 @@
 // What the service's subcommands (submit, jobs, status, watch, result, cancel, workers, run)
-// share: the --master/--json/--timeout/--curve-* options, a client, JSON output and the
-// progress bar.
+// share: the --master/--json/--timeout/--curve-* options, the client commands' skeleton, JSON
+// output and the progress bar.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "CLI/CLI.hpp"
@@ -23,6 +24,25 @@ struct ServiceOptions {
 
 // Adds --master, --json, --timeout-ms, --curve-master-key and --curve-key to `command`.
 void AddServiceOptions(CLI::App* command, ServiceOptions* options);
+// What a client command's action is given: a client of the master the options name (with
+// their CURVE keys), the options (--json), and the JOB argument (0: none given, or the command
+// takes none).
+struct ClientCall {
+  client::Client& client;
+  const ServiceOptions& options;
+  std::uint64_t job = 0;
+};
+enum class JobArgument { kNone, kRequired, kOptional };
+
+// The skeleton of the client commands (cancel, status, result, watch, jobs, workers): the
+// subcommand `name` with a JOB argument (`job`, described by `job_help`), the service options,
+// and a callback that connects a client (a bad key file: one line, exit 1) and runs `action`.
+// Returns the subcommand, for the command's own options (the action reads them through what
+// it captured).
+CLI::App* AddClientCommand(CLI::App& app, const std::string& name, const std::string& description,
+                           JobArgument job, const std::string& job_help,
+                           std::function<void(const ClientCall&)> action);
+
 // Adds only --curve-master-key and --curve-key (SHEPHERD_CURVE_MASTER_KEY / SHEPHERD_CURVE_KEY
 // in the environment when not given).
 void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::string* curve_key);

@@ -1,6 +1,5 @@
 // shepherd status JOB: one job's state and progress.
 #include <iostream>
-#include <memory>
 
 #include "absl/strings/str_format.h"
 #include "cli_util.h"
@@ -10,15 +9,10 @@
 namespace shepherd::cli {
 
 void AddStatusCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("status", "Show a job's state and progress");
-  auto options = std::make_shared<ServiceOptions>();
-  auto job = std::make_shared<std::uint64_t>(0);
-  AddJobArgument(cmd, job.get(), "job id")->required();
-  AddServiceOptions(cmd, options.get());
-  cmd->callback([options, job] {
-    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    const proto::JobStatus s = ValueOrExit(client.Status(*job));
-    if (options->json) {
+  AddClientCommand(app, "status", "Show a job's state and progress", JobArgument::kRequired,
+                   "job id", [](const ClientCall& call) {
+    const proto::JobStatus s = ValueOrExit(call.client.Status(call.job));
+    if (call.options.json) {
       std::cout << ToJson(s) << std::endl;
       return;
     }

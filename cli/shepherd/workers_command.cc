@@ -1,6 +1,5 @@
 // shepherd workers: the master's live workers.
 #include <iostream>
-#include <memory>
 
 #include "absl/strings/str_format.h"
 #include "cli_util.h"
@@ -10,13 +9,10 @@
 namespace shepherd::cli {
 
 void AddWorkersCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("workers", "List the master's live workers");
-  auto options = std::make_shared<ServiceOptions>();
-  AddServiceOptions(cmd, options.get());
-  cmd->callback([options] {
-    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
-    const proto::ListWorkersReply workers = ValueOrExit(client.Workers());
-    if (options->json) {
+  AddClientCommand(app, "workers", "List the master's live workers", JobArgument::kNone, "",
+                   [](const ClientCall& call) {
+    const proto::ListWorkersReply workers = ValueOrExit(call.client.Workers());
+    if (call.options.json) {
       std::cout << ToJson(workers) << std::endl;
       return;
     }

@@ -9,7 +9,7 @@ std::string_view EvaluationsCsvHeader() {
          "wall_seconds\n";
 }
 
-void AppendEvaluationsCsvRow(const EvaluationsCsvRow& r, std::string& out) {
+void AppendEvaluationsCsvRow(const EvaluationRecord& r, std::string& out) {
   absl::StrAppendFormat(&out, "%d,%d,%d,%d,%s,%d,%.17g,%.17g,%s,%.6f\n", r.job_id,
                         r.evaluation_id, r.candidate, r.instance_index, r.instance, r.seed,
                         r.cost, r.score, r.worker, r.wall_seconds);

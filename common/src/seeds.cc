@@ -1,16 +1,13 @@
 #include "shepherd/common/seeds.h"
 
+#include "shepherd/common/fnv1a.h"
 #include "shepherd/common/rng.h"
 
 namespace shepherd {
 
 std::uint64_t DeriveSeed(std::uint64_t parent, std::string_view purpose, std::uint64_t index) {
   // FNV-1a over the purpose, then mixed with the parent and the index.
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : purpose) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
+  const std::uint64_t h = Fnv1a(purpose);
   std::uint64_t x = MixBits(parent ^ MixBits(h));
   x = MixBits(x ^ MixBits(index + 0x632be59bd9b4e019ULL));
   return ClampSeedForExport(x);

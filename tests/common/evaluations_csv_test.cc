@@ -10,10 +10,15 @@ namespace {
 
 TEST(EvaluationsCsvTest, HeaderAndRowsAreTheMastersFormat) {
   std::string csv(EvaluationsCsvHeader());
-  AppendEvaluationsCsvRow({3, 17, 4, 2, "herding-c2", 18446744073709551615ull, 0.1, -1.0 / 3.0,
-                           "node7:12:5", 0.25},
+  AppendEvaluationsCsvRow({.job_id = 3, .evaluation_id = 17, .candidate = 4, .instance_index = 2,
+                           .instance = "herding-c2", .seed = 18446744073709551615ull,
+                           .controller = "--nstates 1", .cost = 0.1, .score = -1.0 / 3.0,
+                           .worker = "node7:12:5", .wall_seconds = 0.25, .finished_unix_ms = 9},
                           csv);
-  AppendEvaluationsCsvRow({3, 18, 4, 0, "aggregation-c3", 0, 2.0, 1e-300, "", 1.0000005},
+  AppendEvaluationsCsvRow({.job_id = 3, .evaluation_id = 18, .candidate = 4, .instance_index = 0,
+                           .instance = "aggregation-c3", .seed = 0, .controller = "", .cost = 2.0,
+                           .score = 1e-300,
+                           .worker = "", .wall_seconds = 1.0000005, .finished_unix_ms = 0},
                           csv);
   EXPECT_EQ(csv,
             "job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,"

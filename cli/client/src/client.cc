@@ -231,8 +231,8 @@ std::string EvaluationsCsv(std::uint64_t job_id, const std::vector<proto::Evalua
   std::string out(EvaluationsCsvHeader());
   for (const proto::EvaluationRow& r : rows) {
     AppendEvaluationsCsvRow({job_id, r.evaluation_id(), r.candidate(), r.instance_index(),
-                             r.instance(), r.seed(), r.cost(), r.score(), r.worker(),
-                             r.wall_seconds()},
+                             r.instance(), r.seed(), /*controller=*/"", r.cost(), r.score(),
+                             r.worker(), r.wall_seconds(), /*finished_unix_ms=*/0},
                             out);
   }
   return out;

@@ -160,11 +160,14 @@ std::vector<PlannedRun> Plan(const Experiment& e) {
   return plan;
 }
 
+proto::Method JobMethod(Method automatic) {
+  return automatic == Method::kPistacchio ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY;
+}
+
 proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   proto::JobSpec job;
   job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(e, run)));
-  job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
-                                                   : proto::METHOD_EVOCMY);
+  job.set_method(JobMethod(run.method));
   job.set_scenario(shepherd::ScenarioName(run.scenario));
   job.set_budget(run.budget);
   job.set_seed(run.run_seed);

@@ -2,20 +2,14 @@
 #include "shepherd/local/local_runner.h"
 
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/common/scenario.h"
 
 namespace shepherd::local {
 
 TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
   return [settings](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
-    auto scenario = shepherd::ParseScenario(task.instance);
-    if (!scenario.ok()) return scenario.status();
-    eval::EvaluationRequest request;
-    request.controller = task.controller;
-    request.scenario = *scenario;
-    request.seed = task.seed;
-    request.settings = settings;
-    auto outcome = eval::Evaluate(request);
+    auto request = eval::MakeEvaluationRequest(task.instance, task.controller, task.seed, settings);
+    if (!request.ok()) return request.status();
+    auto outcome = eval::Evaluate(*request);
     if (!outcome.ok()) return outcome.status();
     engine::EvaluationResult r;
     r.task_id = task.id;

@@ -47,11 +47,16 @@ const std::vector<shepherd::SheepKind>& SheepKinds() {
   return s;
 }
 
-std::string MethodColor(const std::string& method) {
-  if (method == "pistacchio") return "#1f5fbf";
-  if (method == "evocmy") return "#d0451b";
-  if (method == "manual") return "#2a9d3a";
-  return "#7a3fb0";
+MethodPaint PaintOf(const std::string& method) {
+  auto m = ParseMethod(method);
+  if (!m.ok()) return {"#7a3fb0", "#c8d8f0"};
+  switch (*m) {
+    case Method::kRWalk: return {"#7a3fb0", "#404040"};
+    case Method::kManual: return {"#2a9d3a", "#a6a6a6"};
+    case Method::kEvoCmy: return {"#d0451b", "#808080"};
+    case Method::kPistacchio: break;
+  }
+  return {"#1f5fbf", "#ffffff"};
 }
 
 }  // namespace shepherd::experiment

@@ -11,8 +11,14 @@ namespace shepherd::experiment {
 
 // A method's label ("R-Walk", ...) when it is one of the paper's four, else the name itself.
 std::string DisplayLabel(const std::string& method);
-// A method's line colour in the curves (convergence, budget sweep).
-std::string MethodColor(const std::string& method);
+// A method's colours: its line in the curves (convergence, budget sweep) and its box in the
+// box plots (the grey levels of the paper's Fig. 2); methods that are not the paper's four get
+// colours of their own.
+struct MethodPaint {
+  std::string line;
+  std::string box;
+};
+MethodPaint PaintOf(const std::string& method);
 
 std::string MissionTitle(shepherd::Mission m);   // "Aggregation", ...
 std::string SheepTitle(shepherd::SheepKind s);   // "C1 Attraction", ...

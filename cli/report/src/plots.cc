@@ -15,15 +15,6 @@
 namespace shepherd::experiment {
 namespace {
 
-// Grey levels of the paper's Fig. 2, then colours for other methods.
-std::string BoxFill(const std::string& method) {
-  if (method == "rwalk") return "#404040";
-  if (method == "manual") return "#a6a6a6";
-  if (method == "evocmy") return "#808080";
-  if (method == "pistacchio") return "#ffffff";
-  return "#c8d8f0";
-}
-
 constexpr double kCellW = 290, kCellH = 200, kLeft = 70, kTop = 40;
 
 void RowTitle(Svg& svg, size_t row, bool cost) {
@@ -143,7 +134,7 @@ std::string BoxplotsSvg(const ResultsTables& t, const std::vector<std::string>& 
                      {x0, f.Y(s.notch_high)}, {x0, f.Y(s.upper_hinge)}, {x1, f.Y(s.upper_hinge)},
                      {x1, f.Y(s.notch_high)}, {x1 - indent, f.Y(s.median)}, {x1, f.Y(s.notch_low)},
                      {x1, f.Y(s.lower_hinge)}},
-                    absl::StrCat("fill=\"", BoxFill(methods[i]), "\" stroke=\"#000000\""));
+                    absl::StrCat("fill=\"", PaintOf(methods[i]).box, "\" stroke=\"#000000\""));
         svg.Line(x0 + indent, f.Y(s.median), x1 - indent, f.Y(s.median),
                  absl::StrCat("stroke=\"",
                               methods[i] == "rwalk" && s.upper_hinge > s.lower_hinge ? "#ffffff" : "#000000",
@@ -267,7 +258,7 @@ std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves) {
         std::vector<Svg::Point> points;
         for (const auto& [x, y] : curve->points) points.push_back({f.x + f.w * x / xmax, f.Y(y)});
         svg.Polyline(points, absl::StrCat("class=\"curve\" data-method=\"", curve->method, "\" data-run=\"",
-                                          curve->run, "\" fill=\"none\" stroke=\"", MethodColor(curve->method),
+                                          curve->run, "\" fill=\"none\" stroke=\"", PaintOf(curve->method).line,
                                           "\" stroke-opacity=\"0.75\" stroke-width=\"1.3\""));
       }
       svg.EndGroup();
@@ -276,7 +267,7 @@ std::string ConvergenceSvg(const std::vector<ConvergenceCurve>& curves) {
   double lx = kLeft;
   const double ly = svg.height() - 14;
   for (const auto& m : methods) {
-    svg.Line(lx, ly - 4, lx + 24, ly - 4, absl::StrCat("stroke=\"", MethodColor(m), "\" stroke-width=\"2\""));
+    svg.Line(lx, ly - 4, lx + 24, ly - 4, absl::StrCat("stroke=\"", PaintOf(m).line, "\" stroke-width=\"2\""));
     svg.Text(lx + 30, ly, DisplayLabel(m), "font-size=\"11\"");
     lx += 110;
   }

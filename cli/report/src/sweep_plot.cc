@@ -81,18 +81,18 @@ std::string SweepSvg(const SweepScenario& s) {
     if (!*band) continue;
     const CostSpread& c = **band;
     svg.Rect(kLeft, Y(c.q3), kPlotW, std::max(0.5, Y(c.q1) - Y(c.q3)),
-             absl::StrCat("class=\"band\" data-method=\"", method, "\" fill=\"", MethodColor(method),
+             absl::StrCat("class=\"band\" data-method=\"", method, "\" fill=\"", PaintOf(method).line,
                           "\" fill-opacity=\"0.15\" stroke=\"none\""));
     svg.Line(kLeft, Y(c.median), kLeft + kPlotW, Y(c.median),
              absl::StrCat("class=\"band-median\" data-method=\"", method, "\" stroke=\"",
-                          MethodColor(method), "\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\""));
+                          PaintOf(method).line, "\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\""));
   }
   // Methods: side by side around each budget so their bars do not hide each other.
   const double spread = 6;
   for (size_t i = 0; i < s.automatic.size(); ++i) {
     const SweepMethod& m = s.automatic[i];
     const double dx = (static_cast<double>(i) - (s.automatic.size() - 1) / 2.0) * spread;
-    const std::string color = MethodColor(m.method);
+    const std::string color = PaintOf(m.method).line;
     std::vector<Svg::Point> line;
     svg.BeginGroup(absl::StrCat("class=\"sweep-method\" data-method=\"", m.method, "\""));
     for (const SweepPoint& p : m.points) {
@@ -121,7 +121,7 @@ std::string SweepSvg(const SweepScenario& s) {
   double ly = kTop + 8;
   const double lx = kLeft + kPlotW + 14;
   for (const SweepMethod& m : s.automatic) {
-    svg.Line(lx, ly - 4, lx + 20, ly - 4, absl::StrCat("stroke=\"", MethodColor(m.method), "\" stroke-width=\"2\""));
+    svg.Line(lx, ly - 4, lx + 20, ly - 4, absl::StrCat("stroke=\"", PaintOf(m.method).line, "\" stroke-width=\"2\""));
     svg.Text(lx + 26, ly, DisplayLabel(m.method), "font-size=\"11\"");
     ly += 14;
     std::string claim = "never below Manual";
@@ -134,9 +134,9 @@ std::string SweepSvg(const SweepScenario& s) {
   }
   for (const auto& [band, method] : {std::pair{&s.manual, "manual"}, std::pair{&s.rwalk, "rwalk"}}) {
     if (!*band) continue;
-    svg.Rect(lx, ly - 9, 20, 10, absl::StrCat("fill=\"", MethodColor(method), "\" fill-opacity=\"0.15\""));
+    svg.Rect(lx, ly - 9, 20, 10, absl::StrCat("fill=\"", PaintOf(method).line, "\" fill-opacity=\"0.15\""));
     svg.Line(lx, ly - 4, lx + 20, ly - 4,
-             absl::StrCat("stroke=\"", MethodColor(method), "\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\""));
+             absl::StrCat("stroke=\"", PaintOf(method).line, "\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\""));
     svg.Text(lx + 26, ly, absl::StrCat(DisplayLabel(method), " (n = ", (*band)->n, ")"), "font-size=\"11\"");
     ly += 18;
   }

@@ -19,9 +19,7 @@ absl::Status JobStore::WriteEvaluationsCsv(std::uint64_t job_id, const std::stri
     std::string line;
     for (const EvaluationRecord& r : *records) {
       line.clear();
-      AppendEvaluationsCsvRow({r.job_id, r.evaluation_id, r.candidate, r.instance_index,
-                               r.instance, r.seed, r.cost, r.score, r.worker, r.wall_seconds},
-                              line);
+      AppendEvaluationsCsvRow(r, line);
       out << line;
     }
     if (!out) return absl::UnavailableError(absl::StrCat("cannot write ", tmp));

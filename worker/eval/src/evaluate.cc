@@ -1,11 +1,27 @@
 #include "shepherd/eval/evaluate.h"
 
 #include <chrono>
+#include <utility>
 
 #include "shepherd/control/sheep.h"
 #include "shepherd/control/shepherd_factory.h"
 
 namespace shepherd::eval {
+
+absl::StatusOr<EvaluationRequest> MakeEvaluationRequest(std::string_view instance,
+                                                        std::string controller, std::uint64_t seed,
+                                                        const sim::SimulationSettings& settings,
+                                                        const std::atomic<bool>* stop) {
+  auto scenario = shepherd::ParseScenario(instance);
+  if (!scenario.ok()) return scenario.status();
+  EvaluationRequest request;
+  request.controller = std::move(controller);
+  request.scenario = *scenario;
+  request.seed = seed;
+  request.settings = settings;
+  request.stop = stop;
+  return request;
+}
 
 absl::StatusOr<EvaluationOutcome> Evaluate(const EvaluationRequest& request) {
   auto shepherds = control::MakeShepherdFactory(request.controller, request.scenario);

@@ -3,18 +3,11 @@
 #include <cstdio>
 #include <string>
 
+#include "shepherd/common/fnv1a.h"
 #include "shepherd/common/rng.h"
 
 namespace shepherd::worker {
 namespace {
-
-std::uint64_t Fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 double UnitFromBits(std::uint64_t bits) {
   return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);
@@ -23,7 +16,7 @@ double UnitFromBits(std::uint64_t bits) {
 }  // namespace
 
 SyntheticCost::SyntheticCost(std::string_view controller, std::string_view instance)
-    : text_hash_(Fnv1a(instance, Fnv1a(controller))) {
+    : text_hash_(Fnv1a(instance, Fnv1a(controller, kFnvShortBasis))) {
   double x = 0, y = 0, z = 0;
   char tail = 0;
   std::string text(controller);

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "absl/strings/str_format.h"
+#include "shepherd/common/fnv1a.h"
 
 namespace shepherd::sim {
 namespace {
@@ -25,13 +26,8 @@ const char* MathsVariant() {
 }
 
 struct Fnv1a {
-  std::uint64_t h = 1469598103934665603ull;
-  void Add(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h ^= (v >> (8 * i)) & 0xffu;
-      h *= 1099511628211ull;
-    }
-  }
+  std::uint64_t h = kFnvShortBasis;
+  void Add(std::uint64_t v) { h = Fnv1aWord(v, h); }
   void Add(double x) { Add(std::bit_cast<std::uint64_t>(x)); }
   void Add(float x) { Add(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(x))); }
 };

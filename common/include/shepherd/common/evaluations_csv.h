@@ -5,32 +5,20 @@
 // bytes.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace shepherd {
+#include "shepherd/common/evaluation_record.h"
 
-// One evaluation as a line of the CSV. The views must outlive the call that formats the row.
-struct EvaluationsCsvRow {
-  std::uint64_t job_id = 0;
-  std::uint64_t evaluation_id = 0;
-  std::uint64_t candidate = 0;
-  int instance_index = 0;
-  std::string_view instance;
-  std::uint64_t seed = 0;
-  double cost = 0.0;
-  double score = 0.0;
-  std::string_view worker;
-  double wall_seconds = 0.0;
-};
+namespace shepherd {
 
 // "job,evaluation,candidate,instance_index,instance,seed,cost,score,worker,wall_seconds\n".
 std::string_view EvaluationsCsvHeader();
 
 // Appends the row's line to `out`: integers in decimal, cost and score exact (%.17g, they
 // read back to the same double), wall seconds to the microsecond, strings as they are (the
-// master's instance and worker names contain no comma).
-void AppendEvaluationsCsvRow(const EvaluationsCsvRow& row, std::string& out);
+// master's instance and worker names contain no comma). The controller and finish time are
+// not in the CSV.
+void AppendEvaluationsCsvRow(const EvaluationRecord& row, std::string& out);
 
 }  // namespace shepherd

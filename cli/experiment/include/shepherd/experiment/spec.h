@@ -74,6 +74,9 @@ struct PlannedRun {
 // once a run, with the first budget.
 std::vector<PlannedRun> Plan(const Experiment& e);
 
+// The job method of an automatic method (Pistacchio, EvoCMY): METHOD_PISTACCHIO, METHOD_EVOCMY.
+proto::Method JobMethod(Method automatic);
+
 // The job of an automatic design run: the run's seed as the job's seed, the experiment's
 // engine options and simulation settings. `--master` submits it; a local run gives it to
 // EngineConfigFor, so both run the same engine.

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "shepherd/common/evaluation_record.h"
 #include "shepherd/job.pb.h"
 #include "shepherd/status.pb.h"
 
@@ -26,22 +27,6 @@ struct sqlite3_stmt;
 namespace shepherd::service {
 
 class WalCheckpointer;  // src/wal_checkpointer.h
-
-// One finished evaluation, as journaled.
-struct EvaluationRecord {
-  std::uint64_t job_id = 0;
-  std::uint64_t evaluation_id = 0;
-  std::uint64_t candidate = 0;
-  int instance_index = 0;
-  std::string instance;
-  std::uint64_t seed = 0;
-  std::string controller;  // stored once per (job, candidate); empty: stored already
-  double cost = 0.0;
-  double score = 0.0;
-  std::string worker;
-  double wall_seconds = 0.0;
-  std::int64_t finished_unix_ms = 0;
-};
 
 // A job whose journal holds fewer evaluations than its row recorded (jobs.results): rows were
 // lost (a torn write-ahead log, rows deleted by hand).

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "absl/status/statusor.h"
 #include "shepherd/sim/episode.h"
@@ -26,6 +27,14 @@ struct EvaluationOutcome {
   double score = 0.0;
   double wall_seconds = 0.0;  // time spent simulating (not part of the result's identity)
 };
+
+// The request of one task as the engines and the protocol name it (an instance is a scenario
+// name): the one builder of requests, for the worker and for local runs. Error: an instance
+// that is not a scenario (ParseScenario's message).
+absl::StatusOr<EvaluationRequest> MakeEvaluationRequest(std::string_view instance,
+                                                        std::string controller, std::uint64_t seed,
+                                                        const sim::SimulationSettings& settings,
+                                                        const std::atomic<bool>* stop = nullptr);
 
 // Errors: a malformed controller (the parser's message), invalid settings, or Cancelled
 // (request.stop).

@@ -3,7 +3,6 @@
 #include "shepherd/worker/worker.h"
 
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/common/scenario.h"
 #include "shepherd/job/settings_proto.h"
 
 namespace shepherd::worker {
@@ -11,15 +10,10 @@ namespace shepherd::worker {
 absl::StatusOr<eval::EvaluationOutcome> Simulate(const proto::Evaluation& e,
                                                  const proto::SimulationSettings& s,
                                                  const std::atomic<bool>* stop) {
-  eval::EvaluationRequest request;
-  auto scenario = shepherd::ParseScenario(e.instance());
-  if (!scenario.ok()) return scenario.status();
-  request.controller = e.controller();
-  request.scenario = *scenario;
-  request.seed = e.seed();
-  request.settings = SimulationSettingsFromProto(s);
-  request.stop = stop;
-  return eval::Evaluate(request);
+  auto request = eval::MakeEvaluationRequest(e.instance(), e.controller(), e.seed(),
+                                             SimulationSettingsFromProto(s), stop);
+  if (!request.ok()) return request.status();
+  return eval::Evaluate(*request);
 }
 
 EvaluateFn SimulatorEvaluator() {
