@@ -113,10 +113,10 @@ std::string ScoreChart(const EpisodeTrace& trace, double width, double height) {
                                  Num(plot_w), "\" data-steps=\"", steps, "\""));
 }
 
-// Robot r's readings at every step, "in":[[17 integers] per step] (sensed.h's order: the eight
-// proximity readings x100, the filtered ground 0 black 1 gray 2 white, the camera's seen bits
-// cyan 1 magenta 2 yellow 4, then the three camera vectors x1000), and "fsm":[state per step]
-// (-1: not a state machine).
+// Robot r's readings at every step (trace.h's RobotSensed), "in":[[17 integers] per step] (the
+// replay page's script reads them in this order: the eight proximity readings x100, the
+// filtered ground 0 black 1 gray 2 white, the camera's seen bits cyan 1 magenta 2 yellow 4,
+// then the three camera vectors x1000), and "fsm":[state per step] (-1: not a state machine).
 std::string SensedJson(const EpisodeTrace& trace, size_t r) {
   std::string in, fsm;
   for (size_t t = 0; t < trace.steps.size(); ++t) {

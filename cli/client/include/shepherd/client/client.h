@@ -27,7 +27,7 @@ namespace shepherd::client {
 
 class Client {
  public:
-  // `curve` enabled: the connection is a CURVE client of the master (service/curve.h).
+  // `curve` enabled: the connection is a CURVE client of the master (shepherd/curve/curve.h).
   Client(std::string master_endpoint, int timeout_ms, shepherd::CurveClientKeys curve = {});
   ~Client();
   Client(const Client&) = delete;

@@ -27,8 +27,8 @@ struct MasterDesign {
 // every evaluation over the same connection (pages of GetJobEvaluations: the master may be on
 // any machine; no file of its is read). `stop` or `abandon` (either may be null) set: the job
 // is cancelled (left running with `keep_jobs`, for a later call to follow) and Cancelled
-// returned. Thread-safe: each call has its own connection. Both key files given: the connection uses CURVE (service/curve.h); both empty: it
-// does not. Errors: those of client::Client::Call (Unavailable: no master or no reply; the
+// returned. Thread-safe: each call has its own connection. Both key files given: the connection
+// uses CURVE (shepherd/curve/curve.h); both empty: it does not. Errors: those of client::Client::Call (Unavailable: no master or no reply; the
 // master's refusal of the job, e.g. InvalidArgument), Internal naming the job's final state and
 // error when it failed or was cancelled on the master, an unreadable key file.
 absl::Status DesignOnMaster(const std::string& endpoint, int timeout_ms,
