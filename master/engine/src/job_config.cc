@@ -22,8 +22,8 @@ proto::EngineConfig EngineConfigForJob(const proto::JobSpec& spec) {
 absl::Status CheckJobBudget(const proto::JobSpec& spec) {
   if (spec.engine().budget() <= 0) return CheckBudget(spec.budget(), "budget");
   if (absl::Status s = CheckBudget(spec.engine().budget(), "engine.budget"); !s.ok()) return s;
-  if (spec.budget() > kMaxBudget) return CheckBudget(spec.budget(), "budget");
-  return absl::OkStatus();
+  // A budget set beside engine.budget is ignored, but must still obey the rule.
+  return spec.budget() > 0 ? CheckBudget(spec.budget(), "budget") : absl::OkStatus();
 }
 
 absl::StatusOr<std::unique_ptr<Engine>> CreateEngineForJob(const proto::JobSpec& spec,
