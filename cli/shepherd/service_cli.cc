@@ -15,6 +15,8 @@
 #include "shepherd/json/json.h"
 #include "shepherd/client/status_watch.h"
 #include "shepherd/common/exact_double.h"
+#include "shepherd/engine/job_config.h"
+#include "shepherd/job/job_spec.h"
 
 namespace shepherd::cli {
 
@@ -27,6 +29,33 @@ void AddServiceOptions(CLI::App* command, ServiceOptions* options) {
       ->capture_default_str()
       ->check(command_line::PositiveInteger());
   AddCurveOptions(command, &options->curve_master_key, &options->curve_key);
+}
+
+CLI::App* AddClientCommand(CLI::App& app, const std::string& name, const std::string& description,
+                           JobArgument job, const std::string& job_help,
+                           std::function<void(const ClientCall&)> action) {
+  CLI::App* cmd = app.add_subcommand(name, description);
+  auto options = std::make_shared<ServiceOptions>();
+  auto job_id = std::make_shared<std::uint64_t>(0);
+  if (job != JobArgument::kNone) {
+    CLI::Option* argument = AddJobArgument(cmd, job_id.get(), job_help);
+    if (job == JobArgument::kRequired) argument->required();
+  }
+  AddServiceOptions(cmd, options.get());
+  cmd->callback([options, job_id, action = std::move(action)] {
+    client::Client client(options->master, options->timeout_ms, CurveKeysOrExit(*options));
+    action(ClientCall{client, *options, *job_id});
+  });
+  return cmd;
+}
+
+proto::JobSpec LoadJobOrExit(const std::string& path) {
+  auto spec = shepherd::LoadJobSpecFile(path);
+  if (!spec.ok()) ExitWithError(spec.status());
+  if (absl::Status budget = engine::CheckJobBudget(*spec); !budget.ok()) {
+    ExitWithError(absl::StrCat(path, ": ", budget.message()));
+  }
+  return *std::move(spec);
 }
 
 void AddCurveOptions(CLI::App* command, std::string* curve_master_key, std::string* curve_key) {

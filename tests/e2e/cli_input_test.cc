@@ -89,6 +89,24 @@ TEST(CliInputTest, EvaluateTakesEveryIdIraceSendsAndRefusesAnEmptyOne) {
   EXPECT_THAT(empty.output, HasSubstr("CONFIG_ID is empty"));
 }
 
+TEST(CliInputTest, ABudgetTheEnginesRefuseIsRefusedBeforeAnyMaster) {
+  const std::string dir = TempDir("budget");
+  for (const std::string budget : {"budget: 0", "budget: 1000000001",
+                                    "budget: 5 engine { budget: 1000000001 }"}) {
+    const std::string job = WriteFile(
+        dir + "/budget.txtpb", "method: METHOD_EVOCMY\nscenario: \"herding-c2\"\n" + budget + "\n");
+    for (const std::string& command : {"submit " + job + " --timeout-ms 200", "run " + job}) {
+      const CommandResult r = RunCli(command);
+      ExpectOneLineRefusal(r);
+      EXPECT_THAT(r.output, HasSubstr(dir + "/budget.txtpb: "));
+      EXPECT_THAT(r.output, HasSubstr(budget == "budget: 0" ? "budget: must be > 0, got 0"
+                                                            : "must be at most 1000000000"))
+          << command << budget;
+      EXPECT_THAT(r.output, Not(HasSubstr("is it running")));
+    }
+  }
+}
+
 TEST(CliInputTest, ShepherdFileMissingOrBinaryIsNamed) {
   const CommandResult missing =
       RunCli("simulate --scenario herding-c2 --seed 1 --shepherd /nonexistent");

@@ -9,6 +9,7 @@
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/manual_designs.h"
 #include "shepherd/control/shepherd_factory.h"
+#include "shepherd/engine/engine.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/job/job_spec.h"
 #include "shepherd/job/settings_proto.h"
@@ -65,8 +66,8 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
     }
     for (int i = 0; i < spec.budgets_size(); ++i) {
       const std::int64_t b = spec.budgets(i);
-      if (b < 1 || b > kMaxJobBudget) {
-        return bad(absl::StrCat("budgets: ", b, " is not in 1..", kMaxJobBudget));
+      if (absl::Status valid = engine::CheckBudget(b, "budgets"); !valid.ok()) {
+        return bad(std::string(valid.message()));
       }
       if (i > 0 && b <= spec.budgets(i - 1)) {
         return bad(absl::StrCat("budgets must be strictly increasing: ", b, " follows ", spec.budgets(i - 1)));
@@ -159,11 +160,14 @@ std::vector<PlannedRun> Plan(const Experiment& e) {
   return plan;
 }
 
+proto::Method JobMethod(Method automatic) {
+  return automatic == Method::kPistacchio ? proto::METHOD_PISTACCHIO : proto::METHOD_EVOCMY;
+}
+
 proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   proto::JobSpec job;
   job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(e, run)));
-  job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
-                                                   : proto::METHOD_EVOCMY);
+  job.set_method(JobMethod(run.method));
   job.set_scenario(shepherd::ScenarioName(run.scenario));
   job.set_budget(run.budget);
   job.set_seed(run.run_seed);

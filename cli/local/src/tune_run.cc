@@ -87,7 +87,8 @@ absl::StatusOr<std::vector<TestResult>> RunTestPhase(
 
 absl::StatusOr<TuneOutcome> RunTune(const TuneSetup& setup, const StopRequested& stop,
                                     const ProgressCallback& progress) {
-  auto engine = engine::CreateEngine(engine::EngineConfigForJob(setup.job));
+  auto engine = engine::CreateEngineForJob(setup.job, engine::CreateEngine,
+                                           EvaluatedBy::kTargetRunner);
   if (!engine.ok()) return engine.status();
   auto log = OpenLog(setup);
   if (!log.ok()) return log.status();

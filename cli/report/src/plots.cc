@@ -15,15 +15,6 @@
 namespace shepherd::experiment {
 namespace {
 
-// Grey levels of the paper's Fig. 2, then colours for other methods.
-std::string BoxFill(const std::string& method) {
-  if (method == "rwalk") return "#404040";
-  if (method == "manual") return "#a6a6a6";
-  if (method == "evocmy") return "#808080";
-  if (method == "pistacchio") return "#ffffff";
-  return "#c8d8f0";
-}
-
 // The 3 x 3 grids, two columns wide, in points: row titles left of the grid, a cell per
 // scenario, its plot area inset for the tick labels (left) and the x labels (below).
 constexpr double kGridW = kTwoColumnsPt, kLeft = 28, kTop = 18, kCellH = 122;
@@ -177,7 +168,7 @@ Figure BoxplotsFigure(const ResultsTables& t, const std::vector<std::string>& me
                      {x0, f.Y(s.notch_high)}, {x0, f.Y(s.upper_hinge)}, {x1, f.Y(s.upper_hinge)},
                      {x1, f.Y(s.notch_high)}, {x1 - indent, f.Y(s.median)}, {x1, f.Y(s.notch_low)},
                      {x1, f.Y(s.lower_hinge)}},
-                    absl::StrCat("fill=\"", BoxFill(methods[i]), "\" ", thin));
+                    absl::StrCat("fill=\"", PaintOf(methods[i]).box, "\" ", thin));
         svg.Line(x0 + indent, f.Y(s.median), x1 - indent, f.Y(s.median),
                  absl::StrCat("stroke=\"",
                               methods[i] == "rwalk" && s.upper_hinge > s.lower_hinge ? "#ffffff" : "#000000",
@@ -311,7 +302,7 @@ Figure ConvergenceFigure(const std::vector<ConvergenceCurve>& curves) {
         std::vector<Svg::Point> points;
         for (const auto& [x, y] : curve->points) points.push_back({f.x + f.w * x / xmax, f.Y(y)});
         svg.Polyline(points, absl::StrCat("class=\"curve\" data-method=\"", curve->method, "\" data-run=\"",
-                                          curve->run, "\" fill=\"none\" stroke=\"", MethodColor(curve->method),
+                                          curve->run, "\" fill=\"none\" stroke=\"", PaintOf(curve->method).line,
                                           "\" stroke-opacity=\"0.75\" stroke-width=\"0.8\""));
       }
       svg.EndGroup();
@@ -320,7 +311,7 @@ Figure ConvergenceFigure(const std::vector<ConvergenceCurve>& curves) {
   double lx = kLeft;
   const double ly = kTop + 3 * kCellH + 10;
   for (const auto& m : methods) {
-    svg.Line(lx, ly - 2.5, lx + 14, ly - 2.5, absl::StrCat("stroke=\"", MethodColor(m), "\" stroke-width=\"1.5\""));
+    svg.Line(lx, ly - 2.5, lx + 14, ly - 2.5, absl::StrCat("stroke=\"", PaintOf(m).line, "\" stroke-width=\"1.5\""));
     svg.Text(lx + 18, ly, DisplayLabel(m), kSmall);
     lx += 60;
   }

@@ -92,18 +92,18 @@ Figure SweepFigure(const SweepScenario& s) {
     if (!*band) continue;
     const CostSpread& c = **band;
     svg.Rect(kLeft, Y(c.q3), kPlotW, std::max(0.5, Y(c.q1) - Y(c.q3)),
-             absl::StrCat("class=\"band\" data-method=\"", method, "\" fill=\"", MethodColor(method),
+             absl::StrCat("class=\"band\" data-method=\"", method, "\" fill=\"", PaintOf(method).line,
                           "\" fill-opacity=\"0.15\" stroke=\"none\""));
     svg.Line(kLeft, Y(c.median), kLeft + kPlotW, Y(c.median),
              absl::StrCat("class=\"band-median\" data-method=\"", method, "\" stroke=\"",
-                          MethodColor(method), "\" stroke-width=\"1\" stroke-dasharray=\"4 2\""));
+                          PaintOf(method).line, "\" stroke-width=\"1\" stroke-dasharray=\"4 2\""));
   }
   // Methods: side by side around each budget so their bars do not hide each other.
   const double spread = 4;
   for (size_t i = 0; i < s.automatic.size(); ++i) {
     const SweepMethod& m = s.automatic[i];
     const double dx = (static_cast<double>(i) - (s.automatic.size() - 1) / 2.0) * spread;
-    const std::string color = MethodColor(m.method);
+    const std::string color = PaintOf(m.method).line;
     std::vector<Svg::Point> line;
     svg.BeginGroup(absl::StrCat("class=\"sweep-method\" data-method=\"", m.method, "\""));
     for (const SweepPoint& p : m.points) {
@@ -133,7 +133,7 @@ Figure SweepFigure(const SweepScenario& s) {
   double ly = kTop + kPlotH + 30;
   const double lx = 4;
   for (const SweepMethod& m : s.automatic) {
-    svg.Line(lx, ly - 2.5, lx + 14, ly - 2.5, absl::StrCat("stroke=\"", MethodColor(m.method), "\" stroke-width=\"1.5\""));
+    svg.Line(lx, ly - 2.5, lx + 14, ly - 2.5, absl::StrCat("stroke=\"", PaintOf(m.method).line, "\" stroke-width=\"1.5\""));
     std::string claim = "never below Manual";
     if (!s.manual) claim = "no Manual to compare";
     if (m.passes_manual_at) {
@@ -144,9 +144,9 @@ Figure SweepFigure(const SweepScenario& s) {
   }
   for (const auto& [band, method] : {std::pair{&s.manual, "manual"}, std::pair{&s.rwalk, "rwalk"}}) {
     if (!*band) continue;
-    svg.Rect(lx, ly - 6, 14, 7, absl::StrCat("fill=\"", MethodColor(method), "\" fill-opacity=\"0.15\""));
+    svg.Rect(lx, ly - 6, 14, 7, absl::StrCat("fill=\"", PaintOf(method).line, "\" fill-opacity=\"0.15\""));
     svg.Line(lx, ly - 2.5, lx + 14, ly - 2.5,
-             absl::StrCat("stroke=\"", MethodColor(method), "\" stroke-width=\"1\" stroke-dasharray=\"4 2\""));
+             absl::StrCat("stroke=\"", PaintOf(method).line, "\" stroke-width=\"1\" stroke-dasharray=\"4 2\""));
     svg.Text(lx + 18, ly, absl::StrCat(DisplayLabel(method), " (n = ", (*band)->n, "): median, hinges"), kSmall);
     ly += kLine;
   }
