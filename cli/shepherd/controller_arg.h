@@ -2,6 +2,9 @@
 // subcommand that runs episodes (simulate, replay, experiment).
 #pragma once
 
+#include "scenario_arg.h"
+#include "shepherd/eval/evaluate.h"
+
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -47,13 +50,15 @@ inline absl::StatusOr<std::string> ControllerText(std::string_view text) {
   return *std::move(contents);
 }
 
-// The factory of `text` (see ControllerText) for `scenario` (which "manual" needs).
+// The factory of `text` (see ControllerText) in `scenario` (eval::DesignedFactory: "manual" is
+// the paper scenario's design).
 // Error: InvalidArgument "--shepherd: ..." naming what was wrong.
 inline absl::StatusOr<sim::ControllerFactory> ResolveShepherdController(
-    std::string_view text, const shepherd::Scenario& scenario) {
+    std::string_view text, const ScenarioArg& scenario) {
   auto controller = ControllerText(text);
   if (!controller.ok()) return controller.status();
-  auto factory = control::MakeShepherdFactory(*controller, scenario);
+  auto factory = scenario.world ? eval::DesignedFactory(*controller, *scenario.world)
+                                : control::MakeShepherdFactory(*controller, *scenario.paper);
   if (!factory.ok()) {
     return absl::InvalidArgumentError("--shepherd: " + std::string(factory.status().message()));
   }

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "shepherd/json/json.h"
 #include "fsm_dot.h"
+#include "scenario_arg.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/engine/engine.h"
@@ -38,12 +39,13 @@ void RunDesign(const DesignOptions& o) {
   } else {
     ExitWithError("--method: '" + o.method + "' is not pistacchio or evocmy");
   }
-  auto scenario = shepherd::ParseScenario(o.scenario);
+  auto scenario = ResolveScenarioArg(o.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (o.budget <= 0) ExitWithError("--budget: must be a positive number of simulations");
   if (o.seed != ClampSeedForExport(o.seed)) ExitWithError("--seed: must be below 2^53");
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  job.set_scenario(shepherd::ScenarioName(*scenario));
+  job.set_scenario(scenario->name);
+  job.set_scenario_text(scenario->text);
   job.set_budget(o.budget);
   job.set_seed(o.seed);
   auto engine = engine::CreateEngine(engine::EngineConfigForJob(job));
@@ -59,7 +61,9 @@ void RunDesign(const DesignOptions& o) {
     if (p.best) std::fprintf(stderr, ", best mean cost %.6g", p.best->estimated_cost);
     std::fprintf(stderr, "\n");
   };
-  auto design = local::RunEngine(**engine, local::SimulatorEvaluator(), threads, progress);
+  const local::TaskEvaluator evaluator = scenario->world ? local::SimulatorEvaluator(scenario->world)
+                                                         : local::SimulatorEvaluator();
+  auto design = local::RunEngine(**engine, evaluator, threads, progress);
   if (!design.ok()) ExitWithError(design.status());
   if (!o.dot_path.empty()) {
     WriteFsmDotOrExit(design->controller, o.dot_path);
@@ -74,12 +78,12 @@ void RunDesign(const DesignOptions& o) {
     std::printf("{\"method\": %s, \"scenario\": %s, \"budget\": %" PRId64 ", \"seed\": %" PRIu64
                 ", \"simulations\": %" PRId64 ", \"estimated_cost\": %s, \"evaluations\": %d, "
                 "\"controller\": %s}\n",
-                json::String(o.method).c_str(), json::String(shepherd::ScenarioName(*scenario)).c_str(), o.budget,
+                json::String(o.method).c_str(), json::String(scenario->name).c_str(), o.budget,
                 o.seed, used, Exact17g(design->estimated_cost).c_str(), design->evaluations,
                 json::String(design->controller).c_str());
   } else {
     std::printf("method: %s\nscenario: %s\nsimulations: %" PRId64 " of %" PRId64 "\n", o.method.c_str(),
-                shepherd::ScenarioName(*scenario).c_str(), used, o.budget);
+                scenario->name.c_str(), used, o.budget);
     std::printf("mean cost: %.10g (%d simulations of the design)\n", design->estimated_cost, design->evaluations);
     std::printf("controller: %s\n", design->controller.c_str());
   }
@@ -92,7 +96,9 @@ void AddDesignCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "design", "Design a controller in this process: Pistacchio (Iterated F-race) or EvoCMY (evolution)");
   cmd->add_option("--method", options->method, "pistacchio or evocmy")->required();
-  cmd->add_option("--scenario", options->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--scenario", options->scenario,
+                  "MISSION-SHEEP, e.g. herding-c2, or a scenario file (docs/scenarios.md)")
+      ->required();
   cmd->add_option("--budget", options->budget, "simulations allowed")->required();
   cmd->add_option("--seed", options->seed, "seed of the design run")->required();
   cmd->add_option("--threads", options->threads, "simulation threads (default: all cores)");

@@ -33,8 +33,9 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 void RunReplay(const ReplayOptions& opt) {
-  auto scenario = shepherd::ParseScenario(opt.scenario);
+  auto scenario = ResolveScenarioArg(opt.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
+  if (scenario->world) ExitWithError("--scenario: replay records the paper's nine scenarios only");
   if (opt.seed.empty() || opt.seed.size() > 16 ||
       opt.seed.find_first_not_of("0123456789") != std::string::npos ||
       std::strtoull(opt.seed.c_str(), nullptr, 10) !=
@@ -52,7 +53,7 @@ void RunReplay(const ReplayOptions& opt) {
   auto text = ControllerText(opt.shepherd);
   std::string label = text.ok() ? control::StripCommentLines(*text) : opt.shepherd;
   if (text.ok() && *text != opt.shepherd) label = opt.shepherd + ": " + label;
-  auto trace = experiment::RecordEpisode(*scenario, sim::SimulationSettings{}, seed, *shepherds,
+  auto trace = experiment::RecordEpisode(*scenario->paper, sim::SimulationSettings{}, seed, *shepherds,
                                          label);
   if (!trace.ok()) ExitWithError(trace.status());
   const std::string page =
@@ -63,13 +64,13 @@ void RunReplay(const ReplayOptions& opt) {
   if (!out) ExitWithError("--out: cannot write '" + opt.out + "'");
   if (opt.json) {
     std::printf("{\"scenario\":%s,\"seed\":%s,\"score\":%s,\"cost\":%s,\"out\":%s}\n",
-                json::String(shepherd::ScenarioName(*scenario)).c_str(), json::Number(seed).c_str(),
+                json::String(scenario->name).c_str(), json::Number(seed).c_str(),
                 json::Number(trace->result.score).c_str(), json::Number(trace->result.cost).c_str(),
                 json::String(opt.out).c_str());
     return;
   }
   std::printf("%s seed %llu: score %s cost %s -> %s\n",
-              shepherd::ScenarioName(*scenario).c_str(), static_cast<unsigned long long>(seed),
+              scenario->name.c_str(), static_cast<unsigned long long>(seed),
               Exact17g(trace->result.score).c_str(), Exact17g(trace->result.cost).c_str(),
               opt.out.c_str());
 }

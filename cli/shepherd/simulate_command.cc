@@ -17,6 +17,7 @@
 #include "shepherd/common/statistics.h"
 #include "shepherd/json/json.h"
 #include "controller_arg.h"
+#include "scenario_arg.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/common/seeds.h"
 #include "shepherd/control/sheep.h"
@@ -127,7 +128,7 @@ struct SimulateOptions {
 };
 
 void RunSimulate(const SimulateOptions& opt) {
-  auto scenario = shepherd::ParseScenario(opt.scenario);
+  auto scenario = ResolveScenarioArg(opt.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
   if (opt.seed.empty() == opt.seeds.empty()) ExitWithError("give exactly one of --seed N or --seeds A-B");
   SeedRange range;
@@ -142,7 +143,12 @@ void RunSimulate(const SimulateOptions& opt) {
   }
   auto shepherds = ResolveShepherdController(opt.shepherd, *scenario);
   if (!shepherds.ok()) ExitWithError(shepherds.status());
-  const sim::ControllerFactory sheep = control::SheepFactory(scenario->sheep);
+  // A file's world, or the paper's scenario of that name.
+  sim::EpisodeSetup setup;
+  if (scenario->world) {
+    setup = scenario->world->setup;
+    setup.groups[0].controllers = *shepherds;
+  }
 
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, &std::fclose);
   std::unique_ptr<TraceWriter> trace;
@@ -155,19 +161,27 @@ void RunSimulate(const SimulateOptions& opt) {
   }
 
   const sim::SimulationSettings settings;
-  const std::string name = shepherd::ScenarioName(*scenario);
+  const std::string& name = scenario->name;
   const std::string shepherd_json = json::String(opt.shepherd);
+  // The paper's scenarios name their mission and sheep; another scenario has neither.
+  const std::string paper_json =
+      scenario->paper ? absl::StrCat(",\"mission\":\"", std::string(shepherd::MissionName(scenario->paper->mission)),
+                                     "\",\"sheep\":\"", std::string(shepherd::SheepKindName(scenario->paper->sheep)), "\"")
+                      : std::string();
   std::vector<double> scores, costs;
   for (std::uint64_t seed = range.first;; ++seed) {
     if (trace) trace->set_seed(seed);
-    auto result = sim::RunEpisode(*scenario, settings, seed, *shepherds, sheep, trace.get());
+    auto result =
+        scenario->world
+            ? sim::RunEpisode(setup, scenario->world->settings, seed, trace.get())
+            : sim::RunEpisode(*scenario->paper, settings, seed, *shepherds,
+                              control::SheepFactory(scenario->paper->sheep), trace.get());
     if (!result.ok()) ExitWithError(result.status());
     if (opt.json) {
       std::printf(
-          "{\"scenario\":\"%s\",\"mission\":\"%s\",\"sheep\":\"%s\",\"shepherd\":%s,"
+          "{\"scenario\":%s%s,\"shepherd\":%s,"
           "\"seed\":%" PRIu64 ",\"score\":%s,\"cost\":%s}\n",
-          name.c_str(), std::string(shepherd::MissionName(scenario->mission)).c_str(),
-          std::string(shepherd::SheepKindName(scenario->sheep)).c_str(), shepherd_json.c_str(), seed,
+          json::String(name).c_str(), paper_json.c_str(), shepherd_json.c_str(), seed,
           Exact17g(result->score).c_str(), Exact17g(result->cost).c_str());
     } else {
       std::printf("%s seed %" PRIu64 ": score %s cost %s\n", name.c_str(), seed,
@@ -189,7 +203,9 @@ void AddSimulateCommand(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run 120 s episodes of a scenario and print their score and cost");
-  cmd->add_option("--scenario", opt->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--scenario", opt->scenario,
+                  "MISSION-SHEEP, e.g. herding-c2, or a scenario file (docs/scenarios.md)")
+      ->required();
   cmd->add_option("--seed", opt->seed, "the episode's seed (0 to 2^53 - 1)");
   cmd->add_option("--seeds", opt->seeds, "a range of seeds A-B, one episode each");
   cmd->add_option("--shepherd", opt->shepherd,

@@ -1,6 +1,7 @@
 #include "shepherd/common/simulation_settings.h"
 
 #include <cmath>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 
@@ -46,6 +47,17 @@ absl::Status ValidateSimulationSettings(const SimulationSettings& s) {
   }
   if (!PositiveFinite(s.camera_range)) {
     return Bad("camera_range", "must be a positive number of metres", s.camera_range);
+  }
+  for (auto [field, value] : {std::pair{"proximity_noise", s.proximity_noise},
+                              std::pair{"ground_noise", s.ground_noise},
+                              std::pair{"wheel_noise", s.wheel_noise}}) {
+    if (!(value >= 0.0 && value <= 1.0)) return Bad(field, "must be in [0, 1]", value);
+  }
+  if (!(s.proximity_range > 0.0 && s.proximity_range <= kMaxProximityRange)) {
+    return Bad("proximity_range", absl::StrCat("must be in (0, ", kMaxProximityRange, "] metres").c_str(), s.proximity_range);
+  }
+  if (!(s.max_wheel_speed > 0.0 && s.max_wheel_speed <= kMaxWheelSpeedLimit)) {
+    return Bad("max_wheel_speed", "must be in (0, 1] metres a second", s.max_wheel_speed);
   }
   const std::int64_t work = static_cast<std::int64_t>(s.control_steps) * robots *
                             s.physics_substeps;  // at most 1e6 x 1000 x 100: no overflow

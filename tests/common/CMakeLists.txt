@@ -4,5 +4,5 @@ shepherd_test(common_test
   LIBS shepherd_common shepherd_test_support)
 shepherd_test(common_evaluations_csv_test SOURCES evaluations_csv_test.cc LIBS shepherd_common)
 shepherd_test(common_job_test
-  SOURCES simulation_settings_test.cc job_spec_test.cc
-  LIBS shepherd_job)
+  SOURCES simulation_settings_test.cc job_spec_test.cc scenario_spec_test.cc
+  LIBS shepherd_job shepherd_test_support)

@@ -1,5 +1,5 @@
 shepherd_test(eval_test
-  SOURCES evaluate_test.cc
+  SOURCES evaluate_test.cc scenario_world_test.cc
   LIBS shepherd_eval)
 # 1800 full episodes (9 scenarios x 2 controllers x report seeds 1000-1099): about a minute.
 shepherd_test(eval_manual_designs_test

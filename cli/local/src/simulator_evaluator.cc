@@ -25,4 +25,21 @@ TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
   };
 }
 
+TaskEvaluator SimulatorEvaluator(std::shared_ptr<const eval::ScenarioWorld> world) {
+  return [world = std::move(world)](
+             const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
+    eval::EvaluationRequest request;
+    request.controller = task.controller;
+    request.world = world;
+    request.seed = task.seed;
+    auto outcome = eval::Evaluate(request);
+    if (!outcome.ok()) return outcome.status();
+    engine::EvaluationResult r;
+    r.task_id = task.id;
+    r.cost = outcome->cost;
+    r.score = outcome->score;
+    return r;
+  };
+}
+
 }  // namespace shepherd::local

@@ -1,5 +1,6 @@
 #include "shepherd/job/job_spec.h"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "shepherd/common/scenario.h"
 #include "shepherd/common/simulation_settings.h"
 #include "shepherd/common/start_disc.h"
+#include "shepherd/job/scenario_spec.h"
 #include "shepherd/job/settings_proto.h"
 #include "shepherd/job/text_format.h"
 #include "shepherd/job/utf8_fields.h"
@@ -27,8 +29,60 @@ absl::StatusOr<proto::JobSpec> ParseJobSpec(std::string_view text, std::string_v
 absl::StatusOr<proto::JobSpec> LoadJobSpecFile(const std::string& path) {
   auto text = ReadBoundedFile(path, "job file");
   if (!text.ok()) return text.status();
-  return ParseJobSpec(*text, path);
+  proto::JobSpec spec;
+  if (absl::Status parsed = ParseTextFormat(*text, path, spec); !parsed.ok()) return parsed;
+  if (IsScenarioPath(spec.scenario()) && spec.scenario_text().empty()) {
+    // A scenario file, relative to the job file's folder.
+    const std::filesystem::path scenario(spec.scenario());
+    const std::filesystem::path file =
+        scenario.is_absolute() ? scenario : std::filesystem::path(path).parent_path() / scenario;
+    auto read = ReadBoundedFile(file.string(), "scenario file", kMaxScenarioTextBytes);
+    if (!read.ok()) return absl::Status(read.status().code(), absl::StrCat(path, ": scenario: ", read.status().message()));
+    auto resolved = ResolveScenario(*read, file.string(), spec.simulation());
+    if (!resolved.ok()) return resolved.status();
+    spec.set_scenario(resolved->spec.name());
+    spec.set_scenario_text(*std::move(read));
+  }
+  absl::Status valid = ValidateJobSpec(spec);
+  if (!valid.ok()) return absl::InvalidArgumentError(absl::StrCat(path, ": ", valid.message()));
+  return spec;
 }
+
+namespace {
+
+absl::Status ValidateBudget(const proto::JobSpec& spec) {
+  const proto::EngineConfig& engine = spec.engine();
+  if (spec.budget() <= 0 && engine.budget() <= 0) {
+    return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
+  }
+  if (spec.budget() > kMaxJobBudget) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", spec.budget()));
+  }
+  if (engine.budget() > kMaxJobBudget) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("engine.budget: must be at most ", kMaxJobBudget, ", got ", engine.budget()));
+  }
+  return absl::OkStatus();
+}
+
+// A job whose scenario is a file's text: the scenario's rules with the job's settings, one
+// instance (the scenario), its name in `scenario`.
+absl::Status ValidateScenarioFileJob(const proto::JobSpec& spec) {
+  if (!spec.engine().instances().empty()) {
+    return absl::InvalidArgumentError(
+        "engine.instances: a job with a scenario file runs on that scenario only (leave it unset)");
+  }
+  auto resolved = ResolveScenario(spec.scenario_text(), "scenario_text", spec.simulation());
+  if (!resolved.ok()) return resolved.status();
+  if (spec.scenario() != resolved->spec.name()) {
+    return absl::InvalidArgumentError(absl::StrCat("scenario: must be the scenario file's name '",
+                                                   resolved->spec.name(), "', got '", spec.scenario(), "'"));
+  }
+  return ValidateBudget(spec);
+}
+
+}  // namespace
 
 absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
   if (absl::Status utf8 = ValidateUtf8Fields(spec); !utf8.ok()) return utf8;
@@ -45,6 +99,12 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
   if (spec.scenario().empty() && engine.instances().empty()) {
     return absl::InvalidArgumentError("scenario: missing (e.g. \"herding-c2\")");
   }
+  if (!spec.scenario_text().empty()) return ValidateScenarioFileJob(spec);
+  if (IsScenarioPath(spec.scenario())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "scenario: '", spec.scenario(),
+        "' is a file: a job carries its text in scenario_text (shepherd submit and run read it)"));
+  }
   if (!spec.scenario().empty()) {
     auto scenario = shepherd::ParseScenario(spec.scenario());
     if (!scenario.ok()) {
@@ -58,17 +118,7 @@ absl::Status ValidateJobSpec(const proto::JobSpec& spec) {
           absl::StrCat("engine.instances[", i, "]: ", scenario.status().message()));
     }
   }
-  if (spec.budget() <= 0 && engine.budget() <= 0) {
-    return absl::InvalidArgumentError(absl::StrCat("budget: must be > 0, got ", spec.budget()));
-  }
-  if (spec.budget() > kMaxJobBudget) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("budget: must be at most ", kMaxJobBudget, ", got ", spec.budget()));
-  }
-  if (engine.budget() > kMaxJobBudget) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("engine.budget: must be at most ", kMaxJobBudget, ", got ", engine.budget()));
-  }
+  if (absl::Status budget = ValidateBudget(spec); !budget.ok()) return budget;
   const SimulationSettings settings = SimulationSettingsFromProto(spec.simulation());
   if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
   // The robots must fit the start disc of every scenario the job evaluates on.

@@ -1,6 +1,7 @@
 #include "shepherd/job/text_format.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -57,14 +58,42 @@ class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
 }  // namespace
 
 absl::Status ParseTextFormat(std::string_view text, std::string_view source_name,
-                             google::protobuf::Message& out) {
+                             google::protobuf::Message& out,
+                             google::protobuf::TextFormat::ParseInfoTree* locations) {
   google::protobuf::TextFormat::Parser parser;
   FirstErrorCollector errors(text);
   parser.RecordErrorsTo(&errors);
+  if (locations != nullptr) parser.WriteLocationsTo(locations);
   if (!parser.ParseFromString(std::string(text), &out)) {
     return absl::InvalidArgumentError(absl::StrCat(std::string(source_name), ":", errors.error()));
   }
   return absl::OkStatus();
+}
+
+std::string FieldPosition(const google::protobuf::TextFormat::ParseInfoTree& locations,
+                          const google::protobuf::Descriptor& type, std::string_view path) {
+  const google::protobuf::TextFormat::ParseInfoTree* tree = &locations;
+  const google::protobuf::Descriptor* descriptor = &type;
+  std::string found;
+  for (std::string_view rest = path; !rest.empty() && tree != nullptr && descriptor != nullptr;) {
+    const std::size_t dot = rest.find('.');
+    std::string_view segment = rest.substr(0, dot);
+    rest = dot == std::string_view::npos ? std::string_view() : rest.substr(dot + 1);
+    int index = -1;
+    if (const std::size_t open = segment.find('['); open != std::string_view::npos) {
+      index = std::atoi(std::string(segment.substr(open + 1)).c_str());
+      segment = segment.substr(0, open);
+    }
+    const google::protobuf::FieldDescriptor* field = descriptor->FindFieldByName(std::string(segment));
+    if (field == nullptr || field->is_repeated() != (index >= 0)) break;
+    const auto at = tree->GetLocation(field, index);
+    if (at.line < 0) break;
+    found = absl::StrCat(at.line + 1, ":", at.column + 1);
+    if (field->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) break;
+    tree = tree->GetTreeForNested(field, index);
+    descriptor = field->message_type();
+  }
+  return found;
 }
 
 }  // namespace shepherd

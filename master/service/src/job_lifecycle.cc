@@ -58,6 +58,7 @@ absl::Status JobLifecycle::Restore() {
     job.status = row;
     job.work.job_id = row.job_id();
     job.work.simulation = job.spec.simulation();
+    job.work.scenario_text = job.spec.scenario_text();
     auto checkpoint = store_.LoadCheckpoint(row.job_id());
     if (!checkpoint.ok()) return checkpoint.status();
     absl::StatusOr<std::unique_ptr<engine::Engine>> engine;
@@ -114,6 +115,7 @@ absl::StatusOr<std::uint64_t> JobLifecycle::Start(const proto::JobSpec& spec,
   job.engine = std::move(engine);
   job.work.job_id = *id;
   job.work.simulation = spec.simulation();
+  job.work.scenario_text = spec.scenario_text();
   job.status.set_job_id(*id);
   job.status.set_name(spec.name());
   job.status.set_owner(owner);
@@ -301,6 +303,7 @@ void JobLifecycle::Release(Job& job) {
   job.engine.reset();
   job.spec = proto::JobSpec();
   job.work.simulation = proto::SimulationSettings();
+  job.work.scenario_text.clear();
   job.work.outstanding = {};
   job.work.queue = {};
   job.stored = {};

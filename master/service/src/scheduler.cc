@@ -117,6 +117,7 @@ void Scheduler::Dispatch(const std::vector<JobQueue*>& jobs, const std::vector<W
       batch->set_job_id(job->job_id);
       batch->set_batch_id(next_batch_id_++);
       *batch->mutable_simulation() = job->simulation;
+      if (!job->scenario_text.empty()) batch->set_scenario_text(job->scenario_text);
     }
     next->worker = w->identity;
     const engine::EvaluationTask& t = next->task;

@@ -32,6 +32,7 @@ struct Outstanding {
 struct JobQueue {
   std::uint64_t job_id = 0;
   proto::SimulationSettings simulation;  // sent with every batch
+  std::string scenario_text;             // the job's scenario file, sent with every batch (or empty)
   absl::node_hash_map<std::uint64_t, Outstanding> outstanding;  // nodes: pointers stay valid
   std::deque<std::uint64_t> queue;  // ids waiting for a worker (may hold stale ids)
   std::int64_t in_flight = 0;       // outstanding evaluations a worker holds

@@ -11,7 +11,7 @@ void EvaluationQueue::NewSession() {
 
 void EvaluationQueue::Add(std::uint64_t job_id,
                           const google::protobuf::RepeatedPtrField<proto::Evaluation>& evaluations,
-                          std::shared_ptr<const proto::SimulationSettings> simulation) {
+                          std::shared_ptr<const BatchSettings> simulation) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     StopFlag& stop = stops_[job_id];

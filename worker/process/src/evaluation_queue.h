@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "shepherd/protocol.pb.h"
+#include "shepherd/worker/worker.h"
 
 namespace shepherd::worker {
 
@@ -28,7 +29,7 @@ class EvaluationQueue {
     std::uint64_t session = 0;
     std::uint64_t job_id = 0;
     proto::Evaluation evaluation;
-    std::shared_ptr<const proto::SimulationSettings> simulation;
+    std::shared_ptr<const BatchSettings> simulation;
     StopFlag stop;  // the job's: set when it is cancelled or the worker stops
   };
   struct Done {
@@ -44,7 +45,7 @@ class EvaluationQueue {
   std::uint64_t session() const { return session_.load(); }
   // Queues a batch's evaluations of `job_id` for the current session.
   void Add(std::uint64_t job_id, const google::protobuf::RepeatedPtrField<proto::Evaluation>& evaluations,
-           std::shared_ptr<const proto::SimulationSettings> simulation);
+           std::shared_ptr<const BatchSettings> simulation);
   // The master's CancelEvaluations: the job's running evaluations stop at their next control
   // step, its queued ones are dropped. Returns how many of this session were dropped (they
   // count as freed slots).

@@ -1,30 +1,36 @@
 // The worker's real evaluator: protocol messages -> eval::Evaluate (the simulator).
-#include "absl/strings/str_cat.h"
+#include "shepherd/eval/scenario_world.h"
 #include "shepherd/worker/worker.h"
 
 #include "shepherd/eval/evaluate.h"
-#include "shepherd/common/scenario.h"
-#include "shepherd/job/settings_proto.h"
 
 namespace shepherd::worker {
+namespace {
+
+// The worlds of the scenarios this process's batches carried, by content.
+eval::ScenarioCache& Worlds() {
+  static eval::ScenarioCache cache;
+  return cache;
+}
+
+}  // namespace
 
 absl::StatusOr<eval::EvaluationOutcome> Simulate(const proto::Evaluation& e,
-                                                 const proto::SimulationSettings& s,
+                                                 const BatchSettings& s,
                                                  const std::atomic<bool>* stop) {
+  auto world = Worlds().Get(e.instance(), s.scenario_text, s.simulation);
+  if (!world.ok()) return world.status();
   eval::EvaluationRequest request;
-  auto scenario = shepherd::ParseScenario(e.instance());
-  if (!scenario.ok()) return scenario.status();
   request.controller = e.controller();
-  request.scenario = *scenario;
+  request.world = *std::move(world);
   request.seed = e.seed();
-  request.settings = SimulationSettingsFromProto(s);
   request.stop = stop;
   return eval::Evaluate(request);
 }
 
 EvaluateFn SimulatorEvaluator() {
   return [](const proto::Evaluation& e,
-            const proto::SimulationSettings& s) -> absl::StatusOr<eval::EvaluationOutcome> {
+            const BatchSettings& s) -> absl::StatusOr<eval::EvaluationOutcome> {
     return Simulate(e, s, nullptr);
   };
 }

@@ -30,7 +30,7 @@ using wire::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
 // The worker's evaluator: eval::Evaluate's outcome, or Cancelled once `stop` is true.
 using StoppableFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
-    const proto::Evaluation&, const proto::SimulationSettings&, const std::atomic<bool>*)>;
+    const proto::Evaluation&, const BatchSettings&, const std::atomic<bool>*)>;
 
 std::int64_t NowMs() { return SystemClock().NowMillis(); }
 
@@ -47,7 +47,7 @@ std::string DefaultWorkerId() {
 
 EvaluateFn ZeroCostEvaluator() {
   return [](const proto::Evaluation& e,
-            const proto::SimulationSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
+            const BatchSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
     return SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
 }
@@ -58,7 +58,7 @@ class Worker::Impl {
       : owner_(owner), options_(options), queue_(options.threads) {
     if (options_.evaluate || options_.zero_cost) {
       EvaluateFn plain = options_.evaluate ? options_.evaluate : ZeroCostEvaluator();
-      evaluate_ = [plain](const proto::Evaluation& e, const proto::SimulationSettings& s,
+      evaluate_ = [plain](const proto::Evaluation& e, const BatchSettings& s,
                           const std::atomic<bool>*) { return plain(e, s); };
     } else {
       evaluate_ = Simulate;
@@ -95,7 +95,7 @@ class Worker::Impl {
   // The result, or nullopt when the evaluation was stopped (`stop` turned true).
   std::optional<proto::EvaluationResult> RunOne(std::uint64_t job_id,
                                                 const proto::Evaluation& ev,
-                                                const proto::SimulationSettings& sim,
+                                                const BatchSettings& sim,
                                                 const std::atomic<bool>* stop);
 
   Worker* owner_;
@@ -125,7 +125,7 @@ class Worker::Impl {
 
 std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id,
                                                             const proto::Evaluation& ev,
-                                                            const proto::SimulationSettings& sim,
+                                                            const BatchSettings& sim,
                                                             const std::atomic<bool>* stop) {
   proto::EvaluationResult r;
   r.set_job_id(job_id);
@@ -265,8 +265,9 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
   if (options_.zero_cost) {
     std::vector<proto::EvaluationResult> results;
     results.reserve(batch.evaluations_size());
+    const BatchSettings settings(batch.simulation(), batch.scenario_text());
     for (const proto::Evaluation& ev : batch.evaluations()) {
-      results.push_back(*RunOne(batch.job_id(), ev, batch.simulation(), nullptr));
+      results.push_back(*RunOne(batch.job_id(), ev, settings, nullptr));
     }
     for (const proto::EvaluationResult& r : results) {
       unacked_[{r.job_id(), r.evaluation_id()}] = r;
@@ -276,7 +277,7 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
     return;
   }
   queue_.Add(batch.job_id(), batch.evaluations(),
-             std::make_shared<const proto::SimulationSettings>(batch.simulation()));
+             std::make_shared<const BatchSettings>(batch.simulation(), batch.scenario_text()));
 }
 
 void Worker::Impl::CancelJob(std::uint64_t job_id) {

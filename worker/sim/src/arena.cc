@@ -1,12 +1,25 @@
 #include "shepherd/sim/arena.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace shepherd::sim {
 
 std::vector<Wall> ArenaModel::Walls() const {
   std::vector<Wall> walls;
+  if (!corners.empty()) {
+    const int n = static_cast<int>(corners.size());
+    walls.reserve(n);
+    for (int k = 0; k < n; ++k) {
+      const Vec2 a = corners[k], b = corners[(k + 1) % n];
+      const Vec2 edge = b - a;
+      const Vec2 normal = (1.0 / edge.Length()) * Vec2{edge.y, -edge.x};
+      walls.push_back(Wall{normal, Dot(normal, a), a, b});
+    }
+    return walls;
+  }
   walls.reserve(sides);
   const double step = 2.0 * std::numbers::pi / sides;
   const double half_side = apothem * std::tan(step / 2.0);
@@ -20,15 +33,57 @@ std::vector<Wall> ArenaModel::Walls() const {
 }
 
 FloorColor ArenaModel::FloorAt(Vec2 p) const {
+  for (auto it = rects.rbegin(); it != rects.rend(); ++it) {
+    if (p.x >= it->min.x && p.x <= it->max.x && p.y >= it->min.y && p.y <= it->max.y) return it->color;
+  }
   for (auto it = discs.rbegin(); it != discs.rend(); ++it) {
     if ((p - it->centre).SquaredLength() <= it->radius * it->radius) return it->color;
   }
   return base_floor;
 }
 
-double ArenaModel::CircumRadius() const { return apothem / std::cos(std::numbers::pi / sides); }
+double ArenaModel::CircumRadius() const {
+  if (corners.empty()) return apothem / std::cos(std::numbers::pi / sides);
+  double r = 0.0;
+  for (Vec2 c : corners) r = std::max(r, c.Length());
+  return r;
+}
 
-double ArenaModel::Area() const { return sides * apothem * apothem * std::tan(std::numbers::pi / sides); }
+double ArenaModel::InRadius() const {
+  if (corners.empty()) return apothem;
+  double r = std::numeric_limits<double>::infinity();
+  for (const Wall& w : Walls()) r = std::min(r, w.offset);
+  return r;
+}
+
+double ArenaModel::Area() const {
+  if (corners.empty()) return sides * apothem * apothem * std::tan(std::numbers::pi / sides);
+  double twice = 0.0;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    twice += Cross(corners[k], corners[(k + 1) % corners.size()]);
+  }
+  return 0.5 * twice;
+}
+
+ArenaModel ArenaModel::Grown(double d) const {
+  ArenaModel out = *this;
+  if (corners.empty()) {
+    out.apothem += d;
+    return out;
+  }
+  // Corner k is where walls k - 1 and k, each moved out by d, meet.
+  const std::vector<Wall> walls = Walls();
+  const int n = static_cast<int>(walls.size());
+  for (int k = 0; k < n; ++k) {
+    const Wall& w0 = walls[(k + n - 1) % n];
+    const Wall& w1 = walls[k];
+    const double o0 = w0.offset + d, o1 = w1.offset + d;
+    const double det = Cross(w0.normal, w1.normal);
+    out.corners[k] = {(o0 * w1.normal.y - o1 * w0.normal.y) / det,
+                      (w0.normal.x * o1 - w1.normal.x * o0) / det};
+  }
+  return out;
+}
 
 double FloorValue(FloorColor c) {
   switch (c) {

@@ -34,25 +34,64 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
                                          const std::atomic<bool>* stop) {
   if (absl::Status s = ValidateSimulationSettings(settings); !s.ok()) return s;
   if (!shepherds || !sheep) return absl::InvalidArgumentError("missing controller factory");
-  const int total = settings.shepherds + settings.sheep;
+  EpisodeSetup setup;
+  setup.arena = layout.arena;
+  const StartRegion start{{}, layout.start_radius};
+  setup.groups.push_back({"shepherds", Role::kShepherd, settings.shepherds, start, Led::kOff, shepherds});
+  setup.groups.push_back({"sheep", Role::kSheep, settings.sheep, start, Led::kYellow, sheep});
+  // SPEC 2: aggregation minimises F1, dispersion maximises it, herding minimises F2.
+  setup.objective.group = 1;
+  setup.objective.term = scenario.mission == Mission::kHerding ? ObjectiveTerm::kOutsidePatches
+                                                               : ObjectiveTerm::kMeanDistanceToCentroid;
+  setup.objective.maximise = scenario.mission == Mission::kDispersion;
+  return RunEpisode(setup, settings, seed, observer, stop);
+}
+
+absl::StatusOr<EpisodeResult> RunEpisode(const EpisodeSetup& setup, const SimulationSettings& settings,
+                                         std::uint64_t seed, EpisodeObserver* observer,
+                                         const std::atomic<bool>* stop) {
+  // The settings' rule, with the setup's robots in place of settings.shepherds and sheep.
+  SimulationSettings counted = settings;
+  std::int64_t shepherds = 0, others = 0;
+  std::vector<PlacementGroup> placement;
+  for (const RobotGroup& g : setup.groups) {
+    if (g.count < 0) return absl::InvalidArgumentError("group " + g.name + ": count must be >= 0");
+    (g.role == Role::kShepherd ? shepherds : others) += g.count;
+    if (shepherds + others > kMaxRobots) {
+      return absl::InvalidArgumentError("more than " + std::to_string(kMaxRobots) + " robots");
+    }
+    if (g.count > 0 && !g.controllers) {
+      return absl::InvalidArgumentError("group " + g.name + ": missing controller factory");
+    }
+    placement.push_back({g.start.centre, g.start.radius, g.count});
+  }
+  const int objective_group = setup.objective.group;
+  if (objective_group < 0 || objective_group >= static_cast<int>(setup.groups.size())) {
+    return absl::InvalidArgumentError("the objective's group is not a group of the episode");
+  }
+  counted.shepherds = static_cast<int>(shepherds);
+  counted.sheep = static_cast<int>(others);
+  if (absl::Status s = ValidateSimulationSettings(counted); !s.ok()) return s;
+  const int total = counted.shepherds + counted.sheep;
   absl::StatusOr<std::vector<Pose>> poses =
-      PlaceRobots(layout.arena, layout.start_radius, total, DeriveSeed(seed, "placement", 0));
+      PlaceGroups(setup.arena, placement, DeriveSeed(seed, "placement", 0));
   if (!poses.ok()) return poses.status();
 
-  World world(layout.arena, settings);
+  World world(setup.arena, settings);
   std::vector<std::unique_ptr<Controller>> controllers;
   controllers.reserve(total);
-  for (int i = 0; i < total; ++i) {
-    const bool is_shepherd = i < settings.shepherds;
-    const Pose& pose = (*poses)[i];
-    world.AddRobot(is_shepherd ? Role::kShepherd : Role::kSheep, pose.position, pose.heading,
-                   DeriveSeed(seed, "noise", i), is_shepherd ? Led::kOff : Led::kYellow);
-    const std::uint64_t controller_seed = DeriveSeed(seed, "controller", i);
-    controllers.push_back(is_shepherd ? shepherds(i, controller_seed)
-                                      : sheep(i - settings.shepherds, controller_seed));
-    if (!controllers.back()) {
-      return absl::InvalidArgumentError("controller factory returned no controller for robot " +
-                                        std::to_string(i));
+  int scored_from = 0, scored_count = 0;
+  for (int g = 0, i = 0; g < static_cast<int>(setup.groups.size()); ++g) {
+    const RobotGroup& group = setup.groups[g];
+    if (g == objective_group) scored_from = i, scored_count = group.count;
+    for (int k = 0; k < group.count; ++k, ++i) {
+      const Pose& pose = (*poses)[i];
+      world.AddRobot(group.role, pose.position, pose.heading, DeriveSeed(seed, "noise", i), group.led);
+      controllers.push_back(group.controllers(k, DeriveSeed(seed, "controller", i)));
+      if (!controllers.back()) {
+        return absl::InvalidArgumentError("controller factory returned no controller for robot " +
+                                          std::to_string(i));
+      }
     }
   }
 
@@ -62,6 +101,13 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
     for (int i = 0; i < total; ++i) snapshots[i] = world.Snapshot(i);
     observer->OnStep(step, snapshots);
   };
+  std::vector<Vec2> scored(scored_count);
+  auto value = [&] {
+    for (int k = 0; k < scored_count; ++k) scored[k] = world.position(scored_from + k);
+    return ObjectiveValue(setup.objective, setup.arena, scored);
+  };
+  const bool mean_over_time = setup.objective.mean_over_time;
+  double sum = 0.0;
   report(0);
   for (int step = 1; step <= settings.control_steps; ++step) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
@@ -76,12 +122,16 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
     }
     world.Advance();
     report(step);
+    if (mean_over_time) sum += value();
   }
 
-  std::vector<Vec2> sheep_positions;
-  sheep_positions.reserve(settings.sheep);
-  for (int i = settings.shepherds; i < total; ++i) sheep_positions.push_back(world.position(i));
-  return ScoreMission(scenario.mission, layout.arena, sheep_positions);
+  double score = 0.0;
+  if (!mean_over_time || settings.control_steps == 0) {
+    score = value();
+  } else {
+    score = sum / settings.control_steps;
+  }
+  return EpisodeResult{score, setup.objective.maximise ? -score : score};
 }
 
 }  // namespace shepherd::sim

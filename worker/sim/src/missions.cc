@@ -32,6 +32,35 @@ int CountOutsideWhiteDiscs(std::span<const Vec2> points, const ArenaModel& arena
   return outside;
 }
 
+int CountOutsidePatches(std::span<const Vec2> points, const ArenaModel& arena, FloorColor color) {
+  int outside = 0;
+  for (Vec2 p : points) {
+    bool inside = false;
+    for (const FloorDisc& d : arena.discs) {
+      if (d.color == color && (p - d.centre).SquaredLength() <= d.radius * d.radius) {
+        inside = true;
+        break;
+      }
+    }
+    for (const FloorRect& r : arena.rects) {
+      if (inside) break;
+      inside = r.color == color && p.x >= r.min.x && p.x <= r.max.x && p.y >= r.min.y && p.y <= r.max.y;
+    }
+    outside += !inside;
+  }
+  return outside;
+}
+
+double ObjectiveValue(const Objective& objective, const ArenaModel& arena,
+                      std::span<const Vec2> group) {
+  switch (objective.term) {
+    case ObjectiveTerm::kMeanDistanceToCentroid: return MeanDistanceToCentroid(group);
+    case ObjectiveTerm::kOutsidePatches:
+      return CountOutsidePatches(group, arena, objective.patch_color);
+  }
+  return 0.0;
+}
+
 EpisodeResult ScoreMission(Mission mission, const ArenaModel& arena,
                            std::span<const Vec2> sheep) {
   switch (mission) {

@@ -27,7 +27,7 @@ Physics::Physics(const ArenaModel& arena, const SimulationSettings& settings)
     : settings_(settings),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       walls_(arena.Walls()),
-      apothem_(arena.apothem) {
+      apothem_(arena.InRadius()) {
   KeepBox2dTimerOverride();
   b2World& w = *world_;
   w.SetContinuousPhysics(false);  // SPEC 9: costs 30%, no fewer overlaps
@@ -40,9 +40,7 @@ Physics::Physics(const ArenaModel& arena, const SimulationSettings& settings)
   // loop is pushed out by the skin to put the contact surface on the real wall. Chain edges
   // collide on their right side only, so the loop runs clockwise (right = inwards).
   const double skin = b2_polygonRadius / kUnitsPerMetre;
-  ArenaModel outer = arena;
-  outer.apothem += skin;
-  const std::vector<Wall> outer_walls = outer.Walls();
+  const std::vector<Wall> outer_walls = arena.Grown(skin).Walls();
   std::vector<b2Vec2> corners;
   for (auto it = outer_walls.rbegin(); it != outer_walls.rend(); ++it) {
     corners.emplace_back(static_cast<float>(it->b.x * kUnitsPerMetre),
@@ -143,8 +141,8 @@ void Physics::Advance(std::vector<RobotState>& robots, const NearLists* near) {
       // sincos); wheels that stand draw nothing, since noise scales the target.
       const double radius = std::sqrt(-2.0 * std::log(1.0 - r.noise.Uniform()));
       const double angle = 2.0 * std::numbers::pi * r.noise.Uniform();
-      left *= 1.0 + kWheelNoiseSd * radius * std::cos(angle);
-      right *= 1.0 + kWheelNoiseSd * radius * std::sin(angle);
+      left *= 1.0 + settings_.wheel_noise * radius * std::cos(angle);
+      right *= 1.0 + settings_.wheel_noise * radius * std::sin(angle);
     }
     // The period's motion as the reference's drive makes it (drive.h), flown by Box2D as one
     // straight line at constant velocity, so that the body lands on the drive's pose.

@@ -65,7 +65,7 @@ class Physics {
   std::vector<double> move_;  // m, the farthest each body goes this period (if it touches nothing)
   std::vector<DriveState> drive_;
   std::vector<Wall> walls_;  // the real walls (not Box2D's pushed-out loop)
-  double apothem_ = 0.0;
+  double apothem_ = 0.0;  // m, the arena's in-radius (ArenaModel::InRadius)
   std::int64_t contact_free_periods_ = 0;
 };
 

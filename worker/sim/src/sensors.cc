@@ -39,10 +39,6 @@ constexpr std::array<Vec2, kNumGround> kGroundSensors = {
 // Distance from the centre beyond which no ground sensor lies (sqrt(0.03^2 + 0.009^2) < 0.032).
 constexpr double kGroundSensorReach = 0.032;
 
-// Reach of a ray's end from its robot's centre, and within which another robot's disc can cut
-// a ray (centre to centre).
-constexpr double kRayReach = kProximityRayStart + kProximityRange;
-constexpr double kProximityReach = Sensors::kProximityReach;
 // Centre to centre (m) from which only the two rays around a robot's direction can meet it
 // (RayDistances).
 constexpr double kBracketFrom = 0.06;
@@ -126,10 +122,18 @@ double ProximityValue(double d) {
 Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
     : arena_(arena),
       noise_(settings.noise),
+      proximity_noise_(settings.proximity_noise),
+      ground_noise_(settings.ground_noise),
+      proximity_range_(settings.proximity_range),
+      ray_reach_(kProximityRayStart + settings.proximity_range),
+      proximity_reach_(kProximityRayStart + settings.proximity_range + kRobotRadius),
+      // The reading's curve is SPEC 1's over 0.05 m, stretched to the range.
+      curve_scale_(settings.proximity_range == kProximityRange ? 1.0
+                                                               : kProximityRange / settings.proximity_range),
       walls_(arena.Walls()),
       grid_(arena.CircumRadius() + kRobotRadius,
-            std::max(settings.camera_range + kLedReach, kProximityReach)),
-      near_grid_(arena.CircumRadius() + kRobotRadius, kProximityReach) {
+            std::max(settings.camera_range + kLedReach, proximity_reach_)),
+      near_grid_(arena.CircumRadius() + kRobotRadius, proximity_reach_) {
   base_floor_value_ = FloorValue(arena_.base_floor);
   camera_range2_ = settings.camera_range * settings.camera_range;
   const double reach = settings.camera_range + kLedReach;
@@ -139,7 +143,7 @@ Sensors::Sensors(const ArenaModel& arena, const SimulationSettings& settings)
   const double to = std::max(0.0, settings.camera_range - kLedReach);
   inner_from2_ = from * from;
   inner_to2_ = to * to;
-  const double wall_free = arena_.apothem - kRayReach;
+  const double wall_free = arena_.InRadius() - ray_reach_;
   wall_free_radius2_ = wall_free > 0.0 ? wall_free * wall_free : 0.0;
 }
 
@@ -221,7 +225,7 @@ void Sensors::AppendBlobs(int viewer, int owner, int colour, Vec2 rel) {
 void Sensors::VisitPair(int i, int j) {
   const Vec2 d = positions_[j] - positions_[i];
   const double d2 = d.SquaredLength();
-  if (d2 < kProximityReach * kProximityReach) {
+  if (d2 < proximity_reach_ * proximity_reach_) {
     // Fewer than kMaxNear discs fit within reach of one without large overlaps.
     if (near_count_[i] < kMaxNear) near_[i * kMaxNear + near_count_[i]++] = j;
     if (near_count_[j] < kMaxNear) near_[j * kMaxNear + near_count_[j]++] = i;
@@ -343,7 +347,7 @@ void Sensors::FindNeighbours() {
 // Without branches: which pairs are near is not predictable.
 void Sensors::FindNearByEveryPair() {
   const int n = static_cast<int>(positions_.size());
-  constexpr double kReach2 = kProximityReach * kProximityReach;
+  const double kReach2 = proximity_reach_ * proximity_reach_;
   for (int i = 0; i < n; ++i) {
     const Vec2 p = positions_[i];
     int* near_i = near_.data() + i * kMaxNear;
@@ -431,7 +435,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     // generator's later draws do not depend on what the controller reads.
     if (noise) {
       for (int k = 0; k < kNumProximity; ++k) {
-        noise_rng.Uniform(-kProximityNoise, kProximityNoise);
+        noise_rng.Uniform(-proximity_noise_, proximity_noise_);
       }
     }
     out.proximity = {};
@@ -441,12 +445,12 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     const int num_near = near_count_[id];
 
     // Walls within reach of a ray; none while the robot is well inside the inscribed circle.
-    std::array<int, 8> wall_ids;
+    std::array<int, kMaxArenaWalls> wall_ids;
     int num_walls = 0;
     const int walls_to_check =
         p.SquaredLength() < wall_free_radius2_ ? 0 : static_cast<int>(walls_.size());
     for (int w = 0; w < walls_to_check; ++w) {
-      if (Dot(walls_[w].normal, p) > walls_[w].offset - kRayReach &&
+      if (Dot(walls_[w].normal, p) > walls_[w].offset - ray_reach_ &&
           num_walls < static_cast<int>(wall_ids.size())) {
         wall_ids[num_walls++] = w;
       }
@@ -460,9 +464,9 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     }
     for (int k = 0; k < kNumProximity; ++k) {
       double value = 0.0;
-      if (anything_in_reach && t[k] <= kProximityRange) value = ProximityValue(t[k]);
+      if (anything_in_reach && t[k] <= proximity_range_) value = ProximityValue(curve_scale_ * t[k]);
       if (noise) {
-        value = Clamp01(value + noise_rng.Uniform(-kProximityNoise, kProximityNoise));
+        value = Clamp01(value + noise_rng.Uniform(-proximity_noise_, proximity_noise_));
       }
       out.proximity[k] = value;
       sum += value * Vec2{rays.api_cos[k], rays.api_sin[k]};
@@ -478,6 +482,10 @@ void Sensors::SenseRobot(RobotState& self, int id) {
     const double reach = d.radius + kGroundSensorReach;
     near_disc = near_disc || (p - d.centre).SquaredLength() <= reach * reach;
   }
+  for (const FloorRect& r : arena_.rects) {
+    near_disc = near_disc || (p.x >= r.min.x - kGroundSensorReach && p.x <= r.max.x + kGroundSensorReach &&
+                              p.y >= r.min.y - kGroundSensorReach && p.y <= r.max.y + kGroundSensorReach);
+  }
   for (int g = 0; g < kNumGround; ++g) {
     double value = base_floor_value_;
     if (near_disc) {
@@ -486,7 +494,7 @@ void Sensors::SenseRobot(RobotState& self, int id) {
       value = FloorValue(arena_.FloorAt(at));
     }
     if (noise) {
-      value = Clamp01(value + noise_rng.Uniform(-kGroundNoise, kGroundNoise));
+      value = Clamp01(value + noise_rng.Uniform(-ground_noise_, ground_noise_));
     }
     out.ground_samples[g] = value;
     self.PushGroundSample(value);

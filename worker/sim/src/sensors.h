@@ -19,10 +19,10 @@ namespace shepherd::sim {
 
 class Sensors {
  public:
-  // Near-list slots a robot (fewer than this many discs fit within reach of one without large
-  // overlaps), and the centre distance within which another robot's disc can cut a ray.
+  // Near-list slots a robot: fewer than this many discs fit within reach of one without large
+  // overlaps (the reach is at most kProximityRayStart + kMaxProximityRange + kRobotRadius =
+  // 0.131 m, which holds about 20).
   static constexpr int kMaxNear = 24;
-  static constexpr double kProximityReach = kProximityRayStart + kProximityRange + kRobotRadius;
 
   // `arena` must outlive this object.
   Sensors(const ArenaModel& arena, const SimulationSettings& settings);
@@ -38,7 +38,7 @@ class Sensors {
 
   // The robots near each robot (within reach of a proximity ray, centre to centre) at the poses
   // of the last Sense; valid until the robots move or are added.
-  NearLists near_lists() const { return {near_count_.data(), near_.data(), kMaxNear, kProximityReach}; }
+  NearLists near_lists() const { return {near_count_.data(), near_.data(), kMaxNear, proximity_reach_}; }
 
   // What robot `id`'s readings need (World::SetReads; all by default).
   void SetReads(int id, SensorReads reads) {
@@ -71,6 +71,11 @@ class Sensors {
 
   const ArenaModel& arena_;
   bool noise_;
+  // The robot model (SimulationSettings): noise levels, and the rays' range and reaches.
+  double proximity_noise_, ground_noise_, proximity_range_;
+  double ray_reach_;        // a ray's end from its robot's centre
+  double proximity_reach_;  // centre to centre within which another robot's disc can cut a ray
+  double curve_scale_;      // ProximityValue's argument per metre along a ray (1 at 0.05 m)
   std::vector<Wall> walls_;
   double wall_free_radius2_ = 0.0;  // inside this radius (squared) no ray reaches a wall
   double base_floor_value_ = 0.5;

@@ -49,8 +49,9 @@ void World::SetReads(int id, SensorReads reads) { state_->sensors.SetReads(id, r
 
 void World::SetActuators(int id, const Actuators& actuators) {
   RobotState& r = state_->robots[id];
-  r.target_left = std::clamp(actuators.left_speed, -kMaxWheelSpeed, kMaxWheelSpeed);
-  r.target_right = std::clamp(actuators.right_speed, -kMaxWheelSpeed, kMaxWheelSpeed);
+  const double limit = state_->settings.max_wheel_speed;
+  r.target_left = std::clamp(actuators.left_speed, -limit, limit);
+  r.target_right = std::clamp(actuators.right_speed, -limit, limit);
   r.led = actuators.led;
 }
 

@@ -21,6 +21,9 @@ namespace shepherd {
 //   position_iterations      [0, kMaxSolverIterations] (0: Box2D skips position correction)
 //   camera_range             finite, > 0 m
 //   noise, sleeping, substep_only_near_contact   any
+//   proximity_noise, ground_noise, wheel_noise   [0, 1]
+//   proximity_range          (0, kMaxProximityRange] m
+//   max_wheel_speed          (0, 1] m/s
 //   control_steps x (shepherds + sheep) x physics_substeps <= kMaxRobotSubsteps
 // The maxima bound what one evaluation may cost (a worker's thread is busy that long).
 struct SimulationSettings {
@@ -41,6 +44,12 @@ struct SimulationSettings {
   // body and wall) can touch: the same motion up to float rounding (docs/simulator.md). Not on
   // the wire, like `sleeping` (for measurements).
   bool substep_only_near_contact = true;
+  // The robot model (SPEC 1's e-puck; a scenario's `robot` block, proto/shepherd/scenario.proto).
+  double proximity_noise = 0.05;  // uniform +- this on each proximity reading (with `noise`)
+  double ground_noise = 0.05;     // uniform +- this on each ground sample (with `noise`)
+  double wheel_noise = 0.05;      // actual wheel speed = target (1 + N(0, this)) (with `noise`)
+  double proximity_range = 0.05;  // m from a ray's start (the reading's curve is stretched to it)
+  double max_wheel_speed = 0.12;  // m/s: the simulator clamps each wheel's target to +- this
 };
 
 inline constexpr int kMaxRobots = 1000;
@@ -48,6 +57,11 @@ inline constexpr int kMaxControlSteps = 1'000'000;
 inline constexpr double kMaxControlPeriod = 10.0;  // s
 inline constexpr int kMaxPhysicsSubsteps = 100;
 inline constexpr int kMaxSolverIterations = 100;
+// m: within it no more robots fit about one than the simulator's near lists hold (sensors.h).
+inline constexpr double kMaxProximityRange = 0.06;
+// Walls of an arena (a regular or convex polygon; scenario files).
+inline constexpr int kMaxArenaWalls = 64;
+inline constexpr double kMaxWheelSpeedLimit = 1.0;  // m/s
 // Robot-substeps of one episode (the defaults: 1200 x 15 x 2 = 36 000, about 50 ms on one core;
 // the maximum is about five minutes).
 inline constexpr std::int64_t kMaxRobotSubsteps = 200'000'000;

@@ -7,11 +7,13 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "shepherd/engine/engine.h"
+#include "shepherd/eval/scenario_world.h"
 #include "shepherd/sim/episode.h"
 
 namespace shepherd::local {
@@ -42,5 +44,7 @@ TaskEvaluator TargetRunnerEvaluator(std::string command, std::string working_dir
 
 // The simulator: eval::Evaluate(controller, ParseScenario(instance), seed, settings).
 TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings = {});
+// The simulator in a scenario file's world (every task's instance is that scenario's name).
+TaskEvaluator SimulatorEvaluator(std::shared_ptr<const eval::ScenarioWorld> world);
 
 }  // namespace shepherd::local

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "absl/status/statusor.h"
 #include "shepherd/eval/evaluate.h"
@@ -24,15 +25,31 @@
 
 namespace shepherd::worker {
 
+// What a batch says of its job's evaluations besides each one's own fields: the simulation
+// settings and the job's scenario file text (empty: each evaluation's `instance` names one of
+// the paper's nine). It reads as the settings, and is made from settings alone, so evaluators
+// that need nothing else take a proto::SimulationSettings.
+struct BatchSettings {
+  BatchSettings() = default;
+  BatchSettings(const proto::SimulationSettings& s) : simulation(s) {}  // NOLINT: implicit
+  BatchSettings(const proto::SimulationSettings& s, std::string text)
+      : simulation(s), scenario_text(std::move(text)) {}
+  operator const proto::SimulationSettings&() const { return simulation; }  // NOLINT: implicit
+  proto::SimulationSettings simulation;
+  std::string scenario_text;
+};
+
 // Runs one evaluation: eval::Evaluate's outcome (wall_seconds 0: the worker measures the call).
 // Called from the evaluation threads concurrently: must be thread-safe.
 using EvaluateFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
-    const proto::Evaluation&, const proto::SimulationSettings&)>;
+    const proto::Evaluation&, const BatchSettings&)>;
 
-// The simulator: eval::Evaluate on the evaluation's scenario (its `instance`), seed and settings.
-// `stop` (may be null): when it turns true the episode ends between control steps, Cancelled.
+// The simulator: eval::Evaluate in the world of the batch's scenario (its text, else the
+// evaluation's `instance`; eval::ScenarioCache: each built once per process) with the
+// evaluation's controller and seed. `stop` (may be null): when it turns true the episode ends
+// between control steps, Cancelled.
 absl::StatusOr<eval::EvaluationOutcome> Simulate(const proto::Evaluation& e,
-                                                 const proto::SimulationSettings& s,
+                                                 const BatchSettings& s,
                                                  const std::atomic<bool>* stop);
 // Simulate without a stop flag.
 EvaluateFn SimulatorEvaluator();

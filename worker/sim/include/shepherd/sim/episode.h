@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
@@ -53,6 +55,53 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario,
                                          const ControllerFactory& shepherds,
                                          const ControllerFactory& sheep,
                                          EpisodeObserver* observer = nullptr,
+                                         const std::atomic<bool>* stop = nullptr);
+
+// A disc in which a group's robots start.
+struct StartRegion {
+  Vec2 centre{};
+  double radius = 0.25;  // m
+};
+
+// A group of robots: how many, where they start, their LEDs' colour at the start and their
+// control software.
+struct RobotGroup {
+  std::string name;
+  Role role = Role::kSheep;  // kShepherd: the designed group (for traces); kSheep: any other
+  int count = 0;
+  StartRegion start;
+  Led led = Led::kOff;
+  ControllerFactory controllers;
+};
+
+// What an episode scores (proto/shepherd/scenario.proto, ObjectiveSpec).
+enum class ObjectiveTerm : std::uint8_t {
+  kMeanDistanceToCentroid,  // the paper's F1 (m)
+  kOutsidePatches,          // the paper's F2: robots on no patch of `patch_color`
+};
+
+struct Objective {
+  ObjectiveTerm term = ObjectiveTerm::kMeanDistanceToCentroid;
+  int group = 1;                 // index into EpisodeSetup::groups
+  bool maximise = false;         // cost = -score
+  bool mean_over_time = false;   // the mean over the control steps (after each), not the end
+  FloorColor patch_color = FloorColor::kWhite;
+};
+
+// Everything an episode happens in (a scenario, built: worker/eval scenario_world.h).
+struct EpisodeSetup {
+  ArenaModel arena;
+  std::vector<RobotGroup> groups;  // robots are numbered group by group, in this order
+  Objective objective;
+};
+
+// Runs one episode of `setup`: the groups' counts are the setup's (settings.shepherds and
+// settings.sheep are not read); the rest of `settings` as in RunEpisode above. Robots are
+// placed group by group (PlaceGroups, one generator DeriveSeed(seed, "placement", 0)); robot i
+// (numbered over all groups) has noise seed DeriveSeed(seed, "noise", i) and controller seed
+// DeriveSeed(seed, "controller", i), and its group's factory gets its index within the group.
+absl::StatusOr<EpisodeResult> RunEpisode(const EpisodeSetup& setup, const SimulationSettings& settings,
+                                         std::uint64_t seed, EpisodeObserver* observer = nullptr,
                                          const std::atomic<bool>* stop = nullptr);
 
 // Where an episode happens: the arena and the radius of the start disc about its centre.

@@ -21,6 +21,13 @@ double MeanDistanceToCentroid(std::span<const Vec2> points);
 // F2: how many points lie inside no white disc of the arena's floor.
 int CountOutsideWhiteDiscs(std::span<const Vec2> points, const ArenaModel& arena);
 
+// F2 for any colour: how many points lie inside no disc and no rectangle of `color`.
+int CountOutsidePatches(std::span<const Vec2> points, const ArenaModel& arena, FloorColor color);
+
+// The value of an objective's term for its group's positions (Objective in episode.h).
+double ObjectiveValue(const Objective& objective, const ArenaModel& arena,
+                      std::span<const Vec2> group);
+
 // The mission's score (the paper's objective) and cost (what optimizers minimize) for the
 // sheep's final positions: aggregation F1 / F1, dispersion F1 / -F1, herding F2 / F2.
 EpisodeResult ScoreMission(Mission mission, const ArenaModel& arena,

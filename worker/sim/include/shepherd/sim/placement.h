@@ -24,4 +24,19 @@ inline constexpr int kPlacementTries = 1000;
 absl::StatusOr<std::vector<Pose>> PlaceRobots(const ArenaModel& arena, double radius, int count,
                                               std::uint64_t seed);
 
+// A group to place: `count` robots in the disc of `radius` about `centre`.
+struct PlacementGroup {
+  Vec2 centre{};
+  double radius = 0.25;
+  int count = 0;
+};
+
+// PlaceRobots for several groups from one generator: the groups in order, each robot uniform
+// in its group's disc, rejecting overlaps with every robot placed before it (of any group) and
+// with the walls. One group about (0, 0) gives PlaceRobots' poses. The robots of groups that
+// share a disc (the same centre and radius) must fit it together (common/start_disc.h).
+absl::StatusOr<std::vector<Pose>> PlaceGroups(const ArenaModel& arena,
+                                              const std::vector<PlacementGroup>& groups,
+                                              std::uint64_t seed);
+
 }  // namespace shepherd::sim
