@@ -3,13 +3,14 @@
 //   shepherd evaluate [--control-steps N] CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES...
 //
 // INSTANCE names the scenario ("herding-c2", or a path whose file name is one, so that
-// irace's trainInstancesDir may be used); SEED is the episode's seed; SWITCHES are the
+// irace's trainInstancesDir may be used), or is a scenario file (*.txtpb, docs/scenarios.md); SEED is the episode's seed; SWITCHES are the
 // configuration's irace command line, which for configs/pistacchio/parameters.txt is the
 // FSM string (an EvoCMY genome, rwalk, still or manual are accepted too). Prints the cost
 // alone on stdout (irace minimises it) and exits 0; on any bad input prints one line on
 // stderr and exits 1.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -20,7 +21,9 @@
 #include "shepherd/command_line/command_line.h"
 #include "shepherd/common/exact_double.h"
 #include "shepherd/eval/evaluate.h"
+#include "shepherd/eval/scenario_world.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/job/scenario_spec.h"
 
 namespace shepherd::cli {
 namespace {
@@ -80,16 +83,27 @@ void RunEvaluate(const EvaluateOptions& opt, const std::vector<std::string>& arg
   }
   auto seed = ParseIraceSeed(args[2]);
   if (!seed.ok()) Fail(seed.status());
-  auto scenario = ScenarioOfInstance(args[3]);
-  if (!scenario.ok()) Fail(scenario.status());
+  eval::EvaluationRequest request;
+  const std::string& instance = args[3];
+  if (IsScenarioPath(instance) && instance.ends_with(".txtpb") && std::filesystem::is_regular_file(instance)) {
+    auto source = ReadScenarioArg(instance);
+    if (!source.ok()) Fail("INSTANCE: " + std::string(source.status().message()));
+    proto::SimulationSettings simulation;
+    if (opt.control_steps > 0) simulation.set_control_steps(opt.control_steps);
+    auto world = eval::LoadScenarioWorld(source->text, instance, simulation);
+    if (!world.ok()) Fail("INSTANCE: " + std::string(world.status().message()));
+    request.world = *std::move(world);
+  } else {
+    auto scenario = ScenarioOfInstance(instance);
+    if (!scenario.ok()) Fail(scenario.status());
+    request.scenario = *scenario;
+  }
   std::string controller;
   for (size_t i = 4; i < args.size(); ++i) {
     if (!controller.empty()) controller += ' ';
     controller += args[i];
   }
-  eval::EvaluationRequest request;
   request.controller = controller;
-  request.scenario = *scenario;
   request.seed = *seed;
   if (opt.control_steps > 0) request.settings.control_steps = opt.control_steps;
   auto outcome = eval::Evaluate(request);
@@ -107,7 +121,7 @@ void AddEvaluateCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "evaluate",
       "irace target runner: CONFIG_ID INSTANCE_ID SEED INSTANCE SWITCHES... -> the cost on "
-      "stdout (INSTANCE names the scenario, SWITCHES are the FSM string)");
+      "stdout (INSTANCE names the scenario or is a scenario file, SWITCHES are the FSM string)");
   cmd->add_option("--control-steps", opt->control_steps,
                   "episode length in control steps (default 1200 = 120 s); give it before "
                   "CONFIG_ID")

@@ -35,7 +35,6 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 void RunReplay(const ReplayOptions& opt) {
   auto scenario = ResolveScenarioArg(opt.scenario);
   if (!scenario.ok()) ExitWithError(scenario.status());
-  if (scenario->world) ExitWithError("--scenario: replay records the paper's nine scenarios only");
   if (opt.seed.empty() || opt.seed.size() > 16 ||
       opt.seed.find_first_not_of("0123456789") != std::string::npos ||
       std::strtoull(opt.seed.c_str(), nullptr, 10) !=
@@ -53,8 +52,14 @@ void RunReplay(const ReplayOptions& opt) {
   auto text = ControllerText(opt.shepherd);
   std::string label = text.ok() ? control::StripCommentLines(*text) : opt.shepherd;
   if (text.ok() && *text != opt.shepherd) label = opt.shepherd + ": " + label;
-  auto trace = experiment::RecordEpisode(*scenario->paper, sim::SimulationSettings{}, seed, *shepherds,
-                                         label);
+  absl::StatusOr<experiment::EpisodeTrace> trace;
+  if (scenario->world) {
+    sim::EpisodeSetup setup = scenario->world->setup;
+    setup.groups[0].controllers = *shepherds;
+    trace = experiment::RecordEpisode(setup, scenario->world->settings, seed, scenario->name, label);
+  } else {
+    trace = experiment::RecordEpisode(*scenario->paper, sim::SimulationSettings{}, seed, *shepherds, label);
+  }
   if (!trace.ok()) ExitWithError(trace.status());
   const std::string page =
       html ? experiment::RenderReplayHtml(*trace) : experiment::RenderReplaySvg(*trace);
@@ -81,7 +86,9 @@ void AddReplayCommand(CLI::App& app) {
   auto opt = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Record one episode as an animated HTML page (or an SVG still of the end)");
-  cmd->add_option("--scenario", opt->scenario, "MISSION-SHEEP, e.g. herding-c2")->required();
+  cmd->add_option("--scenario", opt->scenario,
+                  "MISSION-SHEEP, e.g. herding-c2, or a scenario file (docs/scenarios.md)")
+      ->required();
   cmd->add_option("--shepherd", opt->shepherd,
                   "the shepherds' controller: an FSM string, an EvoCMY genome line, rwalk, "
                   "still, manual, or a file holding one (designs/*.fsm, *.genome)")

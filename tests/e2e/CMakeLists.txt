@@ -45,6 +45,11 @@ shepherd_test(e2e_dashboard_test SOURCES dashboard_e2e_test.cc LIBS shepherd_com
               LABELS "e2e;slow" TIMEOUT 300)
 add_dependencies(e2e_dashboard_test shepherd shepherd-master shepherd-worker)
 shepherd_test_needs(e2e_dashboard_test CHROMIUM)
+# Scenario files: the nine simulate as their names; a file's job through `shepherd run`
+# (master and workers) equals `shepherd design` in-process.
+shepherd_test(e2e_scenario_test SOURCES scenario_e2e_test.cc LIBS shepherd_common
+              LABELS "e2e;slow" TIMEOUT 600)
+add_dependencies(e2e_scenario_test shepherd shepherd-master shepherd-worker)
 # process.h includes testing/temp_dir.h (tests/CMakeLists.txt).
 get_property(e2e_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
 foreach(target ${e2e_targets})

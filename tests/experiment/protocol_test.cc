@@ -48,7 +48,7 @@ TEST(Protocol, QuickPresetEndToEnd) {
   std::set<std::uint64_t> run_seeds;
   std::map<std::pair<std::string, std::string>, std::set<std::uint64_t>> assessment_seeds;
   for (const PlannedRun& p : Plan(*e)) {
-    const Key key{MethodName(p.method), shepherd::ScenarioName(p.scenario), p.run};
+    const Key key{MethodName(p.method), p.scenario.name, p.run};
     ASSERT_TRUE(designs.count(key)) << std::get<0>(key) << " " << std::get<1>(key) << " " << p.run;
     const DesignRow& d = *designs[key];
     EXPECT_TRUE(std::filesystem::exists(dir / d.design_file)) << d.design_file;
@@ -73,7 +73,7 @@ TEST(Protocol, QuickPresetEndToEnd) {
     ASSERT_TRUE(designs.count(key));
     auto scenario = shepherd::ParseScenario(a.scenario);
     ASSERT_TRUE(scenario.ok());
-    EXPECT_EQ(a.seed, AssessmentSeed(*e, *scenario, a.run));
+    EXPECT_EQ(a.seed, AssessmentSeed(*e, ExperimentScenario{a.scenario, *scenario, "", nullptr}, a.run));
     EXPECT_TRUE((assessment_seeds[{a.method, a.scenario}].insert(a.seed).second));
     EXPECT_FALSE(evaluation_seeds.count(a.seed)) << "assessment seeds are fresh";
     const DesignRow& d = *designs[key];

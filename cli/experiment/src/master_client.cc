@@ -24,7 +24,7 @@ absl::Status FetchEvaluations(client::Client& client, std::uint64_t job_id,
   for (const proto::EvaluationRow& f : *fetched) {
     EvaluationRow r;
     r.method = std::string(MethodName(run.method));
-    r.scenario = shepherd::ScenarioName(run.scenario);
+    r.scenario = run.scenario.name;
     r.run = run.run;
     r.task = f.evaluation_id();
     r.candidate = f.candidate();

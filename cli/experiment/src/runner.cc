@@ -102,7 +102,7 @@ class Runner {
  private:
   bool Sweep() const { return layout_ == TableLayout::kSweep; }
   Key KeyOf(const PlannedRun& p) const {
-    return {std::string(MethodName(p.method)), shepherd::ScenarioName(p.scenario),
+    return {std::string(MethodName(p.method)), p.scenario.name,
             Sweep() ? p.budget : 0, p.run};
   }
   Key KeyOf(const DesignRow& d) const {
@@ -204,7 +204,7 @@ absl::Status Runner::WriteDesignFile(const PlannedRun& run, const std::string& c
   const bool genome = controller.rfind("evocmy", 0) == 0;
   design.design_file = absl::StrCat("designs/", RunKey(e_, run), genome ? ".genome" : ".fsm");
   std::string text = absl::StrCat("# ", MethodLabel(run.method), " design for ",
-                                  shepherd::ScenarioName(run.scenario), ", run ", run.run);
+                                  run.scenario.name, ", run ", run.run);
   if (IsAutomatic(run.method)) {
     absl::StrAppend(&text, ", design-run seed ", run.run_seed, ", budget ", run.budget);
   }
@@ -221,9 +221,13 @@ absl::StatusOr<std::vector<AssessmentRow>> Runner::Assess(const PlannedRun& run,
     if (done.count(a)) continue;
     eval::EvaluationRequest request;
     request.controller = controller;
-    request.scenario = run.scenario;
+    if (run.scenario.world) {
+      request.world = run.scenario.world;
+    } else {
+      request.scenario = *run.scenario.paper;
+      request.settings = e_.settings;
+    }
     request.seed = run.assessment_seeds[a - 1];
-    request.settings = e_.settings;
     auto outcome = eval::Evaluate(request);
     if (!outcome.ok()) {
       return absl::InternalError(
@@ -232,7 +236,7 @@ absl::StatusOr<std::vector<AssessmentRow>> Runner::Assess(const PlannedRun& run,
     ++summary_.simulations;
     AssessmentRow row;
     row.method = std::string(MethodName(run.method));
-    row.scenario = shepherd::ScenarioName(run.scenario);
+    row.scenario = run.scenario.name;
     row.budget = Sweep() ? run.budget : 0;
     row.run = run.run;
     row.assessment = a;
@@ -252,8 +256,9 @@ absl::Status Runner::DesignLocally(const PlannedRun& run, DesignRow& design,
   std::mutex mu;
   std::map<std::uint64_t, EvaluationRow> recorded;  // by task id: the table is in task order
   const std::string method(MethodName(run.method));
-  const std::string scenario = shepherd::ScenarioName(run.scenario);
-  const local::TaskEvaluator simulate = local::SimulatorEvaluator(e_.settings);
+  const std::string scenario = run.scenario.name;
+  const local::TaskEvaluator simulate = run.scenario.world ? local::SimulatorEvaluator(run.scenario.world)
+                                                           : local::SimulatorEvaluator(e_.settings);
   local::TaskEvaluator evaluator =
       [&](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
     if (StopRequested()) return absl::CancelledError("stopped");
@@ -387,7 +392,7 @@ absl::StatusOr<RunSummary> Runner::Run() {
       design = found->second;
     } else {
       design.method = std::string(MethodName(run.method));
-      design.scenario = shepherd::ScenarioName(run.scenario);
+      design.scenario = run.scenario.name;
       design.run = run.run;
       std::vector<EvaluationRow> rows;
       if (IsAutomatic(run.method)) {

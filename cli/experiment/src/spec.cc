@@ -11,6 +11,7 @@
 #include "shepherd/control/shepherd_factory.h"
 #include "shepherd/engine/job_config.h"
 #include "shepherd/job/job_spec.h"
+#include "shepherd/job/scenario_spec.h"
 #include "shepherd/job/settings_proto.h"
 #include "shepherd/job/text_format.h"
 
@@ -34,12 +35,26 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
     for (const shepherd::Scenario& s : shepherd::AllScenarios()) spec.add_scenarios(shepherd::ScenarioName(s));
   }
   for (const std::string& name : spec.scenarios()) {
-    auto s = shepherd::ParseScenario(name);
-    if (!s.ok()) return bad(absl::StrCat("scenarios: ", s.status().message()));
-    for (const auto& seen : e.scenarios) {
-      if (seen == *s) return bad(absl::StrCat("scenarios: '", name, "' is listed twice"));
+    ExperimentScenario scenario;
+    if (IsScenarioPath(name)) {
+      auto source = ReadScenarioArg(name);
+      if (!source.ok()) return bad(absl::StrCat("scenarios: ", source.status().message()));
+      auto world = eval::LoadScenarioWorld(source->text, name, spec.simulation());
+      if (!world.ok()) return bad(absl::StrCat("scenarios: ", world.status().message()));
+      scenario.name = source->name;
+      scenario.paper = (*world)->paper;
+      scenario.text = std::move(source->text);
+      scenario.world = *std::move(world);
+    } else {
+      auto s = shepherd::ParseScenario(name);
+      if (!s.ok()) return bad(absl::StrCat("scenarios: ", s.status().message()));
+      scenario.name = shepherd::ScenarioName(*s);
+      scenario.paper = *s;
     }
-    e.scenarios.push_back(*s);
+    for (const auto& seen : e.scenarios) {
+      if (seen.name == scenario.name) return bad(absl::StrCat("scenarios: '", scenario.name, "' is listed twice"));
+    }
+    e.scenarios.push_back(std::move(scenario));
   }
   if (spec.methods().empty()) {
     for (Method m : {Method::kPistacchio, Method::kEvoCmy, Method::kManual, Method::kRWalk}) {
@@ -94,6 +109,12 @@ absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_vi
   e.settings = SimulationSettingsFromProto(spec.simulation());
   absl::Status settings = ValidateSimulationSettings(e.settings);
   if (!settings.ok()) return bad(std::string(settings.message()));
+  for (const ExperimentScenario& s : e.scenarios) {
+    if (!s.paper && present[static_cast<int>(Method::kManual)]) {
+      return bad(absl::StrCat("methods: manual has a design for the paper's nine scenarios only, not for '",
+                              s.name, "'"));
+    }
+  }
   return e;
 }
 
@@ -122,16 +143,16 @@ bool ExtendsSweep(const Experiment& now, const Experiment& before) {
   return a == b;
 }
 
-std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run) {
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const ExperimentScenario& s, int run) {
   return ClampSeedForExport(DeriveSeed(
-      e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", shepherd::ScenarioName(s)), run));
+      e.spec.seed(), absl::StrCat("run/", MethodName(m), "/", s.name), run));
 }
 
 std::uint64_t EngineSeed(std::uint64_t run_seed) { return engine::EngineSeedForJob(run_seed); }
 
-std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int index) {
+std::uint64_t AssessmentSeed(const Experiment& e, const ExperimentScenario& s, int index) {
   return ClampSeedForExport(
-      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", shepherd::ScenarioName(s)), index));
+      DeriveSeed(e.spec.seed(), absl::StrCat("assess/", s.name), index));
 }
 
 int AssessmentIndex(const Experiment& e, int run, int assessment) {
@@ -142,7 +163,7 @@ std::vector<PlannedRun> Plan(const Experiment& e) {
   std::vector<PlannedRun> plan;
   for (int run = 1; run <= e.runs; ++run) {
     for (size_t b = 0; b < e.budgets.size(); ++b) {
-      for (const shepherd::Scenario& s : e.scenarios) {
+      for (const ExperimentScenario& s : e.scenarios) {
         for (Method m : e.methods) {
           const bool automatic = IsAutomatic(m);
           if (!automatic && b > 0) continue;
@@ -164,7 +185,8 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run) {
   job.set_name(absl::StrCat(e.spec.name(), "/", RunKey(e, run)));
   job.set_method(run.method == Method::kPistacchio ? proto::METHOD_PISTACCHIO
                                                    : proto::METHOD_EVOCMY);
-  job.set_scenario(shepherd::ScenarioName(run.scenario));
+  job.set_scenario(run.scenario.name);
+  job.set_scenario_text(run.scenario.text);
   job.set_budget(run.budget);
   job.set_seed(run.run_seed);
   *job.mutable_engine()->mutable_frace() = e.spec.frace();
@@ -177,10 +199,11 @@ proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run) 
   return engine::EngineConfigForJob(JobSpecFor(e, run));
 }
 
-absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s) {
+absl::StatusOr<std::string> FixedDesign(Method m, const ExperimentScenario& s) {
   if (m == Method::kRWalk) return std::string(control::kRWalkFsmString);
   if (m == Method::kManual) {
-    auto design = control::ManualDesignFor(s);
+    if (!s.paper) return absl::InvalidArgumentError("manual: no design for '" + s.name + "'");
+    auto design = control::ManualDesignFor(*s.paper);
     if (!design.ok()) return design.status();
     return design->fsm_string;
   }
@@ -188,13 +211,13 @@ absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s) {
       absl::StrCat(MethodName(m), " designs by running its engine, it has no fixed design"));
 }
 
-std::string RunKey(Method m, const shepherd::Scenario& s, int run) {
-  return absl::StrCat(MethodName(m), "-", shepherd::ScenarioName(s), "-", run);
+std::string RunKey(Method m, const ExperimentScenario& s, int run) {
+  return absl::StrCat(MethodName(m), "-", s.name, "-", run);
 }
 
 std::string RunKey(const Experiment& e, const PlannedRun& run) {
   if (!e.sweep_layout || !IsAutomatic(run.method)) return RunKey(run.method, run.scenario, run.run);
-  return absl::StrCat(MethodName(run.method), "-", shepherd::ScenarioName(run.scenario), "-b",
+  return absl::StrCat(MethodName(run.method), "-", run.scenario.name, "-b",
                       run.budget, "-", run.run);
 }
 

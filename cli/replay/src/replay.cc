@@ -68,15 +68,6 @@ void DrawRobot(const sim::RobotSnapshot& r, const View& view, Svg& svg) {
            "stroke=\"#000000\" stroke-width=\"1.5\"");
 }
 
-std::string ScoreLabel(shepherd::Mission mission) {
-  switch (mission) {
-    case shepherd::Mission::kAggregation: return "F1: mean distance to the sheep's centre (m), lower is better";
-    case shepherd::Mission::kDispersion: return "F1: mean distance to the sheep's centre (m), higher is better";
-    case shepherd::Mission::kHerding: break;
-  }
-  return "F2: sheep outside the white discs, lower is better";
-}
-
 // The score over time as a small chart; the cursor line has id "cursor".
 std::string ScoreChart(const EpisodeTrace& trace, double width, double height) {
   Svg svg(width, height);
@@ -86,7 +77,7 @@ std::string ScoreChart(const EpisodeTrace& trace, double width, double height) {
   if (!trace.score.empty()) {
     hi = *std::max_element(trace.score.begin(), trace.score.end());
     lo = std::min(0.0, *std::min_element(trace.score.begin(), trace.score.end()));
-    if (trace.scenario.mission == shepherd::Mission::kHerding) hi = std::max(hi, double(trace.sheep));
+    if (trace.objective.term == sim::ObjectiveTerm::kOutsidePatches) hi = std::max(hi, double(trace.scored_count));
     if (hi <= lo) hi = lo + 1.0;
   }
   const int steps = std::max<int>(1, static_cast<int>(trace.score.size()) - 1);
@@ -188,7 +179,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
   Svg arena(side, side);
   DrawArena(trace.arena, view, arena);
   arena.Raw("<g id=\"trails\"></g>\n<g id=\"robots\"></g>\n<g id=\"ids\"></g>\n");
-  const std::string name = shepherd::ScenarioName(trace.scenario);
+  const std::string& name = trace.name;
   const std::string title =
       absl::StrCat("Shepherd replay: ", name, ", seed ", trace.seed);
   std::string controller = trace.controller;
@@ -215,7 +206,7 @@ std::string RenderReplayHtml(const EpisodeTrace& trace) {
                   "<label><input id=\"show-ids\" type=\"checkbox\" checked=\"checked\"/> ids</label>",
                   "<button id=\"reset-view\" type=\"button\">Reset view</button></div>\n");
   absl::StrAppend(&html, "<div id=\"main\">\n", arena.Finish("id=\"arena-view\""),
-                  "<div id=\"side\">\n<div id=\"readout\"></div>\n<div id=\"inspect\"></div>\n<div>", XmlEscape(ScoreLabel(trace.scenario.mission)),
+                  "<div id=\"side\">\n<div id=\"readout\"></div>\n<div id=\"inspect\"></div>\n<div>", XmlEscape(trace.score_label),
                   "</div>\n", ScoreChart(trace, 380, 190));
   absl::StrAppend(
       &html, "<div class=\"legend\"><p><span class=\"swatch\" style=\"background:",
@@ -240,7 +231,7 @@ std::string RenderReplaySvg(const EpisodeTrace& trace) {
   Svg svg(side, side + header);
   svg.Rect(0, 0, side, side + header, "fill=\"#ffffff\"");
   svg.Text(8, 16,
-           absl::StrCat(shepherd::ScenarioName(trace.scenario), ", seed ", trace.seed, ", final score ",
+           absl::StrCat(trace.name, ", seed ", trace.seed, ", final score ",
                         Num(trace.result.score, 4)),
            "font-size=\"14\"");
   std::string label = trace.controller;

@@ -1,8 +1,10 @@
 #include "shepherd/replay/trace.h"
 
 #include <memory>
+#include <string>
 #include <utility>
 
+#include "absl/strings/str_cat.h"
 #include "shepherd/control/fsm.h"
 #include "shepherd/control/sheep.h"
 #include "shepherd/sim/missions.h"
@@ -16,12 +18,12 @@ class Recorder final : public sim::EpisodeObserver {
   void OnStep(int step, std::span<const sim::RobotSnapshot> robots) override {
     if (static_cast<int>(trace_->steps.size()) != step) return;  // steps arrive in order
     trace_->steps.emplace_back(robots.begin(), robots.end());
-    std::vector<sim::Vec2> sheep;
-    for (const auto& r : robots) {
-      if (r.role == sim::Role::kSheep) sheep.push_back({r.x, r.y});
+    std::vector<sim::Vec2> scored;
+    for (int i = 0; i < trace_->scored_count; ++i) {
+      const sim::RobotSnapshot& r = robots[trace_->scored_first + i];
+      scored.push_back({r.x, r.y});
     }
-    trace_->score.push_back(
-        sim::ScoreMission(trace_->scenario.mission, trace_->arena, sheep).score);
+    trace_->score.push_back(sim::ObjectiveValue(trace_->objective, trace_->arena, scored));
   }
 
  private:
@@ -68,33 +70,81 @@ sim::ControllerFactory Sensing(sim::ControllerFactory factory, int first_robot, 
 
 }  // namespace
 
+std::string ObjectiveLabel(const sim::EpisodeSetup& setup) {
+  const sim::Objective& o = setup.objective;
+  const std::string group = setup.groups[o.group].name;
+  const char* better = o.maximise ? "higher is better" : "lower is better";
+  std::string label;
+  if (o.term == sim::ObjectiveTerm::kMeanDistanceToCentroid) {
+    label = absl::StrCat("F1: mean distance to the ", group, "'s centre (m), ", better);
+  } else {
+    const char* colour = o.patch_color == sim::FloorColor::kWhite   ? "white"
+                         : o.patch_color == sim::FloorColor::kBlack ? "black"
+                                                                    : "gray";
+    label = absl::StrCat("F2: ", group, " outside the ", colour,
+                         setup.arena.rects.empty() ? " discs, " : " patches, ", better);
+  }
+  if (o.mean_over_time) label += " (mean over time)";
+  return label;
+}
+
+absl::StatusOr<EpisodeTrace> RecordEpisode(const sim::EpisodeSetup& setup,
+                                           const sim::SimulationSettings& settings,
+                                           std::uint64_t seed, std::string name,
+                                           std::string controller_label) {
+  if (setup.objective.group < 0 || setup.objective.group >= static_cast<int>(setup.groups.size())) {
+    return absl::InvalidArgumentError("the objective's group is not a group of the episode");
+  }
+  EpisodeTrace trace;
+  trace.name = std::move(name);
+  trace.objective = setup.objective;
+  trace.score_label = ObjectiveLabel(setup);
+  trace.arena = setup.arena;
+  trace.controller = std::move(controller_label);
+  trace.seed = seed;
+  trace.control_period = settings.control_period;
+  int robots = 0;
+  for (int g = 0; g < static_cast<int>(setup.groups.size()); ++g) {
+    const sim::RobotGroup& group = setup.groups[g];
+    if (group.count < 0 || group.count > shepherd::kMaxRobots - robots) {
+      return absl::InvalidArgumentError("too many robots");
+    }
+    if (g == setup.objective.group) trace.scored_first = robots, trace.scored_count = group.count;
+    (group.role == sim::Role::kShepherd ? trace.shepherds : trace.sheep) += group.count;
+    robots += group.count;
+  }
+  trace.steps.reserve(settings.control_steps + 1);
+  trace.score.reserve(settings.control_steps + 1);
+  trace.sensed.assign(1, std::vector<RobotSensed>(robots));
+  // Every robot's controller wrapped to write down what it sensed.
+  sim::EpisodeSetup recorded = setup;
+  for (int g = 0, first = 0; g < static_cast<int>(recorded.groups.size()); ++g) {
+    sim::RobotGroup& group = recorded.groups[g];
+    if (group.controllers) group.controllers = Sensing(group.controllers, first, robots, &trace);
+    first += group.count;
+  }
+  Recorder recorder(&trace);
+  auto result = sim::RunEpisode(recorded, settings, seed, &recorder);
+  if (!result.ok()) return result.status();
+  trace.result = *result;
+  return trace;
+}
+
 absl::StatusOr<EpisodeTrace> RecordEpisode(const shepherd::Scenario& scenario,
                                            const sim::SimulationSettings& settings,
                                            std::uint64_t seed,
                                            const sim::ControllerFactory& shepherds,
                                            std::string controller_label) {
-  EpisodeTrace trace;
-  trace.scenario = scenario;
+  if (absl::Status s = shepherd::ValidateSimulationSettings(settings); !s.ok()) return s;
   const sim::EpisodeLayout layout = sim::MissionLayout(scenario.mission);
-  trace.arena = layout.arena;
-  trace.controller = std::move(controller_label);
-  trace.seed = seed;
-  trace.shepherds = settings.shepherds;
-  trace.sheep = settings.sheep;
-  trace.control_period = settings.control_period;
-  trace.steps.reserve(settings.control_steps + 1);
-  trace.score.reserve(settings.control_steps + 1);
-  Recorder recorder(&trace);
-  const int robots = settings.shepherds + settings.sheep;
-  trace.sensed.assign(1, std::vector<RobotSensed>(robots));
-  auto result = sim::RunEpisode(scenario, layout, settings, seed,
-                                Sensing(shepherds, 0, robots, &trace),
-                                Sensing(control::SheepFactory(scenario.sheep), settings.shepherds,
-                                        robots, &trace),
-                                &recorder);
-  if (!result.ok()) return result.status();
-  trace.result = *result;
-  return trace;
+  sim::EpisodeSetup setup;
+  setup.arena = layout.arena;
+  const sim::StartRegion start{{}, layout.start_radius};
+  setup.groups.push_back({"shepherds", sim::Role::kShepherd, settings.shepherds, start, sim::Led::kOff, shepherds});
+  setup.groups.push_back({"sheep", sim::Role::kSheep, settings.sheep, start, sim::Led::kYellow,
+                          control::SheepFactory(scenario.sheep)});
+  setup.objective = sim::MissionObjective(scenario.mission);
+  return RecordEpisode(setup, settings, seed, shepherd::ScenarioName(scenario), std::move(controller_label));
 }
 
 }  // namespace shepherd::experiment

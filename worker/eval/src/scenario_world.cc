@@ -1,6 +1,7 @@
 #include "shepherd/eval/scenario_world.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <utility>
 
@@ -143,25 +144,26 @@ absl::StatusOr<std::shared_ptr<const ScenarioWorld>> ScenarioCache::Get(
     if (!scenario.ok()) return scenario.status();
     text = PaperScenarioText(*scenario);
   }
-  std::string key = simulation.SerializeAsString();
-  key.push_back('\0');
-  key.append(text);
+  const std::string settings = simulation.SerializeAsString();
+  const std::size_t hash = std::hash<std::string_view>()(text) ^ (std::hash<std::string>()(settings) * 31);
+  auto find = [&]() -> std::shared_ptr<const ScenarioWorld> {
+    for (const Entry& e : worlds_) {
+      if (e.hash == hash && e.simulation == settings && e.text == text) return e.world;
+    }
+    return nullptr;
+  };
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (auto it = worlds_.find(key); it != worlds_.end()) return it->second;
+    if (auto world = find()) return world;
   }
   // Built outside the lock: two threads may build the same world; both are the same.
   auto world = LoadScenarioWorld(text, named ? instance : std::string_view("scenario"), simulation);
   if (!world.ok()) return world.status();
   std::lock_guard<std::mutex> lock(mutex_);
   ++builds_;
-  if (worlds_.emplace(key, *world).second) {
-    order_.emplace(builds_, key);
-    if (worlds_.size() > kMaxWorlds) {
-      worlds_.erase(order_.begin()->second);
-      order_.erase(order_.begin());
-    }
-  }
+  if (auto existing = find()) return existing;
+  worlds_.push_back({hash, settings, std::string(text), *world});
+  if (worlds_.size() > kMaxWorlds) worlds_.pop_front();
   return *world;
 }
 

@@ -39,11 +39,7 @@ absl::StatusOr<EpisodeResult> RunEpisode(const Scenario& scenario, const Episode
   const StartRegion start{{}, layout.start_radius};
   setup.groups.push_back({"shepherds", Role::kShepherd, settings.shepherds, start, Led::kOff, shepherds});
   setup.groups.push_back({"sheep", Role::kSheep, settings.sheep, start, Led::kYellow, sheep});
-  // SPEC 2: aggregation minimises F1, dispersion maximises it, herding minimises F2.
-  setup.objective.group = 1;
-  setup.objective.term = scenario.mission == Mission::kHerding ? ObjectiveTerm::kOutsidePatches
-                                                               : ObjectiveTerm::kMeanDistanceToCentroid;
-  setup.objective.maximise = scenario.mission == Mission::kDispersion;
+  setup.objective = MissionObjective(scenario.mission);
   return RunEpisode(setup, settings, seed, observer, stop);
 }
 

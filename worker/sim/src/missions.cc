@@ -51,6 +51,15 @@ int CountOutsidePatches(std::span<const Vec2> points, const ArenaModel& arena, F
   return outside;
 }
 
+Objective MissionObjective(Mission mission) {
+  Objective objective;
+  objective.group = 1;
+  objective.term = mission == Mission::kHerding ? ObjectiveTerm::kOutsidePatches
+                                                : ObjectiveTerm::kMeanDistanceToCentroid;
+  objective.maximise = mission == Mission::kDispersion;
+  return objective;
+}
+
 double ObjectiveValue(const Objective& objective, const ArenaModel& arena,
                       std::span<const Vec2> group) {
   switch (objective.term) {

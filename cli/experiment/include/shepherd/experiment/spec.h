@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,15 +15,24 @@
 #include "shepherd/job.pb.h"
 #include "shepherd/sim/episode.h"
 #include "shepherd/common/scenario.h"
+#include "shepherd/eval/scenario_world.h"
 #include "shepherd/report/method.h"
 
 namespace shepherd::experiment {
 
+// A scenario of an experiment: one of the paper's nine by name, or a scenario file
+// (docs/scenarios.md) with its world built with the experiment's simulation settings.
+struct ExperimentScenario {
+  std::string name;                          // the nine's name, or the file's `name`
+  std::optional<shepherd::Scenario> paper;   // when `name` is one of the nine
+  std::string text;                          // a file's text (empty for a name)
+  std::shared_ptr<const eval::ScenarioWorld> world;  // a file's world (null for a name)
+};
 
 // A validated spec with its defaults applied.
 struct Experiment {
   proto::ExperimentSpec spec;         // as given, defaults filled in
-  std::vector<shepherd::Scenario> scenarios;
+  std::vector<ExperimentScenario> scenarios;
   std::vector<Method> methods;        // display order
   int runs = 10;
   std::int64_t budget = 100000;       // the largest of `budgets`
@@ -35,8 +46,9 @@ struct Experiment {
   sim::SimulationSettings settings;
 };
 
-// Errors: InvalidArgument naming `source_name` with the line and column of a syntax error, or
-// the invalid field ("scenarios: 'x' ...", "runs must be >= 1", "budgets must be strictly
+// `scenarios` are names of the nine or paths of scenario files (relative to the working
+// directory). Errors: InvalidArgument naming `source_name` with the line and column of a syntax
+// error, a scenario file's own error, or the invalid field ("scenarios: 'x' ...", "runs must be >= 1", "budgets must be strictly
 // increasing ...").
 absl::StatusOr<Experiment> ParseExperiment(std::string_view text, std::string_view source_name);
 absl::StatusOr<Experiment> LoadExperimentFile(const std::string& path);
@@ -54,16 +66,16 @@ bool ExtendsSweep(const Experiment& now, const Experiment& before);
 //   assessment a (1..A = assessments_per_design) of run r on scenario s: index i = (r-1) A + a,
 //     seed DeriveSeed(seed, "assess/<s>", i), shared by every method and budget (paired
 //     observations; fresh: no engine ever draws it). A = 1 gives i = r, as before sweeps.
-std::uint64_t DesignRunSeed(const Experiment& e, Method m, const shepherd::Scenario& s, int run);
+std::uint64_t DesignRunSeed(const Experiment& e, Method m, const ExperimentScenario& s, int run);
 std::uint64_t EngineSeed(std::uint64_t run_seed);
-std::uint64_t AssessmentSeed(const Experiment& e, const shepherd::Scenario& s, int index);
+std::uint64_t AssessmentSeed(const Experiment& e, const ExperimentScenario& s, int index);
 int AssessmentIndex(const Experiment& e, int run, int assessment);
 
 // One row of the plan: design run `run` (1-based) of `method` on `scenario` at `budget`; for
 // manual and rwalk there is no design process, and `run` numbers the assessment rounds.
 struct PlannedRun {
   Method method;
-  shepherd::Scenario scenario;
+  ExperimentScenario scenario;
   int run = 1;
   std::int64_t budget = 0;            // simulations of the design run; 0 for manual and rwalk
   std::uint64_t run_seed = 0;         // 0 for manual and rwalk
@@ -82,11 +94,12 @@ proto::JobSpec JobSpecFor(const Experiment& e, const PlannedRun& run);
 proto::EngineConfig EngineConfigFor(const Experiment& e, const PlannedRun& run);
 
 // The controller of a manual or rwalk design (the manual FSM of the scenario, R-Walk's FSM).
-absl::StatusOr<std::string> FixedDesign(Method m, const shepherd::Scenario& s);
+// Manual: the paper's nine only.
+absl::StatusOr<std::string> FixedDesign(Method m, const ExperimentScenario& s);
 
 // Key of a run in file names and tables: "<method>-<scenario>-<run>", e.g. "evocmy-herding-c2-3";
 // an automatic run of a sweep-layout experiment: "<method>-<scenario>-b<budget>-<run>".
-std::string RunKey(Method m, const shepherd::Scenario& s, int run);
+std::string RunKey(Method m, const ExperimentScenario& s, int run);
 std::string RunKey(const Experiment& e, const PlannedRun& run);
 
 }  // namespace shepherd::experiment

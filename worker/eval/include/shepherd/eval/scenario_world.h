@@ -6,7 +6,7 @@
 #pragma once
 
 #include <cstddef>
-#include <map>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -40,8 +40,8 @@ absl::StatusOr<std::shared_ptr<const ScenarioWorld>> LoadScenarioWorld(
     std::string_view text, std::string_view source_name, const proto::SimulationSettings& simulation);
 
 // Worlds by the content of their text and settings, each built once (a worker's batches carry
-// their job's scenario text every time). Holds at most kMaxWorlds; the oldest is dropped.
-// Thread-safe.
+// their job's scenario text every time): found by a hash of both, then compared in full. Holds
+// at most kMaxWorlds; the oldest is dropped. Thread-safe.
 class ScenarioCache {
  public:
   static constexpr std::size_t kMaxWorlds = 64;
@@ -52,9 +52,14 @@ class ScenarioCache {
   std::size_t builds() const;  // worlds built so far (for tests)
 
  private:
+  struct Entry {
+    std::size_t hash = 0;
+    std::string simulation;  // serialized settings
+    std::string text;
+    std::shared_ptr<const ScenarioWorld> world;
+  };
   mutable std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const ScenarioWorld>> worlds_;
-  std::map<std::size_t, std::string> order_;  // insertion number -> key
+  std::deque<Entry> worlds_;  // oldest first
   std::size_t builds_ = 0;
 };
 

@@ -24,6 +24,10 @@ int CountOutsideWhiteDiscs(std::span<const Vec2> points, const ArenaModel& arena
 // F2 for any colour: how many points lie inside no disc and no rectangle of `color`.
 int CountOutsidePatches(std::span<const Vec2> points, const ArenaModel& arena, FloorColor color);
 
+// The paper's objective of a mission over the sheep (group 1): aggregation minimises F1,
+// dispersion maximises it, herding minimises F2 over the white patches (SPEC 2).
+Objective MissionObjective(Mission mission);
+
 // The value of an objective's term for its group's positions (Objective in episode.h).
 double ObjectiveValue(const Objective& objective, const ArenaModel& arena,
                       std::span<const Vec2> group);
