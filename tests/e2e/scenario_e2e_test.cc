@@ -31,7 +31,7 @@ std::string LineAfter(const std::string& text, const std::string& marker) {
   const std::size_t at = text.find(marker);
   if (at == std::string::npos) return "";
   const std::size_t start = at + marker.size();
-  return text.substr(start, text.find_first_of("\n \"", start) - start);
+  return text.substr(start, text.find_first_of("\n \",", start) - start);
 }
 
 constexpr char kPens[] = R"(# 20 sheep in a hexagon, two black pens; 30 s episodes.
