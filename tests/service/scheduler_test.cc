@@ -63,6 +63,20 @@ class RecordingSink : public BatchSink {
   int attempts = 0;
 };
 
+TEST(SchedulerTest, EveryBatchCarriesItsJobsScenarioText) {
+  Worker a = MakeWorker("worker-a", 1, 8), b = MakeWorker("worker-b", 1, 8);
+  JobQueue with_file = MakeJob(7, 1, 4);
+  with_file.scenario_text = "name: \"pens\"";
+  JobQueue named = MakeJob(8, 11, 4);
+  Scheduler scheduler(256);
+  RecordingSink sink;
+  scheduler.Dispatch({&with_file, &named}, {&a, &b}, sink);
+  ASSERT_FALSE(sink.sent.empty());
+  for (const Sent& s : sink.sent) {
+    EXPECT_EQ(s.batch.scenario_text(), s.batch.job_id() == 7u ? "name: \"pens\"" : "");
+  }
+}
+
 TEST(SchedulerTest, AGenerationIsSplitOverTwoIdleWorkers) {
   // 4 evaluations, two one-thread workers with 8 credits each: either could take the whole
   // generation, but each gets 2, so that both run.
