@@ -21,7 +21,7 @@ namespace shepherd {
 inline constexpr std::size_t kMaxScenarioTextBytes = 64 * 1024;
 inline constexpr int kMaxArenaSides = kMaxArenaWalls;  // walls of a regular or convex arena
 inline constexpr int kMaxOtherGroups = 16;
-inline constexpr int kMaxFloorPatches = 256;   // discs and rectangles together
+inline constexpr int kMaxFloorPatches = 64;    // discs and rectangles together (each costs every robot a test a step)
 inline constexpr double kMaxArenaRadius = 50.0;  // m, centre to the farthest corner
 
 // The text of one of the paper's nine (configs/scenarios/NAME.txtpb, built in).
