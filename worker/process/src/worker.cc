@@ -31,7 +31,7 @@ using wire::NewEnvelope;
 using Key = std::pair<std::uint64_t, std::uint64_t>;  // (job, evaluation)
 // The worker's evaluator: eval::Evaluate's outcome, or Cancelled once `stop` is true.
 using StoppableFn = std::function<absl::StatusOr<eval::EvaluationOutcome>(
-    const proto::Evaluation&, const proto::SimulationSettings&, const std::atomic<bool>*)>;
+    const proto::Evaluation&, const BatchSettings&, const std::atomic<bool>*)>;
 
 std::int64_t NowMs() { return SystemClock().NowMillis(); }
 
@@ -67,7 +67,7 @@ proto::EvaluationResult ResultOf(std::uint64_t job_id, std::uint64_t evaluation_
 
 EvaluateFn ZeroCostEvaluator() {
   return [](const proto::Evaluation& e,
-            const proto::SimulationSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
+            const BatchSettings&) -> absl::StatusOr<eval::EvaluationOutcome> {
     return SyntheticEvaluate(e.controller(), e.instance(), e.seed());
   };
 }
@@ -78,7 +78,7 @@ class Worker::Impl {
       : owner_(owner), options_(options), queue_(options.threads, options.threads * options.prefetch) {
     if (options_.evaluate || options_.zero_cost) {
       EvaluateFn plain = options_.evaluate ? options_.evaluate : ZeroCostEvaluator();
-      evaluate_ = [plain](const proto::Evaluation& e, const proto::SimulationSettings& s,
+      evaluate_ = [plain](const proto::Evaluation& e, const BatchSettings& s,
                           const std::atomic<bool>*) { return plain(e, s); };
     } else {
       evaluate_ = Simulate;
@@ -115,7 +115,7 @@ class Worker::Impl {
   // The result, or nullopt when the evaluation was stopped (`stop` turned true).
   std::optional<proto::EvaluationResult> RunOne(std::uint64_t job_id,
                                                 const proto::Evaluation& ev,
-                                                const proto::SimulationSettings& sim,
+                                                const BatchSettings& sim,
                                                 const std::atomic<bool>* stop);
 
   Worker* owner_;
@@ -148,7 +148,7 @@ class Worker::Impl {
 
 std::optional<proto::EvaluationResult> Worker::Impl::RunOne(std::uint64_t job_id,
                                                             const proto::Evaluation& ev,
-                                                            const proto::SimulationSettings& sim,
+                                                            const BatchSettings& sim,
                                                             const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<eval::EvaluationOutcome> out = evaluate_(ev, sim, stop);
@@ -276,8 +276,9 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
   if (options_.zero_cost) {
     std::vector<proto::EvaluationResult> results;
     results.reserve(batch.evaluations_size());
+    const BatchSettings settings(batch.simulation(), batch.scenario_text());
     for (const proto::Evaluation& ev : batch.evaluations()) {
-      results.push_back(*RunOne(batch.job_id(), ev, batch.simulation(), nullptr));
+      results.push_back(*RunOne(batch.job_id(), ev, settings, nullptr));
     }
     for (const proto::EvaluationResult& r : results) {
       unacked_[{r.job_id(), r.evaluation_id()}] = r;
@@ -287,7 +288,7 @@ void Worker::Impl::QueueBatch(const proto::EvaluationBatch& batch) {
     return;
   }
   queue_.Add(batch.job_id(), batch.evaluations(),
-             std::make_shared<const proto::SimulationSettings>(batch.simulation()));
+             std::make_shared<const BatchSettings>(batch.simulation(), batch.scenario_text()));
 }
 
 void Worker::Impl::CancelJob(std::uint64_t job_id) {
