@@ -4,18 +4,27 @@
 #include "shepherd/eval/evaluate.h"
 
 namespace shepherd::local {
+namespace {
+
+// The engine's result of a task from the episode `request` describes.
+absl::StatusOr<engine::EvaluationResult> Run(const engine::EvaluationTask& task,
+                                             const eval::EvaluationRequest& request) {
+  auto outcome = eval::Evaluate(request);
+  if (!outcome.ok()) return outcome.status();
+  engine::EvaluationResult r;
+  r.task_id = task.id;
+  r.cost = outcome->cost;
+  r.score = outcome->score;
+  return r;
+}
+
+}  // namespace
 
 TaskEvaluator SimulatorEvaluator(const sim::SimulationSettings& settings) {
   return [settings](const engine::EvaluationTask& task) -> absl::StatusOr<engine::EvaluationResult> {
     auto request = eval::MakeEvaluationRequest(task.instance, task.controller, task.seed, settings);
     if (!request.ok()) return request.status();
-    auto outcome = eval::Evaluate(*request);
-    if (!outcome.ok()) return outcome.status();
-    engine::EvaluationResult r;
-    r.task_id = task.id;
-    r.cost = outcome->cost;
-    r.score = outcome->score;
-    return r;
+    return Run(task, *request);
   };
 }
 
@@ -26,13 +35,7 @@ TaskEvaluator SimulatorEvaluator(std::shared_ptr<const eval::ScenarioWorld> worl
     request.controller = task.controller;
     request.world = world;
     request.seed = task.seed;
-    auto outcome = eval::Evaluate(request);
-    if (!outcome.ok()) return outcome.status();
-    engine::EvaluationResult r;
-    r.task_id = task.id;
-    r.cost = outcome->cost;
-    r.score = outcome->score;
-    return r;
+    return Run(task, request);
   };
 }
 
