@@ -16,7 +16,8 @@
 #   service section submits a 400-simulation EvoCMY job for configs/jobs/evocmy-quick.txtpb
 #   (the 8 000-simulation jobs are the same commands, 15 times longer);
 # - P.txt, ./runner, I.txt and scenario.txt (placeholders for the user's tuning problem) are
-#   bench/synthetic's sphere3 problem and its target runner.
+#   bench/synthetic's sphere3 problem and its target runner; old-irace.csv is the first half of
+#   that problem's log; the tune on configs/irace/scenario.txt runs 5 s episodes.
 # Not run, and why:
 # - scripts/test.sh: CI runs it just before this script (the whole suite, ~12 minutes); running
 #   it again here would only repeat it;
@@ -185,6 +186,17 @@ EOF
 run '$B/shepherd tune --parameters P.txt --target-runner ./runner --instances I.txt --budget 1000 --seed 1 --parallel 2' 2>/dev/null | tail -1
 tune_json=$(run '$B/shepherd tune --scenario scenario.txt --json' 2>/dev/null)
 grep -q '"runs_used":' <<< "$tune_json"
+# A killed run's log (its first half: whole lines, as a kill leaves it) resumed from.
+head -n $(( $(wc -l < irace.csv) / 2 )) irace.csv > old-irace.csv
+run '$B/shepherd tune -s scenario.txt --recovery-file old-irace.csv' 2>/dev/null | tail -1
+# irace's scenario file and flags on the shipped Pistacchio problem; short episodes
+# (SHEPHERD_EVALUATE_OPTIONS, read by configs/irace/target-runner), as the other short jobs here.
+export SHEPHERD_EVALUATE_OPTIONS="--control-steps 50"
+run '$B/shepherd tune -s configs/irace/scenario.txt --max-experiments 1100' 2>/dev/null | tail -1
+test -s irace.csv
+check_out=$(run '$B/shepherd tune -s configs/irace/scenario.txt --check')
+grep -q 'Check successful' <<< "$check_out"
+unset SHEPHERD_EVALUATE_OPTIONS
 
 # 5. The paper's experiment.
 run '$B/shepherd experiment configs/experiments/quick.txtpb --out results/quick' | tail -1
