@@ -7,6 +7,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "progress_line.h"
 #include "shepherd/json/json.h"
 #include "fsm_dot.h"
 #include "scenario_arg.h"
@@ -56,12 +57,9 @@ void RunDesign(const DesignOptions& o) {
   job.set_seed(o.seed);
   auto engine = engine::CreateEngineForJob(job);
   if (!engine.ok()) ExitWithError(engine.status());
-  int last_iteration = -1;
-  std::int64_t last_reported = 0;
+  ProgressLine line;
   auto progress = [&](const engine::Progress& p) {
-    if (p.iteration == last_iteration && p.results - last_reported < std::max<std::int64_t>(1, p.budget / 20)) return;
-    last_iteration = p.iteration;
-    last_reported = p.results;
+    if (!line.Due(p)) return;
     std::fprintf(stderr, "design: %s %d, %" PRId64 "/%" PRId64 " simulations",
                  method == experiment::Method::kEvoCmy ? "generation" : "iteration", p.iteration, p.results, p.budget);
     if (p.best) std::fprintf(stderr, ", best mean cost %.6g", p.best->estimated_cost);

@@ -12,6 +12,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "progress_line.h"
 #include "absl/strings/str_cat.h"
 #include "shepherd/local/tune.h"
 #include "shepherd/local/irace_settings.h"
@@ -85,12 +86,9 @@ void RunTuneCommand(const TuneFlags& f) {
     std::fprintf(stderr, "tune: resuming from '%s': %zu experiments recorded\n",
                  setup.recovery->path.c_str(), setup.recovery->race.size());
   }
-  int last_iteration = -1;
-  std::int64_t last_reported = 0;
+  ProgressLine line;
   auto progress = [&](const engine::Progress& p) {
-    if (p.iteration == last_iteration && p.results - last_reported < std::max<std::int64_t>(1, p.budget / 20)) return;
-    last_iteration = p.iteration;
-    last_reported = p.results;
+    if (!line.Due(p)) return;
     std::fprintf(stderr, "tune: iteration %d, %" PRId64 "/%" PRId64 " runs", p.iteration, p.results, p.budget);
     if (p.best) std::fprintf(stderr, ", best %" PRIu64 " (mean cost %.6g)", p.best->candidate, p.best->estimated_cost);
     std::fprintf(stderr, "\n");
